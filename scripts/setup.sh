@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Installs the Debian packages Veer needs (when any is missing) and builds the workspace with
+# colcon. Sourced by scripts/demo.sh and scripts/test.sh; safe to run on its own.
+set -euo pipefail
+
+VEER_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+VEER_PACKAGES=(
+  build-essential cmake git python3 python3-lark
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libeigen3-dev liboctomap-dev libompl-dev
+  libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
+  colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-metadata
+  python3-colcon-library-path python3-colcon-bash
+  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
+  python3-matplotlib python3-rosidl
+)
+
+veer_install_packages() {
+  local missing=()
+  for p in "${VEER_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    return 0
+  fi
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+  echo "veer: installing Debian packages: ${missing[*]}"
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+veer_build() {
+  cd "$VEER_ROOT"
+  # Debian's python (with rosidl and colcon) must come first, whatever else is on PATH.
+  export PATH="/usr/bin:$PATH"
+  colcon build --parallel-workers "${VEER_BUILD_JOBS:-2}" --event-handlers console_cohesion+ \
+    --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo
+}
+
+veer_source() {
+  set +u
+  # shellcheck disable=SC1091
+  source "$VEER_ROOT/install/setup.bash"
+  set -u
+}
+
+if [ "${BASH_SOURCE[0]}" = "$0" ]; then
+  veer_install_packages
+  veer_build
+fi

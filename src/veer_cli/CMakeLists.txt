@@ -1,0 +1,21 @@
+cmake_minimum_required(VERSION 3.16)
+project(veer_cli VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Werror=return-type)
+
+find_package(veer_runtime REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+
+file(GLOB VEER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_executable(veer ${VEER_CLI_SOURCES})
+target_link_libraries(veer PRIVATE veer_runtime::veer_runtime)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(veer PRIVATE CLI11::CLI11)
+endif()
+set_target_properties(veer PROPERTIES INSTALL_RPATH "$ORIGIN/../lib" BUILD_WITH_INSTALL_RPATH OFF)
+install(TARGETS veer RUNTIME DESTINATION bin)

@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>veer_cli</name>
+  <version>0.1.0</version>
+  <description>The veer command: launch, run, topic, node, param, scenario, bench.</description>
+  <maintainer email="dev@veer.invalid">Veer developers</maintainer>
+  <license>Apache-2.0</license>
+  <buildtool_depend>cmake</buildtool_depend>
+  <depend>veer_runtime</depend>
+  <depend>veer_interfaces</depend>
+  <export>
+    <build_type>cmake</build_type>
+  </export>
+</package>

@@ -1,0 +1,59 @@
+#include "cli_common.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <set>
+#include <thread>
+
+#include "veer_runtime/error.hpp"
+#include "veer_runtime/graph.hpp"
+
+namespace veer::cli {
+
+CliSession CliSession::create(bool parameter_services) {
+  CliSession s;
+  s.context = Context::create();
+  NodeOptions o;
+  o.name = "_veer_cli_" + std::to_string(::getpid());
+  o.parameter_services = parameter_services;
+  s.node = std::make_unique<Node>(s.context, o);
+  return s;
+}
+
+void CliSession::settle(double seconds) const {
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+}
+
+int fail(const std::string& msg) {
+  std::cerr << "veer: error: " << msg << std::endl;
+  return 1;
+}
+
+std::string discover_topic_type(const CliSession& s, const std::string& topic, double timeout_s) {
+  const std::string dds = names::topic_to_dds(topic);
+  std::set<std::string> types;
+  auto collect = [&] {
+    types.clear();
+    for (const auto& e : s.context->graph().endpoints()) {
+      if (e.dds_topic == dds && e.is_writer) types.insert(e.dds_type);
+    }
+    return !types.empty();
+  };
+  s.context->graph().wait_for(collect, std::chrono::milliseconds(
+                                           static_cast<int64_t>(timeout_s * 1000)));
+  collect();
+  if (types.empty()) {
+    throw Error("no publisher of topic '" + topic + "' found within " +
+                std::to_string(timeout_s).substr(0, 4) + " s; give the type: TOPIC TYPE");
+  }
+  if (types.size() > 1) {
+    std::string list;
+    for (const auto& t : types) list += (list.empty() ? "" : ", ") + names::dds_to_ros_type(t);
+    throw Error("topic '" + topic + "' has more than one type (" + list + "); give the type");
+  }
+  return names::dds_to_ros_type(*types.begin());
+}
+
+}  // namespace veer::cli

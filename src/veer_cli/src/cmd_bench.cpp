@@ -1,0 +1,27 @@
+// veer bench ...: benchmarks that measure against a baseline in the same run.
+#include "bench_pubsub.hpp"
+#include "commands.hpp"
+
+namespace veer::cli {
+
+void add_bench_commands(CLI::App& root, int& rc) {
+  auto* bench = root.add_subcommand("bench", "Benchmarks (medians and ratios, same-run baselines).");
+  bench->require_subcommand(1);
+  static PubSubBenchOptions o;
+  auto* pubsub = bench->add_subcommand(
+      "pubsub", "Latency and throughput of Twist and LaserScan: Veer vs a plain Fast DDS pair.");
+  pubsub->add_option("--latency-count", o.latency_count, "Messages in the latency phase (1 kHz).",
+                     true);
+  pubsub->add_option("--throughput-count", o.throughput_count,
+                     "Messages sent back to back in the throughput phase.", true);
+  pubsub->add_option("--scan-ranges", o.scan_ranges, "Beams of the LaserScan.", true);
+  pubsub->add_option("--out", o.out_json, "Write the results as JSON to this file.");
+  pubsub->add_option("--role", o.role, "Internal.")->group("");
+  pubsub->add_option("--impl", o.impl, "Internal.")->group("");
+  pubsub->add_option("--type", o.type, "Internal.")->group("");
+  pubsub->add_option("--phase", o.phase, "Internal.")->group("");
+  pubsub->add_option("--count", o.count, "Internal.")->group("");
+  pubsub->callback([&] { rc = run_pubsub_bench(o); });
+}
+
+}  // namespace veer::cli

@@ -1,0 +1,15 @@
+// Each veer subcommand adds itself to the root app; its callback sets `rc` to the exit status.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace veer::cli {
+
+void add_topic_commands(CLI::App& root, int& rc);
+void add_node_commands(CLI::App& root, int& rc);
+void add_param_commands(CLI::App& root, int& rc);
+void add_run_command(CLI::App& root, int& rc);
+void add_launch_commands(CLI::App& root, int& rc);
+void add_bench_commands(CLI::App& root, int& rc);
+
+}  // namespace veer::cli

@@ -1,0 +1,54 @@
+// tf over DDS: broadcasters for /tf and /tf_static (tf2_msgs/TFMessage, the QoS of tf2_ros) and
+// a listener that fills a TransformBuffer from both.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <geometry_msgs/msg/transform_stamped.hpp>
+#include <tf2_msgs/msg/tf_message.hpp>
+
+#include "veer_runtime/node.hpp"
+#include "veer_runtime/tf_buffer.hpp"
+
+namespace veer {
+
+geometry_msgs::msg::TransformStamped to_msg(const StampedTransform& t);
+StampedTransform from_msg(const geometry_msgs::msg::TransformStamped& msg);
+
+class TransformBroadcaster {
+ public:
+  explicit TransformBroadcaster(Node& node);
+  void send(const StampedTransform& transform);
+  void send(const std::vector<StampedTransform>& transforms);
+
+ private:
+  std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> publisher_;
+};
+
+/// Publishes the full set of static transforms it was given, latched, as tf2_ros does.
+class StaticTransformBroadcaster {
+ public:
+  explicit StaticTransformBroadcaster(Node& node);
+  void send(const StampedTransform& transform);
+
+ private:
+  std::shared_ptr<Publisher<tf2_msgs::msg::TFMessage>> publisher_;
+  tf2_msgs::msg::TFMessage all_;
+};
+
+class TransformListener {
+ public:
+  TransformListener(Node& node, TransformBuffer& buffer);
+
+ private:
+  void add(const tf2_msgs::msg::TFMessage& msg, bool is_static, const MessageInfo& info);
+
+  Node& node_;
+  TransformBuffer& buffer_;
+  std::shared_ptr<Subscription<tf2_msgs::msg::TFMessage>> tf_;
+  std::shared_ptr<Subscription<tf2_msgs::msg::TFMessage>> tf_static_;
+};
+
+}  // namespace veer

@@ -1,0 +1,156 @@
+#include "veer_runtime/executor.hpp"
+
+#include <csignal>
+#include <algorithm>
+
+#include "veer_runtime/timer.hpp"
+
+namespace veer {
+namespace {
+
+std::mutex g_executors_mutex;
+std::vector<Executor*> g_executors;
+std::atomic<bool> g_interrupted{false};
+std::atomic<bool> g_handlers_installed{false};
+
+void on_signal(int) {
+  g_interrupted.store(true);
+  // Only async-signal-safe work here: a watcher thread does the shutdown.
+}
+
+}  // namespace
+
+void Executor::post(std::function<void()> task) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tasks_.push_back(std::move(task));
+  }
+  cv_.notify_all();
+}
+
+void Executor::add_timer(const std::shared_ptr<Timer>& timer) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    timers_.push_back(timer);
+  }
+  cv_.notify_all();
+}
+
+void Executor::notify() {
+  notified_.store(true);
+  cv_.notify_all();
+}
+
+bool Executor::on_executor_thread() const {
+  return spinning_thread_.load() == std::this_thread::get_id();
+}
+
+std::size_t Executor::run_ready() {
+  std::size_t ran = 0;
+  // Tasks posted before this call; tasks they post run in the next round.
+  std::deque<std::function<void()>> batch;
+  std::vector<std::shared_ptr<Timer>> timers;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    batch.swap(tasks_);
+    timers.reserve(timers_.size());
+    for (auto it = timers_.begin(); it != timers_.end();) {
+      if (auto t = it->lock()) {
+        timers.push_back(std::move(t));
+        ++it;
+      } else {
+        it = timers_.erase(it);
+      }
+    }
+  }
+  for (auto& task : batch) {
+    task();
+    ++ran;
+  }
+  for (auto& t : timers) {
+    if (t->take_if_due()) {
+      t->fire();
+      ++ran;
+    }
+  }
+  return ran;
+}
+
+std::chrono::nanoseconds Executor::time_to_next_timer(std::chrono::nanoseconds cap) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::chrono::nanoseconds best = cap;
+  for (const auto& w : timers_) {
+    auto t = w.lock();
+    if (!t || t->is_canceled() || t->clock().uses_sim_time()) continue;
+    best = std::min(best, std::chrono::nanoseconds(std::max<int64_t>(0, t->ns_until_due())));
+  }
+  return best;
+}
+
+bool Executor::spin_once(std::chrono::nanoseconds timeout) {
+  spinning_thread_.store(std::this_thread::get_id());
+  std::size_t ran = run_ready();
+  if (ran == 0 && !shutdown_.load()) {
+    const auto wait = time_to_next_timer(timeout);
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, wait, [&] {
+      return !tasks_.empty() || shutdown_.load() || notified_.load() || g_interrupted.load();
+    });
+    notified_.store(false);
+    lock.unlock();
+    ran = run_ready();
+  }
+  if (g_interrupted.load()) shutdown();
+  return ran > 0;
+}
+
+std::size_t Executor::spin_until_idle() {
+  spinning_thread_.store(std::this_thread::get_id());
+  std::size_t total = 0;
+  for (;;) {
+    const std::size_t ran = run_ready();
+    total += ran;
+    if (ran == 0) break;
+  }
+  return total;
+}
+
+void Executor::spin() {
+  {
+    std::lock_guard<std::mutex> lock(g_executors_mutex);
+    g_executors.push_back(this);
+  }
+  while (!shutdown_.load() && !g_interrupted.load()) {
+    spin_once(std::chrono::milliseconds(100));
+  }
+  std::lock_guard<std::mutex> lock(g_executors_mutex);
+  g_executors.erase(std::remove(g_executors.begin(), g_executors.end(), this), g_executors.end());
+}
+
+bool Executor::spin_until(const std::function<bool()>& done, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (shutdown_.load() || g_interrupted.load()) return done();
+    const auto left = deadline - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) return done();
+    spin_once(std::min<std::chrono::nanoseconds>(left, std::chrono::milliseconds(20)));
+  }
+  return true;
+}
+
+void Executor::shutdown() {
+  shutdown_.store(true);
+  cv_.notify_all();
+}
+
+void Executor::reset() { shutdown_.store(false); }
+
+void Executor::install_signal_handlers() {
+  if (g_handlers_installed.exchange(true)) return;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+bool Executor::interrupted() { return g_interrupted.load(); }
+
+}  // namespace veer

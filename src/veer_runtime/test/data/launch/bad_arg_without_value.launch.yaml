@@ -1,0 +1,3 @@
+launch:
+  - arg: {name: rate, default: "1"}
+  - arg: {name: world, description: "the world file"}

@@ -1,0 +1,2 @@
+launch:
+  node: {pkg: a, plugin: b, name: c}

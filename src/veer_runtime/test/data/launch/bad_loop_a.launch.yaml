@@ -1,0 +1,2 @@
+launch:
+  - include: {file: "$(dirname)/bad_loop_b.launch.yaml"}

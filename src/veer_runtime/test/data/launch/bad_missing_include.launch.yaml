@@ -1,0 +1,2 @@
+launch:
+  - include: {file: "$(dirname)/absent.launch.yaml"}

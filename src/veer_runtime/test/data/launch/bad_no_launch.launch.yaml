@@ -1,0 +1,2 @@
+nodes:
+  - node: {pkg: a, plugin: b, name: c}

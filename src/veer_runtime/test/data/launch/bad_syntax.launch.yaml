@@ -1,0 +1,3 @@
+launch:
+  - node: {pkg: a, plugin: b, name: c
+  - arg: {name: x}

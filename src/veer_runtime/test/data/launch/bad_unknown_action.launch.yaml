@@ -1,0 +1,3 @@
+launch:
+  - arg: {name: x, default: "1"}
+  - group: {actions: []}

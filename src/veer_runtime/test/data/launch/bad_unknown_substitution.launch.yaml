@@ -1,0 +1,2 @@
+launch:
+  - let: {name: x, value: "$(eval 1 + 1)"}

@@ -1,0 +1,3 @@
+launch:
+  - let: {name: x, value: "$(var rate)"}
+  - arg: {name: rate, default: "1"}

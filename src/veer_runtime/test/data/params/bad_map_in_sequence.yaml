@@ -1,0 +1,5 @@
+talker:
+  ros__parameters:
+    points:
+      - x: 1
+        y: 2

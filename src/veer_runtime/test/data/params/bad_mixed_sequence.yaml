@@ -1,0 +1,3 @@
+talker:
+  ros__parameters:
+    values: [1, two, 3]

@@ -1,0 +1,2 @@
+talker:
+  rate_hz: 2.0

@@ -1,0 +1,3 @@
+talker:
+  ros__parameters:
+    topic:

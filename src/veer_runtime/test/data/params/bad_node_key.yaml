@@ -1,0 +1,3 @@
+/ns/talk er:
+  ros__parameters:
+    rate_hz: 2.0

@@ -1,0 +1,3 @@
+talker:
+  ros__parameters:
+    rate_hz: 3.5

@@ -1,0 +1,2 @@
+- talker
+- listener

@@ -1,0 +1,4 @@
+talker:
+  ros__parameters:
+    topic: chatter
+    rate_hz: fast
