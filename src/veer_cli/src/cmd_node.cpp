@@ -16,7 +16,7 @@ void add_node_commands(CLI::App& root, int& rc) {
   static double wait_s = 1.0;
   auto* list = node->add_subcommand("list", "List the nodes on the network.");
   list->add_flag("-a,--all", all, "Show hidden nodes (names starting with '_') too.");
-  list->add_option("--wait", wait_s, "Seconds to wait for discovery.", true);
+  list->add_option("--wait", wait_s, "Seconds to wait for discovery.")->capture_default_str();
   list->callback([&] {
     auto s = CliSession::create();
     s.settle(wait_s);

@@ -57,7 +57,7 @@ void add_param_commands(CLI::App& root, int& rc) {
 
   auto* list = param->add_subcommand("list", "List a node's parameters.");
   list->add_option("node", node, "Node name, e.g. /talker.")->required();
-  list->add_option("--timeout", timeout_s, "Seconds to wait for the node.", true);
+  list->add_option("--timeout", timeout_s, "Seconds to wait for the node.")->capture_default_str();
   list->callback([&] {
     auto s = CliSession::create();
     srv::ListParameters_Request req;
@@ -71,7 +71,7 @@ void add_param_commands(CLI::App& root, int& rc) {
   auto* get = param->add_subcommand("get", "Print one parameter's value.");
   get->add_option("node", node, "Node name.")->required();
   get->add_option("name", name, "Parameter name.")->required();
-  get->add_option("--timeout", timeout_s, "Seconds to wait for the node.", true);
+  get->add_option("--timeout", timeout_s, "Seconds to wait for the node.")->capture_default_str();
   get->callback([&] {
     auto s = CliSession::create();
     srv::GetParameters_Request req;
@@ -91,7 +91,7 @@ void add_param_commands(CLI::App& root, int& rc) {
   set->add_option("name", name, "Parameter name.")->required();
   set->add_option("value", value, "New value, typed as YAML (1.5, true, [1, 2], text).")
       ->required();
-  set->add_option("--timeout", timeout_s, "Seconds to wait for the node.", true);
+  set->add_option("--timeout", timeout_s, "Seconds to wait for the node.")->capture_default_str();
   set->callback([&] {
     const ParameterValue v = ParameterValue::parse(value);
     auto s = CliSession::create();

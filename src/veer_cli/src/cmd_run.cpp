@@ -38,7 +38,7 @@ void add_run_command(CLI::App& root, int& rc) {
   run->add_option("-p,--param", params, "Parameter override NAME:=VALUE (repeatable).");
   run->add_option("-r,--remap", remaps, "Remapping FROM:=TO (repeatable).");
   run->add_option("--name", spec.name, "Node name (default: the class name in snake case).");
-  run->add_option("--ns", spec.ns, "Node namespace.", true);
+  run->add_option("--ns", spec.ns, "Node namespace.")->capture_default_str();
   run->callback([&] {
     if (spec.name.empty()) spec.name = default_node_name(spec.plugin);
     for (const auto& r : remaps) spec.remaps.push_back(names::parse_remap(r));

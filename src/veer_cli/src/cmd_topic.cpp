@@ -319,7 +319,7 @@ void add_topic_commands(CLI::App& root, int& rc) {
   auto* list = topic->add_subcommand("list", "List the topics seen on the network.");
   list->add_flag("-t,--show-types", show_types, "Show each topic's type.");
   list->add_flag("-a,--include-hidden-topics", include_hidden, "Show hidden topics too.");
-  list->add_option("--wait", list_wait, "Seconds to wait for discovery.", true);
+  list->add_option("--wait", list_wait, "Seconds to wait for discovery.")->capture_default_str();
   list->callback([&] { rc = topic_list(show_types, include_hidden, list_wait); });
 
   static EchoOptions eo;
@@ -329,7 +329,7 @@ void add_topic_commands(CLI::App& root, int& rc) {
   echo->add_flag("--once", eo.once, "Print one message and exit.");
   echo->add_option("--count", eo.count, "Print N messages and exit.");
   echo->add_option("--timeout", eo.timeout_s, "Give up after S seconds (exit 1 with --once/--count).");
-  echo->add_option("--discovery-timeout", eo.discovery_s, "Seconds to find the type.", true);
+  echo->add_option("--discovery-timeout", eo.discovery_s, "Seconds to find the type.")->capture_default_str();
   echo->add_flag("--no-arr", eo.no_arr, "Do not print arrays.");
   echo->add_flag("--no-str", eo.no_str, "Do not print strings.");
   echo->add_flag("--flow-style", eo.flow_style, "Print in YAML flow style.");
@@ -344,10 +344,10 @@ void add_topic_commands(CLI::App& root, int& rc) {
   pub->add_option("values", po.values, "Field values as YAML, e.g. \"{linear: {x: 0.2}}\".");
   pub->add_flag("-1,--once", po.once, "Publish once and exit.");
   pub->add_option("-t,--times", po.times, "Publish N times and exit.");
-  pub->add_option("-r,--rate", po.rate, "Messages per second.", true);
+  pub->add_option("-r,--rate", po.rate, "Messages per second.")->capture_default_str();
   pub->add_option("-w,--wait-matching-subscriptions", po.wait_matching,
                   "Wait for N matched subscriptions first (1 with --once/--times).");
-  pub->add_option("--max-wait-time-secs", po.max_wait_s, "How long to wait for them.", true);
+  pub->add_option("--max-wait-time-secs", po.max_wait_s, "How long to wait for them.")->capture_default_str();
   add_qos_flags(pub, po.qos);
   pub->callback([&] { rc = topic_pub(po); });
 
@@ -356,9 +356,9 @@ void add_topic_commands(CLI::App& root, int& rc) {
   static double hz_discovery = 5.0;
   auto* hz = topic->add_subcommand("hz", "Print the rate of a topic.");
   hz->add_option("topic", hz_topic, "Topic name.")->required();
-  hz->add_option("-w,--window", hz_window, "Window size in messages.", true);
+  hz->add_option("-w,--window", hz_window, "Window size in messages.")->capture_default_str();
   hz->add_option("--count", hz_count, "Print N reports and exit.");
-  hz->add_option("--discovery-timeout", hz_discovery, "Seconds to find the type.", true);
+  hz->add_option("--discovery-timeout", hz_discovery, "Seconds to find the type.")->capture_default_str();
   hz->callback([&] { rc = topic_hz(hz_topic, hz_window, hz_count, hz_discovery); });
 
   static std::string info_topic;
@@ -367,7 +367,7 @@ void add_topic_commands(CLI::App& root, int& rc) {
   auto* info = topic->add_subcommand("info", "Print a topic's type, publishers and subscriptions.");
   info->add_option("topic", info_topic, "Topic name.")->required();
   info->add_flag("-v,--verbose", info_verbose, "Print every endpoint with node and QoS.");
-  info->add_option("--wait", info_wait, "Seconds to wait for discovery.", true);
+  info->add_option("--wait", info_wait, "Seconds to wait for discovery.")->capture_default_str();
   info->callback([&] { rc = topic_info(info_topic, info_verbose, info_wait); });
 }
 
