@@ -87,6 +87,30 @@ class VeerCliTest(unittest.TestCase):
             out, err = stop(launch)
         self.assertEqual(launch.returncode, 0, err)
 
+    def test_launch_container_and_topic_hz(self):
+        launch = start(["launch", os.path.join(REPO, "launch-scripts",
+                                               "demo_container.launch.yaml"), "rate_hz:=50.0"],
+                       self.env)
+        try:
+            def both_nodes():
+                names = veer(["node", "list"], self.env).stdout.split()
+                return "/talker" in names and "/listener" in names
+            self.assertTrue(wait_for(both_nodes, timeout=60))
+            hz = veer(["topic", "hz", "/chatter", "--count", "2"], self.env, timeout=60)
+            self.assertEqual(hz.returncode, 0, hz.stderr)
+            rates = [float(l.split(":")[1]) for l in hz.stdout.splitlines()
+                     if l.startswith("average rate:")]
+            self.assertTrue(rates, hz.stdout)
+            # 50 Hz asked; the measured rate is a behaviour check with a wide margin.
+            self.assertGreater(rates[-1], 10.0)
+            self.assertLess(rates[-1], 100.0)
+            info = veer(["topic", "info", "/chatter"], self.env)
+            self.assertIn("Publisher count: 1", info.stdout)
+            self.assertIn("Subscription count: 1", info.stdout)
+        finally:
+            stop(launch)
+        self.assertEqual(launch.returncode, 0)
+
     def test_bad_inputs_give_one_clear_line(self):
         r = veer(["topic", "echo", "/x", "nope_msgs/msg/Nothing", "--timeout", "1"], self.env)
         self.assert_clear_error(r, "nope_msgs/msg/Nothing")

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -44,14 +45,20 @@ using sensor_msgs::msg::LaserScan;
 
 int64_t now_ns() { return Clock::steady_now().ns; }
 
-QoS bench_qos() { return QoS{}.reliable().keep_last(1000); }
+/// Both phases: reliable, keep last 1000. Latency sends at 1 kHz; throughput sends back to back
+/// in windows of kWindow messages and waits for each window's acknowledgment, so that no
+/// history overflows and no reliable repair (paced by heartbeats) distorts the rate.
+QoS bench_qos(const std::string&) { return QoS{}.reliable().keep_last(1000); }
+constexpr int kWindow = 100;
 
 // ------------------------------------------------------------ messages carrying a send time
+// A negative sequence number marks a warm-up message, which receivers skip.
 void stamp(Twist& m, int64_t t, int seq) {
   m.linear().x(static_cast<double>(t));
   m.angular().z(seq);
 }
 int64_t sent_at(const Twist& m) { return static_cast<int64_t>(m.linear().x()); }
+bool is_warmup(const Twist& m) { return m.angular().z() < 0; }
 
 LaserScan make_scan(int ranges) {
   LaserScan s;
@@ -64,10 +71,12 @@ LaserScan make_scan(int ranges) {
   s.ranges(std::vector<float>(ranges, 3.0f));
   return s;
 }
-void stamp(LaserScan& m, int64_t t, int) {
+void stamp(LaserScan& m, int64_t t, int seq) {
   m.header().stamp().sec(static_cast<int32_t>(t / 1000000000));
   m.header().stamp().nanosec(static_cast<uint32_t>(t % 1000000000));
+  m.time_increment(seq < 0 ? -1.0f : 0.0f);
 }
+bool is_warmup(const LaserScan& m) { return m.time_increment() < 0; }
 int64_t sent_at(const LaserScan& m) {
   return static_cast<int64_t>(m.header().stamp().sec()) * 1000000000 + m.header().stamp().nanosec();
 }
@@ -127,17 +136,18 @@ dds::DomainParticipant* plain_participant() {
 template <class T>
 class PlainReader : public dds::DataReaderListener {
  public:
-  PlainReader(dds::DomainParticipant* p, dds::Topic* topic, Samples& s) : samples_(s) {
+  PlainReader(dds::DomainParticipant* p, dds::Topic* topic, Samples& s, const std::string& phase)
+      : samples_(s) {
     sub_ = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
     dds::DataReaderQos q = sub_->get_default_datareader_qos();
-    to_reader_qos(bench_qos(), q);
+    to_reader_qos(bench_qos(phase), q);
     reader_ = sub_->create_datareader(topic, q, this);
   }
   void on_data_available(dds::DataReader* r) override {
     T msg;
     dds::SampleInfo info;
     while (r->take_next_sample(&msg, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) samples_.add(sent_at(msg));
+      if (info.valid_data && !is_warmup(msg)) samples_.add(sent_at(msg));
     }
   }
 
@@ -148,10 +158,11 @@ class PlainReader : public dds::DataReaderListener {
 };
 
 struct PlainWriter : public dds::DataWriterListener {
-  PlainWriter(dds::DomainParticipant* p, dds::Topic* topic) {
+  PlainWriter(dds::DomainParticipant* p, dds::Topic* topic, const std::string& phase) {
     pub = p->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     dds::DataWriterQos q = pub->get_default_datawriter_qos();
-    to_writer_qos(bench_qos(), q);
+    to_writer_qos(bench_qos(phase), q);
+    q.reliability().max_blocking_time = eprosima::fastrtps::Duration_t(5, 0);
     writer = pub->create_datawriter(topic, q, this);
   }
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
@@ -170,8 +181,8 @@ dds::Topic* plain_topic(dds::DomainParticipant* p) {
 }
 
 // ------------------------------------------------------------ the sending loop
-template <class T, class Publish>
-void send_all(T msg, int count, bool paced, const Publish& publish) {
+template <class T, class Publish, class Ack>
+void send_all(T msg, int count, bool paced, const Publish& publish, const Ack& acknowledged) {
   auto next = std::chrono::steady_clock::now();
   for (int i = 0; i < count; ++i) {
     if (paced) {
@@ -180,7 +191,21 @@ void send_all(T msg, int count, bool paced, const Publish& publish) {
     }
     stamp(msg, now_ns(), i);
     publish(msg);
+    if (!paced && (i + 1) % kWindow == 0) acknowledged();
   }
+}
+
+/// Sends warm-up messages and waits for their acknowledgment, so that discovery and the first
+/// reliable handshakes are over before anything is measured.
+template <class T, class Publish, class Ack>
+void warm_up(T msg, const Publish& publish, const Ack& acknowledged) {
+  for (int i = 0; i < 50; ++i) {
+    stamp(msg, now_ns(), -1);
+    publish(msg);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  acknowledged();
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
 }
 
 bool wait_for(const std::function<bool()>& pred, std::chrono::seconds timeout) {
@@ -192,7 +217,7 @@ bool wait_for(const std::function<bool()>& pred, std::chrono::seconds timeout) {
   return true;
 }
 
-/// Waits until `count` arrived or nothing arrived for 2 s.
+/// Waits until `count` arrived or nothing arrived for 5 s.
 void wait_received(Samples& s, int count) {
   int last = -1;
   auto idle_since = std::chrono::steady_clock::now();
@@ -202,7 +227,7 @@ void wait_received(Samples& s, int count) {
     if (c != last) {
       last = c;
       idle_since = std::chrono::steady_clock::now();
-    } else if (std::chrono::steady_clock::now() - idle_since > std::chrono::seconds(2)) {
+    } else if (std::chrono::steady_clock::now() - idle_since > std::chrono::seconds(5)) {
       break;
     }
   }
@@ -239,21 +264,31 @@ Result measure_in_process(const std::string& impl, const std::string& type, cons
     b.name = "bench_sub";
     a.parameter_services = b.parameter_services = false;
     Node pn(ctx, a), sn(ctx, b);
-    auto pub = pn.create_publisher<T>("/veer_bench", bench_qos());
-    auto sub = sn.create_subscription<T>("/veer_bench", bench_qos(),
-                                         [&](const T& m) { samples.add(sent_at(m)); });
+    auto pub = pn.create_publisher<T>("/veer_bench", bench_qos(phase));
+    auto sub = sn.create_subscription<T>("/veer_bench", bench_qos(phase),
+                                         [&](const T& m) {
+                                           if (!is_warmup(m)) samples.add(sent_at(m));
+                                         });
     std::thread spin([&] { ctx->executor().spin(); });
-    send_all(proto, count, paced, [&](const T& m) { pub->publish(m); });
+    auto publish = [&](const T& m) { pub->publish(m); };
+    auto ack = [&] { pub->wait_for_acknowledgments(std::chrono::seconds(10)); };
+    warm_up(proto, publish, ack);
+    send_all(proto, count, paced, publish, ack);
     wait_received(samples, count);
     ctx->executor().shutdown();
     spin.join();
   } else {
     auto* p = plain_participant();
     auto* topic = plain_topic<T>(p);
-    PlainReader<T> reader(p, topic, samples);
-    PlainWriter writer(p, topic);
+    PlainReader<T> reader(p, topic, samples, phase);
+    PlainWriter writer(p, topic, phase);
     wait_for([&] { return writer.matched.load() > 0; }, std::chrono::seconds(20));
-    send_all(proto, count, paced, [&](const T& m) { writer.writer->write(const_cast<T*>(&m)); });
+    auto publish = [&](const T& m) { writer.writer->write(const_cast<T*>(&m)); };
+    auto ack = [&] {
+      writer.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+    };
+    warm_up(proto, publish, ack);
+    send_all(proto, count, paced, publish, ack);
     wait_received(samples, count);
     p->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(p);
@@ -284,22 +319,30 @@ Result measure_across(const std::string& impl, const std::string& type, const T&
     a.name = "bench_pub";
     a.parameter_services = false;
     Node pn(ctx, a);
-    auto pub = pn.create_publisher<T>("/veer_bench", bench_qos());
+    auto pub = pn.create_publisher<T>("/veer_bench", bench_qos(phase));
     if (!wait_for([&] { return pub->remote_subscription_count() > 0; }, std::chrono::seconds(30))) {
       pclose(child);
       throw Error("the subscriber process did not match within 30 s");
     }
-    send_all(proto, count, paced, [&](const T& m) { pub->publish(m); });
+    auto publish = [&](const T& m) { pub->publish(m); };
+    auto ack = [&] { pub->wait_for_acknowledgments(std::chrono::seconds(10)); };
+    warm_up(proto, publish, ack);
+    send_all(proto, count, paced, publish, ack);
     pub->wait_for_acknowledgments(std::chrono::seconds(10));
   } else {
     auto* p = plain_participant();
     auto* topic = plain_topic<T>(p);
-    PlainWriter writer(p, topic);
+    PlainWriter writer(p, topic, phase);
     if (!wait_for([&] { return writer.matched.load() > 0; }, std::chrono::seconds(30))) {
       pclose(child);
       throw Error("the subscriber process did not match within 30 s");
     }
-    send_all(proto, count, paced, [&](const T& m) { writer.writer->write(const_cast<T*>(&m)); });
+    auto publish = [&](const T& m) { writer.writer->write(const_cast<T*>(&m)); };
+    auto ack = [&] {
+      writer.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
+    };
+    warm_up(proto, publish, ack);
+    send_all(proto, count, paced, publish, ack);
     writer.writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(10, 0));
     p->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(p);
@@ -324,7 +367,7 @@ Result measure_across(const std::string& impl, const std::string& type, const T&
 }
 
 template <class T>
-int run_subscriber(const std::string& impl, int count) {
+int run_subscriber(const std::string& impl, const std::string& phase, int count) {
   Samples samples;
   if (impl == "veer") {
     auto ctx = Context::create();
@@ -332,8 +375,10 @@ int run_subscriber(const std::string& impl, int count) {
     b.name = "bench_sub";
     b.parameter_services = false;
     Node sn(ctx, b);
-    auto sub = sn.create_subscription<T>("/veer_bench", bench_qos(),
-                                         [&](const T& m) { samples.add(sent_at(m)); });
+    auto sub = sn.create_subscription<T>("/veer_bench", bench_qos(phase),
+                                         [&](const T& m) {
+                                           if (!is_warmup(m)) samples.add(sent_at(m));
+                                         });
     std::thread spin([&] { ctx->executor().spin(); });
     wait_for([&] { return samples.count.load() > 0; }, std::chrono::seconds(60));
     wait_received(samples, count);
@@ -343,7 +388,7 @@ int run_subscriber(const std::string& impl, int count) {
     auto* p = plain_participant();
     auto* topic = plain_topic<T>(p);
     {
-      PlainReader<T> reader(p, topic, samples);
+      PlainReader<T> reader(p, topic, samples, phase);
       wait_for([&] { return samples.count.load() > 0; }, std::chrono::seconds(60));
       wait_received(samples, count);
       p->delete_contained_entities();
@@ -365,12 +410,37 @@ void print(const Result& r) {
   std::fflush(stdout);
 }
 
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+/// The round-wise medians of several runs of one configuration.
+Result combine(const std::vector<Result>& runs) {
+  Result r = runs.front();
+  std::vector<double> med, p99, rate, mbps;
+  r.sent = r.received = 0;
+  for (const auto& x : runs) {
+    med.push_back(x.median_us);
+    p99.push_back(x.p99_us);
+    rate.push_back(x.rate_hz);
+    mbps.push_back(x.mbps);
+    r.sent += x.sent;
+    r.received += x.received;
+  }
+  r.median_us = median_of(med);
+  r.p99_us = median_of(p99);
+  r.rate_hz = median_of(rate);
+  r.mbps = median_of(mbps);
+  return r;
+}
+
 }  // namespace
 
 int run_pubsub_bench(const PubSubBenchOptions& o) {
   if (o.role == "sub") {
-    if (o.type == "twist") return run_subscriber<Twist>(o.impl, o.count);
-    return run_subscriber<LaserScan>(o.impl, o.count);
+    if (o.type == "twist") return run_subscriber<Twist>(o.impl, o.phase, o.count);
+    return run_subscriber<LaserScan>(o.impl, o.phase, o.count);
   }
   std::vector<Result> results;
   std::printf("%-6s %-14s %-6s %-10s %15s %10s %10s %12s %9s\n", "impl", "transport", "type",
@@ -381,18 +451,37 @@ int run_pubsub_bench(const PubSubBenchOptions& o) {
     for (const std::string type : {"twist", "scan"}) {
       for (const std::string phase : {"latency", "throughput"}) {
         const int count = phase == "latency" ? o.latency_count : o.throughput_count;
-        for (const std::string impl : {"plain", "veer"}) {
-          Result r;
-          if (transport == "intra-process") {
-            r = type == "twist" ? measure_in_process(impl, type, twist, phase, count)
-                                : measure_in_process(impl, type, scan, phase, count);
-          } else {
-            r = type == "twist" ? measure_across(impl, type, twist, phase, count)
-                                : measure_across(impl, type, scan, phase, count);
+        std::map<std::string, std::vector<Result>> runs;
+        // Rounds alternate the two implementations so that both see the same machine load.
+        for (int round = 0; round < o.rounds; ++round) {
+          for (const std::string impl : {"plain", "veer"}) {
+            Result r;
+            if (transport == "intra-process") {
+              r = type == "twist" ? measure_in_process(impl, type, twist, phase, count)
+                                  : measure_in_process(impl, type, scan, phase, count);
+            } else {
+              r = type == "twist" ? measure_across(impl, type, twist, phase, count)
+                                  : measure_across(impl, type, scan, phase, count);
+            }
+            runs[impl].push_back(r);
           }
-          print(r);
-          results.push_back(r);
         }
+        const Result plain = combine(runs["plain"]);
+        const Result veer = combine(runs["veer"]);
+        print(plain);
+        print(veer);
+        if (phase == "latency") {
+          std::printf("%-6s %-14s %-6s %-10s %15s %10.2f %10.2f\n", "ratio", transport.c_str(),
+                      type.c_str(), phase.c_str(), "veer/plain", veer.median_us / plain.median_us,
+                      veer.p99_us / plain.p99_us);
+        } else {
+          std::printf("%-6s %-14s %-6s %-10s %15s %10s %10s %12.2f\n", "ratio", transport.c_str(),
+                      type.c_str(), phase.c_str(), "veer/plain", "", "",
+                      veer.rate_hz / plain.rate_hz);
+        }
+        std::fflush(stdout);
+        results.push_back(plain);
+        results.push_back(veer);
       }
     }
   }

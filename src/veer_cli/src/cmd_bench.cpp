@@ -14,6 +14,8 @@ void add_bench_commands(CLI::App& root, int& rc) {
   pubsub->add_option("--throughput-count", o.throughput_count,
                      "Messages sent back to back in the throughput phase.")->capture_default_str();
   pubsub->add_option("--scan-ranges", o.scan_ranges, "Beams of the LaserScan.")->capture_default_str();
+  pubsub->add_option("--rounds", o.rounds, "Rounds per configuration (medians are reported).")
+      ->capture_default_str();
   pubsub->add_option("--out", o.out_json, "Write the results as JSON to this file.");
   pubsub->add_option("--role", o.role, "Internal.")->group("");
   pubsub->add_option("--impl", o.impl, "Internal.")->group("");
