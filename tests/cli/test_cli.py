@@ -51,9 +51,12 @@ class VeerCliTest(unittest.TestCase):
                 r = veer(["node", "list"], self.env)
                 return "/talker" in r.stdout.split()
             self.assertTrue(wait_for(listed, timeout=60))
-            topics = veer(["topic", "list", "-t"], self.env).stdout
-            self.assertIn("/chatter [std_msgs/msg/String]", topics)
-            self.assertIn("/rosout [rcl_interfaces/msg/Log]", topics)
+            # Each veer command is a new participant that discovers the graph anew: poll.
+            def topics_listed():
+                topics = veer(["topic", "list", "-t"], self.env).stdout
+                return ("/chatter [std_msgs/msg/String]" in topics and
+                        "/rosout [rcl_interfaces/msg/Log]" in topics)
+            self.assertTrue(wait_for(topics_listed, timeout=60))
             echoed = veer(["topic", "echo", "/chatter", "--once", "--timeout", "60"], self.env)
             self.assertEqual(echoed.returncode, 0, echoed.stderr)
             self.assertIn("data: 'Hello World: ", echoed.stdout)
@@ -67,10 +70,14 @@ class VeerCliTest(unittest.TestCase):
             self.assertIn("Set parameter successful", ok.stdout)
             bad = veer(["param", "set", "/talker", "rate_hz", "fast"], self.env)
             self.assert_clear_error(bad, "rate_hz")
-            info = veer(["topic", "info", "/chatter", "-v"], self.env)
-            self.assertIn("Node name: talker", info.stdout)
+            infos = []
+
+            def info_complete():
+                infos.append(veer(["topic", "info", "/chatter", "-v"], self.env).stdout)
+                return "Node name: talker" in infos[-1]
+            self.assertTrue(wait_for(info_complete, timeout=60), infos[-1:])
             self.assertIn("Topic type hash: RIHS01_df668c740482bbd48fb39d76a70dfd4b"
-                          "d59db1288021743503259e948f6b1a18", info.stdout)
+                          "d59db1288021743503259e948f6b1a18", infos[-1])
         finally:
             stop(talker)
 
@@ -104,9 +111,10 @@ class VeerCliTest(unittest.TestCase):
             # 50 Hz asked; the measured rate is a behaviour check with a wide margin.
             self.assertGreater(rates[-1], 10.0)
             self.assertLess(rates[-1], 100.0)
-            info = veer(["topic", "info", "/chatter"], self.env)
-            self.assertIn("Publisher count: 1", info.stdout)
-            self.assertIn("Subscription count: 1", info.stdout)
+            def counts():
+                info = veer(["topic", "info", "/chatter"], self.env).stdout
+                return "Publisher count: 1" in info and "Subscription count: 1" in info
+            self.assertTrue(wait_for(counts, timeout=60))
         finally:
             stop(launch)
         self.assertEqual(launch.returncode, 0)

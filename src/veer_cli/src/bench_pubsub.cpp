@@ -1,20 +1,13 @@
 #include "bench_pubsub.hpp"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
-#include <map>
-#include <memory>
-#include <mutex>
-#include <sstream>
-#include <thread>
-#include <vector>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -28,10 +21,16 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
+#include <fstream>
 #include <geometry_msgs/msg/twist.hpp>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <sensor_msgs/msg/laser_scan.hpp>
+#include <sstream>
+#include <thread>
+#include <vector>
 
 #include "veer_runtime/error.hpp"
 #include "veer_runtime/node.hpp"
@@ -45,10 +44,14 @@ using sensor_msgs::msg::LaserScan;
 
 int64_t now_ns() { return Clock::steady_now().ns; }
 
-/// Both phases: reliable, keep last 1000. Latency sends at 1 kHz; throughput sends back to back
-/// in windows of kWindow messages and waits for each window's acknowledgment, so that no
-/// history overflows and no reliable repair (paced by heartbeats) distorts the rate.
-QoS bench_qos(const std::string&) { return QoS{}.reliable().keep_last(1000); }
+/// Latency: reliable, keep last 1000, sent at 1 kHz. Throughput: best effort, keep last 1000,
+/// sent back to back in bursts of kWindow messages with a 1 ms pause after each (so that
+/// socket buffers drain); what arrives is counted, so the rate and the loss are both seen.
+/// A reliable burst would measure Fast DDS's heartbeat period (3 s) more than the transport.
+QoS bench_qos(const std::string& phase) {
+  return phase == "throughput" ? QoS{}.best_effort().keep_last(1000)
+                               : QoS{}.reliable().keep_last(1000);
+}
 constexpr int kWindow = 100;
 
 // ------------------------------------------------------------ messages carrying a send time
@@ -191,7 +194,10 @@ void send_all(T msg, int count, bool paced, const Publish& publish, const Ack& a
     }
     stamp(msg, now_ns(), i);
     publish(msg);
-    if (!paced && (i + 1) % kWindow == 0) acknowledged();
+    if (!paced && (i + 1) % kWindow == 0) {
+      acknowledged();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
   }
 }
 
@@ -265,13 +271,13 @@ Result measure_in_process(const std::string& impl, const std::string& type, cons
     a.parameter_services = b.parameter_services = false;
     Node pn(ctx, a), sn(ctx, b);
     auto pub = pn.create_publisher<T>("/veer_bench", bench_qos(phase));
-    auto sub = sn.create_subscription<T>("/veer_bench", bench_qos(phase),
-                                         [&](const T& m) {
-                                           if (!is_warmup(m)) samples.add(sent_at(m));
-                                         });
+    auto sub = sn.create_subscription<T>("/veer_bench", bench_qos(phase), [&](const T& m) {
+      if (!is_warmup(m)) samples.add(sent_at(m));
+    });
     std::thread spin([&] { ctx->executor().spin(); });
+    // Best effort intra-process: nothing to wait for between bursts (the queue holds 1000).
     auto publish = [&](const T& m) { pub->publish(m); };
-    auto ack = [&] { pub->wait_for_acknowledgments(std::chrono::seconds(10)); };
+    auto ack = [] {};
     warm_up(proto, publish, ack);
     send_all(proto, count, paced, publish, ack);
     wait_received(samples, count);
@@ -375,10 +381,9 @@ int run_subscriber(const std::string& impl, const std::string& phase, int count)
     b.name = "bench_sub";
     b.parameter_services = false;
     Node sn(ctx, b);
-    auto sub = sn.create_subscription<T>("/veer_bench", bench_qos(phase),
-                                         [&](const T& m) {
-                                           if (!is_warmup(m)) samples.add(sent_at(m));
-                                         });
+    auto sub = sn.create_subscription<T>("/veer_bench", bench_qos(phase), [&](const T& m) {
+      if (!is_warmup(m)) samples.add(sent_at(m));
+    });
     std::thread spin([&] { ctx->executor().spin(); });
     wait_for([&] { return samples.count.load() > 0; }, std::chrono::seconds(60));
     wait_received(samples, count);
@@ -405,8 +410,8 @@ int run_subscriber(const std::string& impl, const std::string& phase, int count)
 
 void print(const Result& r) {
   std::printf("%-6s %-14s %-6s %-10s %7d/%-7d %10.1f %10.1f %12.0f %9.1f\n", r.impl.c_str(),
-              r.transport.c_str(), r.type.c_str(), r.phase.c_str(), r.received, r.sent,
-              r.median_us, r.p99_us, r.rate_hz, r.mbps);
+              r.transport.c_str(), r.type.c_str(), r.phase.c_str(), r.received, r.sent, r.median_us,
+              r.p99_us, r.rate_hz, r.mbps);
   std::fflush(stdout);
 }
 

@@ -23,7 +23,28 @@ CliSession CliSession::create(bool parameter_services) {
 }
 
 void CliSession::settle(double seconds) const {
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  // Discovery has no end marker: wait until what is known stops changing for a while (at
+  // least 1 s in all, the time Fast DDS's first announcements take), or `seconds` pass.
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const auto deadline =
+      start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds));
+  auto signature = [&] {
+    return context->graph().endpoints().size() * 1000 + context->graph().nodes().size();
+  };
+  std::size_t last = signature();
+  auto stable_since = clock::now();
+  while (clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const std::size_t now = signature();
+    if (now != last) {
+      last = now;
+      stable_since = clock::now();
+    } else if (clock::now() - stable_since > std::chrono::milliseconds(500) &&
+               clock::now() - start > std::chrono::milliseconds(1000)) {
+      return;
+    }
+  }
 }
 
 int fail(const std::string& msg) {
@@ -41,8 +62,8 @@ std::string discover_topic_type(const CliSession& s, const std::string& topic, d
     }
     return !types.empty();
   };
-  s.context->graph().wait_for(collect, std::chrono::milliseconds(
-                                           static_cast<int64_t>(timeout_s * 1000)));
+  s.context->graph().wait_for(collect,
+                              std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000)));
   collect();
   if (types.empty()) {
     throw Error("no publisher of topic '" + topic + "' found within " +

@@ -5,15 +5,20 @@
 namespace veer::cli {
 
 void add_bench_commands(CLI::App& root, int& rc) {
-  auto* bench = root.add_subcommand("bench", "Benchmarks (medians and ratios, same-run baselines).");
+  auto* bench =
+      root.add_subcommand("bench", "Benchmarks (medians and ratios, same-run baselines).");
   bench->require_subcommand(1);
   static PubSubBenchOptions o;
   auto* pubsub = bench->add_subcommand(
       "pubsub", "Latency and throughput of Twist and LaserScan: Veer vs a plain Fast DDS pair.");
-  pubsub->add_option("--latency-count", o.latency_count, "Messages in the latency phase (1 kHz).")->capture_default_str();
-  pubsub->add_option("--throughput-count", o.throughput_count,
-                     "Messages sent back to back in the throughput phase.")->capture_default_str();
-  pubsub->add_option("--scan-ranges", o.scan_ranges, "Beams of the LaserScan.")->capture_default_str();
+  pubsub->add_option("--latency-count", o.latency_count, "Messages in the latency phase (1 kHz).")
+      ->capture_default_str();
+  pubsub
+      ->add_option("--throughput-count", o.throughput_count,
+                   "Messages sent back to back in the throughput phase.")
+      ->capture_default_str();
+  pubsub->add_option("--scan-ranges", o.scan_ranges, "Beams of the LaserScan.")
+      ->capture_default_str();
   pubsub->add_option("--rounds", o.rounds, "Rounds per configuration (medians are reported).")
       ->capture_default_str();
   pubsub->add_option("--out", o.out_json, "Write the results as JSON to this file.");

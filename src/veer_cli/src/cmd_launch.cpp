@@ -62,7 +62,8 @@ std::string process_label(const ProcessDescription& p, std::size_t index) {
 int run_process(const std::string& file, std::size_t index,
                 const std::map<std::string, std::string>& args) {
   const auto desc = load_launch_file(file, args, find_package_share);
-  if (index >= desc.processes.size()) throw Error("launch file has no process " + std::to_string(index));
+  if (index >= desc.processes.size())
+    throw Error("launch file has no process " + std::to_string(index));
   const auto& p = desc.processes[index];
   if (p.kind == ProcessKind::Executable) {
     std::vector<std::string> argv{p.command};
@@ -166,8 +167,7 @@ void add_launch_commands(CLI::App& root, int& rc) {
   launch->add_option("file", file, "Launch file (launch-scripts/*.launch.yaml).")->required();
   launch->add_option("args", args, "Launch arguments NAME:=VALUE.");
   launch->add_flag("-s,--show-args", show_args, "List the file's arguments and exit.");
-  launch->add_option("--process", process, "Internal: run only process N of the file.")
-      ->group("");
+  launch->add_option("--process", process, "Internal: run only process N of the file.")->group("");
   launch->callback([&] {
     if (show_args) {
       const auto desc = load_launch_file(file, parse_args(args), find_package_share);

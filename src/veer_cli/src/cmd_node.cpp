@@ -13,10 +13,11 @@ void add_node_commands(CLI::App& root, int& rc) {
   auto* node = root.add_subcommand("node", "Inspect nodes (as ros2 node does).");
   node->require_subcommand(1);
   static bool all = false;
-  static double wait_s = 1.0;
+  static double wait_s = 3.0;
   auto* list = node->add_subcommand("list", "List the nodes on the network.");
   list->add_flag("-a,--all", all, "Show hidden nodes (names starting with '_') too.");
-  list->add_option("--wait", wait_s, "Seconds to wait for discovery.")->capture_default_str();
+  list->add_option("--wait", wait_s, "Longest wait for discovery, in seconds.")
+      ->capture_default_str();
   list->callback([&] {
     auto s = CliSession::create();
     s.settle(wait_s);

@@ -1,6 +1,5 @@
 // veer param list | get | set: the ROS 2 parameter services of running nodes.
 #include <iostream>
-
 #include <rcl_interfaces/srv/get_parameters.hpp>
 #include <rcl_interfaces/srv/list_parameters.hpp>
 #include <rcl_interfaces/srv/set_parameters.hpp>
@@ -26,24 +25,34 @@ typename S::Response call(CliSession& s, const std::string& node, const std::str
                           const typename S::Request& req, double timeout_s) {
   auto client = s.node->create_client<S>(node_name(node) + "/" + service);
   if (!client->wait_for_service(timeout_ms(timeout_s))) {
-    throw Error("node '" + node_name(node) + "' not found (no " + service +
-                " service within " + std::to_string(timeout_s).substr(0, 4) + " s)");
+    throw Error("node '" + node_name(node) + "' not found (no " + service + " service within " +
+                std::to_string(timeout_s).substr(0, 4) + " s)");
   }
   return client->call(req, timeout_ms(timeout_s));
 }
 
 const char* type_label(ParameterType t) {
   switch (t) {
-    case ParameterType::Bool: return "Boolean";
-    case ParameterType::Integer: return "Integer";
-    case ParameterType::Double: return "Double";
-    case ParameterType::String: return "String";
-    case ParameterType::ByteArray: return "Byte array";
-    case ParameterType::BoolArray: return "Boolean array";
-    case ParameterType::IntegerArray: return "Integer array";
-    case ParameterType::DoubleArray: return "Double array";
-    case ParameterType::StringArray: return "String array";
-    default: return "Not set";
+    case ParameterType::Bool:
+      return "Boolean";
+    case ParameterType::Integer:
+      return "Integer";
+    case ParameterType::Double:
+      return "Double";
+    case ParameterType::String:
+      return "String";
+    case ParameterType::ByteArray:
+      return "Byte array";
+    case ParameterType::BoolArray:
+      return "Boolean array";
+    case ParameterType::IntegerArray:
+      return "Integer array";
+    case ParameterType::DoubleArray:
+      return "Double array";
+    case ParameterType::StringArray:
+      return "String array";
+    default:
+      return "Not set";
   }
 }
 
@@ -103,8 +112,7 @@ void add_param_commands(CLI::App& root, int& rc) {
     const auto resp = call<srv::SetParameters>(s, node, "set_parameters", req, timeout_s);
     if (resp.results().empty() || !resp.results()[0].successful()) {
       rc = fail("setting parameter '" + name + "' failed: " +
-                (resp.results().empty() ? std::string("no result")
-                                        : resp.results()[0].reason()));
+                (resp.results().empty() ? std::string("no result") : resp.results()[0].reason()));
       return;
     }
     std::cout << "Set parameter successful\n";

@@ -32,8 +32,7 @@ void add_run_command(CLI::App& root, int& rc) {
   auto* run = root.add_subcommand("run", "Run one component in its own process.");
   run->add_option("package", spec.package, "Package holding the component, e.g. veer_runtime.")
       ->required();
-  run->add_option("component", spec.plugin, "Component class, e.g. veer_demo::Talker.")
-      ->required();
+  run->add_option("component", spec.plugin, "Component class, e.g. veer_demo::Talker.")->required();
   run->add_option("--params", spec.parameter_files, "Parameter file(s) in ROS 2 YAML form.");
   run->add_option("-p,--param", params, "Parameter override NAME:=VALUE (repeatable).");
   run->add_option("-r,--remap", remaps, "Remapping FROM:=TO (repeatable).");

@@ -10,7 +10,6 @@
 #include <mutex>
 #include <set>
 #include <thread>
-
 #include <veer_interfaces/dynamic_message.hpp>
 #include <veer_interfaces/type_registry.hpp>
 
@@ -100,8 +99,7 @@ struct EchoOptions {
 int topic_echo(const EchoOptions& o) {
   auto s = CliSession::create();
   const std::string topic = fq_topic(o.topic);
-  const std::string type =
-      o.type.empty() ? discover_topic_type(s, topic, o.discovery_s) : o.type;
+  const std::string type = o.type.empty() ? discover_topic_type(s, topic, o.discovery_s) : o.type;
   const auto& desc = type_or_throw(type);
   // As ros2 topic echo: reliable only if every publisher is, transient local likewise.
   QoS q = qos::sensor_data();
@@ -211,8 +209,8 @@ int topic_pub(const PubOptions& o) {
   for (int i = 1; times <= 0 || i <= times; ++i) {
     if (Executor::interrupted()) break;
     pub->publish(cdr);
-    std::cout << "publishing #" << i << ": " << introspection::to_yaml(desc, cdr.data(), cdr.size(),
-                                                                       {true, false, false, -1})
+    std::cout << "publishing #" << i << ": "
+              << introspection::to_yaml(desc, cdr.data(), cdr.size(), {true, false, false, -1})
               << std::endl;
     if (times > 0 && i == times) break;
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
@@ -267,9 +265,14 @@ int topic_hz(const std::string& topic_in, int window, int count, double discover
 // ------------------------------------------------------------------ info
 int topic_info(const std::string& topic_in, bool verbose, double wait_s) {
   auto s = CliSession::create();
-  s.settle(wait_s);
   const std::string topic = fq_topic(topic_in);
   const std::string dds = names::topic_to_dds(topic);
+  s.context->graph().wait_for(
+      [&] {
+        return s.context->graph().count(dds, true) + s.context->graph().count(dds, false) > 0;
+      },
+      std::chrono::milliseconds(static_cast<int64_t>(wait_s * 1000)));
+  s.settle(wait_s);
   std::vector<EndpointInfo> pubs, subs;
   std::set<std::string> types;
   for (const auto& e : s.context->graph().endpoints()) {
@@ -288,8 +291,7 @@ int topic_info(const std::string& topic_in, bool verbose, double wait_s) {
   auto print = [&](const EndpointInfo& e) {
     const NodeInfo n = s.context->graph().node_of(e.gid);
     std::cout << "Node name: " << (n.name.empty() ? "_NODE_NAME_UNKNOWN_" : n.name) << "\n"
-              << "Node namespace: " << (n.name.empty() ? "_NODE_NAMESPACE_UNKNOWN_" : n.ns)
-              << "\n"
+              << "Node namespace: " << (n.name.empty() ? "_NODE_NAMESPACE_UNKNOWN_" : n.ns) << "\n"
               << "Topic type: " << names::dds_to_ros_type(e.dds_type) << "\n"
               << "Topic type hash: " << (e.type_hash.empty() ? "INVALID" : e.type_hash) << "\n"
               << "Endpoint type: " << (e.is_writer ? "PUBLISHER" : "SUBSCRIPTION") << "\n"
@@ -302,9 +304,11 @@ int topic_info(const std::string& topic_in, bool verbose, double wait_s) {
               << (e.qos.durability == Durability::Volatile ? "VOLATILE" : "TRANSIENT_LOCAL")
               << "\n\n";
   };
-  if (verbose) for (const auto& e : pubs) print(e);
+  if (verbose)
+    for (const auto& e : pubs) print(e);
   std::cout << "Subscription count: " << subs.size() << "\n\n";
-  if (verbose) for (const auto& e : subs) print(e);
+  if (verbose)
+    for (const auto& e : subs) print(e);
   return 0;
 }
 
@@ -315,11 +319,12 @@ void add_topic_commands(CLI::App& root, int& rc) {
   topic->require_subcommand(1);
 
   static bool show_types = false, include_hidden = false;
-  static double list_wait = 1.0;
+  static double list_wait = 3.0;
   auto* list = topic->add_subcommand("list", "List the topics seen on the network.");
   list->add_flag("-t,--show-types", show_types, "Show each topic's type.");
   list->add_flag("-a,--include-hidden-topics", include_hidden, "Show hidden topics too.");
-  list->add_option("--wait", list_wait, "Seconds to wait for discovery.")->capture_default_str();
+  list->add_option("--wait", list_wait, "Longest wait for discovery, in seconds.")
+      ->capture_default_str();
   list->callback([&] { rc = topic_list(show_types, include_hidden, list_wait); });
 
   static EchoOptions eo;
@@ -328,8 +333,10 @@ void add_topic_commands(CLI::App& root, int& rc) {
   echo->add_option("type", eo.type, "Message type (found from the graph when omitted).");
   echo->add_flag("--once", eo.once, "Print one message and exit.");
   echo->add_option("--count", eo.count, "Print N messages and exit.");
-  echo->add_option("--timeout", eo.timeout_s, "Give up after S seconds (exit 1 with --once/--count).");
-  echo->add_option("--discovery-timeout", eo.discovery_s, "Seconds to find the type.")->capture_default_str();
+  echo->add_option("--timeout", eo.timeout_s,
+                   "Give up after S seconds (exit 1 with --once/--count).");
+  echo->add_option("--discovery-timeout", eo.discovery_s, "Seconds to find the type.")
+      ->capture_default_str();
   echo->add_flag("--no-arr", eo.no_arr, "Do not print arrays.");
   echo->add_flag("--no-str", eo.no_str, "Do not print strings.");
   echo->add_flag("--flow-style", eo.flow_style, "Print in YAML flow style.");
@@ -347,7 +354,8 @@ void add_topic_commands(CLI::App& root, int& rc) {
   pub->add_option("-r,--rate", po.rate, "Messages per second.")->capture_default_str();
   pub->add_option("-w,--wait-matching-subscriptions", po.wait_matching,
                   "Wait for N matched subscriptions first (1 with --once/--times).");
-  pub->add_option("--max-wait-time-secs", po.max_wait_s, "How long to wait for them.")->capture_default_str();
+  pub->add_option("--max-wait-time-secs", po.max_wait_s, "How long to wait for them.")
+      ->capture_default_str();
   add_qos_flags(pub, po.qos);
   pub->callback([&] { rc = topic_pub(po); });
 
@@ -358,16 +366,18 @@ void add_topic_commands(CLI::App& root, int& rc) {
   hz->add_option("topic", hz_topic, "Topic name.")->required();
   hz->add_option("-w,--window", hz_window, "Window size in messages.")->capture_default_str();
   hz->add_option("--count", hz_count, "Print N reports and exit.");
-  hz->add_option("--discovery-timeout", hz_discovery, "Seconds to find the type.")->capture_default_str();
+  hz->add_option("--discovery-timeout", hz_discovery, "Seconds to find the type.")
+      ->capture_default_str();
   hz->callback([&] { rc = topic_hz(hz_topic, hz_window, hz_count, hz_discovery); });
 
   static std::string info_topic;
   static bool info_verbose = false;
-  static double info_wait = 1.0;
+  static double info_wait = 5.0;
   auto* info = topic->add_subcommand("info", "Print a topic's type, publishers and subscriptions.");
   info->add_option("topic", info_topic, "Topic name.")->required();
   info->add_flag("-v,--verbose", info_verbose, "Print every endpoint with node and QoS.");
-  info->add_option("--wait", info_wait, "Seconds to wait for discovery.")->capture_default_str();
+  info->add_option("--wait", info_wait, "Longest wait for discovery, in seconds.")
+      ->capture_default_str();
   info->callback([&] { rc = topic_info(info_topic, info_verbose, info_wait); });
 }
 

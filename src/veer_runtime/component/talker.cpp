@@ -15,7 +15,8 @@ class Talker : public veer::Component {
     const double rate_hz = p.declare<double>("rate_hz", 10.0, "Messages per second.",
                                              veer::FloatingPointRange{1e-3, 1000.0});
     message_ = p.declare<std::string>("message", "Hello World", "Text before the counter.");
-    publisher_ = node().create_publisher<std_msgs::msg::String>("chatter", veer::qos::default_profile());
+    publisher_ =
+        node().create_publisher<std_msgs::msg::String>("chatter", veer::qos::default_profile());
     timer_ = node().create_timer(veer::Duration::from_seconds(1.0 / rate_hz), [this] { tick(); });
   }
 

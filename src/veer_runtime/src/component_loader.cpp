@@ -101,10 +101,9 @@ IndexedComponent ComponentLoader::find(const std::string& package,
     std::set<std::string> ps;
     for (const auto& c : all) ps.insert(c.package);
     for (const auto& p : ps) packages += (packages.empty() ? "" : ", ") + p;
-    throw Error("unknown component package '" + package + "' (packages with components: " +
-                (packages.empty() ? std::string("none found; is the workspace sourced?")
-                                  : packages) +
-                ")");
+    throw Error(
+        "unknown component package '" + package + "' (packages with components: " +
+        (packages.empty() ? std::string("none found; is the workspace sourced?") : packages) + ")");
   }
   throw Error("unknown component '" + class_name + "' in package '" + package +
               "' (it has: " + known + ")");

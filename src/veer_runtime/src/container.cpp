@@ -55,9 +55,9 @@ void Container::check_wildcard_parameters() const {
   const auto unused = unused_wildcard_keys(files_, declared);
   if (!unused.empty()) {
     const auto& u = unused.front();
-    throw ConfigError(u.file, u.line, u.key,
-                      "no component of this process declares this parameter (section '" +
-                          u.node_key + "')");
+    throw ConfigError(
+        u.file, u.line, u.key,
+        "no component of this process declares this parameter (section '" + u.node_key + "')");
   }
 }
 

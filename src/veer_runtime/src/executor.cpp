@@ -1,7 +1,7 @@
 #include "veer_runtime/executor.hpp"
 
-#include <csignal>
 #include <algorithm>
+#include <csignal>
 
 #include "veer_runtime/timer.hpp"
 

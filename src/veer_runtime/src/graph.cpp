@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -47,20 +46,33 @@ std::string type_hash_from_user_data(const std::vector<eprosima::fastrtps::rtps:
   const auto pos = s.find(key);
   if (pos == std::string::npos) return "";
   const auto end = s.find(';', pos);
-  return s.substr(pos + key.size(), end == std::string::npos ? std::string::npos
-                                                              : end - pos - key.size());
+  return s.substr(pos + key.size(),
+                  end == std::string::npos ? std::string::npos : end - pos - key.size());
 }
 
 template <class DdsQos>
 QoS from_proxy_qos(const DdsQos& q) {
   QoS out;
-  out.reliability = q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS
-                        ? Reliability::Reliable
-                        : Reliability::BestEffort;
+  out.reliability = q.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS ? Reliability::Reliable
+                                                                          : Reliability::BestEffort;
   out.durability = q.m_durability.kind == dds::VOLATILE_DURABILITY_QOS ? Durability::Volatile
                                                                        : Durability::TransientLocal;
   out.depth = 0;  // not announced in discovery
   return out;
+}
+
+/// The graph's view of a discovered writer or reader (WriterProxyData / ReaderProxyData).
+template <class ProxyData>
+EndpointInfo endpoint_from(const ProxyData& data, bool is_writer) {
+  EndpointInfo e;
+  e.dds_topic = data.topicName().to_string();
+  e.dds_type = data.typeName().to_string();
+  e.gid = detail::to_gid(data.guid());
+  e.participant_gid = participant_of(e.gid);
+  e.is_writer = is_writer;
+  e.qos = from_proxy_qos(data.m_qos);
+  e.type_hash = type_hash_from_user_data(data.m_qos.m_userData.getValue());
+  return e;
 }
 
 }  // namespace
@@ -79,29 +91,13 @@ class Graph::Listener : public dds::DomainParticipantListener {
   }
 
   void on_publisher_discovery(dds::DomainParticipant*, WriterDiscoveryInfo&& info) override {
-    EndpointInfo e;
-    e.dds_topic = info.info.topicName().to_string();
-    e.dds_type = info.info.typeName().to_string();
-    e.gid = detail::to_gid(info.info.guid());
-    e.participant_gid = participant_of(e.gid);
-    e.is_writer = true;
-    e.qos = from_proxy_qos(info.info.m_qos);
-    e.type_hash = type_hash_from_user_data(info.info.m_qos.m_userData.getValue());
-    const bool removed = info.status == WriterDiscoveryInfo::REMOVED_WRITER;
-    graph_.on_endpoint(e, removed);
+    graph_.on_endpoint(endpoint_from(info.info, true),
+                       info.status == WriterDiscoveryInfo::REMOVED_WRITER);
   }
 
   void on_subscriber_discovery(dds::DomainParticipant*, ReaderDiscoveryInfo&& info) override {
-    EndpointInfo e;
-    e.dds_topic = info.info.topicName().to_string();
-    e.dds_type = info.info.typeName().to_string();
-    e.gid = detail::to_gid(info.info.guid());
-    e.participant_gid = participant_of(e.gid);
-    e.is_writer = false;
-    e.qos = from_proxy_qos(info.info.m_qos);
-    e.type_hash = type_hash_from_user_data(info.info.m_qos.m_userData.getValue());
-    const bool removed = info.status == ReaderDiscoveryInfo::REMOVED_READER;
-    graph_.on_endpoint(e, removed);
+    graph_.on_endpoint(endpoint_from(info.info, false),
+                       info.status == ReaderDiscoveryInfo::REMOVED_READER);
   }
 
  private:
@@ -161,8 +157,8 @@ void Graph::start(Context& context) {
   dds::DataWriterQos wqos = context.dds_publisher()->get_default_datawriter_qos();
   to_writer_qos(qos::discovery_info(), wqos);
   wqos.user_data().setValue(endpoint_user_data(MessageTraits<PEInfo>::type_hash));
-  writer_ = context.dds_publisher()->create_datawriter(topic, wqos, nullptr,
-                                                       dds::StatusMask::none());
+  writer_ =
+      context.dds_publisher()->create_datawriter(topic, wqos, nullptr, dds::StatusMask::none());
   dds::DataReaderQos rqos = context.dds_subscriber()->get_default_datareader_qos();
   QoS rq = qos::discovery_info();
   rq.keep_all();
@@ -298,8 +294,10 @@ void Graph::on_participant_removed(const Gid& participant_gid) {
   std::lock_guard<std::mutex> lock(mutex_);
   remote_nodes_.erase(participant_gid);
   for (auto it = endpoints_.begin(); it != endpoints_.end();) {
-    if (it->second.participant_gid == participant_gid) it = endpoints_.erase(it);
-    else ++it;
+    if (it->second.participant_gid == participant_gid)
+      it = endpoints_.erase(it);
+    else
+      ++it;
   }
   changed_.notify_all();
 }

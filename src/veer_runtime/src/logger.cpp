@@ -27,11 +27,16 @@ LogLevel default_level() {
 
 const char* to_string(LogLevel level) {
   switch (level) {
-    case LogLevel::Debug: return "DEBUG";
-    case LogLevel::Info: return "INFO";
-    case LogLevel::Warn: return "WARN";
-    case LogLevel::Error: return "ERROR";
-    case LogLevel::Fatal: return "FATAL";
+    case LogLevel::Debug:
+      return "DEBUG";
+    case LogLevel::Info:
+      return "INFO";
+    case LogLevel::Warn:
+      return "WARN";
+    case LogLevel::Error:
+      return "ERROR";
+    case LogLevel::Fatal:
+      return "FATAL";
   }
   return "INFO";
 }
@@ -48,7 +53,10 @@ LogLevel parse_log_level(const std::string& text) {
 }
 
 Logger::Logger(std::string name, Context* context, Clock clock)
-    : name_(std::move(name)), context_(context), clock_(std::move(clock)), level_(default_level()) {}
+    : name_(std::move(name)),
+      context_(context),
+      clock_(std::move(clock)),
+      level_(default_level()) {}
 
 void Logger::log(LogLevel level, const std::string& msg, const char* file, const char* function,
                  int line) const {

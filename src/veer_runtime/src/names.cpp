@@ -30,7 +30,8 @@ void validate_topic_name(const std::string& name, const std::string& what) {
     }
     if (c == '/') continue;
     if (!is_name_char(c)) {
-      fail(what, name, std::string("contains '") + c + "'; allowed are letters, digits, '_' and '/'");
+      fail(what, name,
+           std::string("contains '") + c + "'; allowed are letters, digits, '_' and '/'");
     }
   }
   // No token may start with a digit.
@@ -140,7 +141,8 @@ std::string dds_to_ros_type(const std::string& dds_type) {
       out += ns[i];
     }
   }
-  return out + "/" + dds_type.substr(pos + marker.size(), dds_type.size() - pos - marker.size() - 1);
+  return out + "/" +
+         dds_type.substr(pos + marker.size(), dds_type.size() - pos - marker.size() - 1);
 }
 
 std::string ros_to_dds_type(const std::string& ros_type) {
@@ -149,8 +151,10 @@ std::string ros_to_dds_type(const std::string& ros_type) {
   std::string ns = ros_type.substr(0, last);
   std::string out;
   for (char c : ns) {
-    if (c == '/') out += "::";
-    else out += c;
+    if (c == '/')
+      out += "::";
+    else
+      out += c;
   }
   return out + "::dds_::" + ros_type.substr(last + 1) + "_";
 }

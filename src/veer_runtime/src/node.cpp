@@ -15,8 +15,8 @@ class ClockSubscriber {
  public:
   explicit ClockSubscriber(Node& node) {
     sub_ = node.create_subscription<rosgraph_msgs::msg::Clock>(
-        "/clock", qos::clock(), [ts = node.context().time_source()](
-                                    const rosgraph_msgs::msg::Clock& msg) {
+        "/clock", qos::clock(),
+        [ts = node.context().time_source()](const rosgraph_msgs::msg::Clock& msg) {
           ts->set_sim_time(Time::from_msg(msg.clock().sec(), msg.clock().nanosec()));
         });
   }
@@ -99,10 +99,9 @@ std::shared_ptr<GenericSubscription> Node::create_generic_subscription(
     const std::string& topic, const std::string& ros_type, const QoS& qos,
     GenericSubscription::Callback callback) {
   const auto& t = find_type_or_throw(ros_type);
-  auto sub = std::make_shared<GenericSubscription>(*this, resolve_name(topic),
-                                                   std::string(t.dds_name),
-                                                   std::string(t.type_hash), qos,
-                                                   std::move(callback));
+  auto sub =
+      std::make_shared<GenericSubscription>(*this, resolve_name(topic), std::string(t.dds_name),
+                                            std::string(t.type_hash), qos, std::move(callback));
   sub->start();
   return sub;
 }

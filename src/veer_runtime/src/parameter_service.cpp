@@ -11,34 +11,62 @@ msg::ParameterValue to_msg(const ParameterValue& value) {
   msg::ParameterValue m;
   m.type(static_cast<uint8_t>(value.type()));
   switch (value.type()) {
-    case ParameterType::NotSet: break;
-    case ParameterType::Bool: m.bool_value(value.as_bool()); break;
-    case ParameterType::Integer: m.integer_value(value.as_integer()); break;
-    case ParameterType::Double: m.double_value(value.as_double()); break;
-    case ParameterType::String: m.string_value(value.as_string()); break;
-    case ParameterType::ByteArray: m.byte_array_value(value.as_byte_array()); break;
-    case ParameterType::BoolArray: m.bool_array_value(value.as_bool_array()); break;
-    case ParameterType::IntegerArray: m.integer_array_value(value.as_integer_array()); break;
-    case ParameterType::DoubleArray: m.double_array_value(value.as_double_array()); break;
-    case ParameterType::StringArray: m.string_array_value(value.as_string_array()); break;
+    case ParameterType::NotSet:
+      break;
+    case ParameterType::Bool:
+      m.bool_value(value.as_bool());
+      break;
+    case ParameterType::Integer:
+      m.integer_value(value.as_integer());
+      break;
+    case ParameterType::Double:
+      m.double_value(value.as_double());
+      break;
+    case ParameterType::String:
+      m.string_value(value.as_string());
+      break;
+    case ParameterType::ByteArray:
+      m.byte_array_value(value.as_byte_array());
+      break;
+    case ParameterType::BoolArray:
+      m.bool_array_value(value.as_bool_array());
+      break;
+    case ParameterType::IntegerArray:
+      m.integer_array_value(value.as_integer_array());
+      break;
+    case ParameterType::DoubleArray:
+      m.double_array_value(value.as_double_array());
+      break;
+    case ParameterType::StringArray:
+      m.string_array_value(value.as_string_array());
+      break;
   }
   return m;
 }
 
 ParameterValue from_msg(const msg::ParameterValue& m) {
   switch (static_cast<ParameterType>(m.type())) {
-    case ParameterType::NotSet: return ParameterValue();
-    case ParameterType::Bool: return ParameterValue(m.bool_value());
-    case ParameterType::Integer: return ParameterValue(static_cast<int64_t>(m.integer_value()));
-    case ParameterType::Double: return ParameterValue(m.double_value());
-    case ParameterType::String: return ParameterValue(m.string_value());
-    case ParameterType::ByteArray: return ParameterValue(m.byte_array_value());
-    case ParameterType::BoolArray: return ParameterValue(m.bool_array_value());
+    case ParameterType::NotSet:
+      return ParameterValue();
+    case ParameterType::Bool:
+      return ParameterValue(m.bool_value());
+    case ParameterType::Integer:
+      return ParameterValue(static_cast<int64_t>(m.integer_value()));
+    case ParameterType::Double:
+      return ParameterValue(m.double_value());
+    case ParameterType::String:
+      return ParameterValue(m.string_value());
+    case ParameterType::ByteArray:
+      return ParameterValue(m.byte_array_value());
+    case ParameterType::BoolArray:
+      return ParameterValue(m.bool_array_value());
     case ParameterType::IntegerArray:
-      return ParameterValue(std::vector<int64_t>(m.integer_array_value().begin(),
-                                                 m.integer_array_value().end()));
-    case ParameterType::DoubleArray: return ParameterValue(m.double_array_value());
-    case ParameterType::StringArray: return ParameterValue(m.string_array_value());
+      return ParameterValue(
+          std::vector<int64_t>(m.integer_array_value().begin(), m.integer_array_value().end()));
+    case ParameterType::DoubleArray:
+      return ParameterValue(m.double_array_value());
+    case ParameterType::StringArray:
+      return ParameterValue(m.string_array_value());
   }
   throw Error("parameter value of unknown type " + std::to_string(m.type()));
 }
@@ -87,8 +115,8 @@ msg::SetParametersResult to_msg(const SetParametersResult& r) {
 
 ParameterService::ParameterService(Node& node) : node_(node) {
   const std::string base = node.fqn() + "/";
-  events_ = node.create_publisher<msg::ParameterEvent>("/parameter_events",
-                                                       qos::parameter_events());
+  events_ =
+      node.create_publisher<msg::ParameterEvent>("/parameter_events", qos::parameter_events());
   list_ = std::make_shared<Service<srv::ListParameters>>(
       node, base + "list_parameters",
       [this](const srv::ListParameters_Request& req, srv::ListParameters_Response& resp) {

@@ -5,7 +5,6 @@
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include "veer_runtime/detail/guid.hpp"
@@ -37,8 +36,8 @@ class PublisherBase::Listener : public dds::DataWriterListener {
 };
 
 PublisherBase::PublisherBase(Node& node, const std::string& topic, const std::string& dds_type,
-                             const std::string& type_hash, const QoS& qos,
-                             uint32_t max_size_hint, bool intra)
+                             const std::string& type_hash, const QoS& qos, uint32_t max_size_hint,
+                             bool intra)
     : context_(node.context_ptr()),
       topic_(topic),
       dds_type_(dds_type),

@@ -19,8 +19,9 @@ void fill_common(const QoS& q, DdsQos& out) {
   out.history().kind =
       q.history == History::KeepLast ? dds::KEEP_LAST_HISTORY_QOS : dds::KEEP_ALL_HISTORY_QOS;
   out.history().depth = static_cast<int32_t>(q.depth == 0 ? 1 : q.depth);
-  out.reliability().kind = q.reliability == Reliability::Reliable ? dds::RELIABLE_RELIABILITY_QOS
-                                                                  : dds::BEST_EFFORT_RELIABILITY_QOS;
+  out.reliability().kind = q.reliability == Reliability::Reliable
+                               ? dds::RELIABLE_RELIABILITY_QOS
+                               : dds::BEST_EFFORT_RELIABILITY_QOS;
   out.durability().kind = q.durability == Durability::TransientLocal
                               ? dds::TRANSIENT_LOCAL_DURABILITY_QOS
                               : dds::VOLATILE_DURABILITY_QOS;

@@ -23,8 +23,8 @@ void RosoutWriter::start(Context& context) {
   dds::DataWriterQos wqos = context.dds_publisher()->get_default_datawriter_qos();
   to_writer_qos(qos::rosout(), wqos);
   wqos.user_data().setValue(endpoint_user_data(MessageTraits<Log>::type_hash));
-  writer_ = context.dds_publisher()->create_datawriter(topic, wqos, nullptr,
-                                                       dds::StatusMask::none());
+  writer_ =
+      context.dds_publisher()->create_datawriter(topic, wqos, nullptr, dds::StatusMask::none());
   if (writer_ != nullptr) gid_ = detail::to_gid(writer_->guid());
   publisher_ = context.dds_publisher();
 }
@@ -35,9 +35,8 @@ void RosoutWriter::stop() {
   writer_ = nullptr;
 }
 
-void RosoutWriter::write(Time stamp, uint8_t level, const std::string& name,
-                         const std::string& msg, const std::string& file,
-                         const std::string& function, uint32_t line) {
+void RosoutWriter::write(Time stamp, uint8_t level, const std::string& name, const std::string& msg,
+                         const std::string& file, const std::string& function, uint32_t line) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (writer_ == nullptr) return;
   Log log;

@@ -1,8 +1,8 @@
 #include "veer_runtime/detail/serialized_type.hpp"
 
-#include <cstring>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <cstring>
 
 namespace veer::detail {
 

@@ -1,5 +1,7 @@
 #include "veer_runtime/service.hpp"
 
+#include <fastdds/rtps/common/WriteParams.h>
+
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -11,8 +13,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <fastdds/rtps/common/WriteParams.h>
-
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include "veer_runtime/detail/guid.hpp"
@@ -97,8 +97,10 @@ class ServiceBase::ReplyListener : public dds::DataWriterListener {
     const Gid g = detail::to_gid(st.last_subscription_handle);
     {
       std::lock_guard<std::mutex> lock(s_.matched_mutex_);
-      if (st.current_count_change > 0) s_.matched_reply_readers_.insert(g);
-      else if (st.current_count_change < 0) s_.matched_reply_readers_.erase(g);
+      if (st.current_count_change > 0)
+        s_.matched_reply_readers_.insert(g);
+      else if (st.current_count_change < 0)
+        s_.matched_reply_readers_.erase(g);
     }
     s_.matched_cv_.notify_all();
   }
@@ -153,26 +155,23 @@ void ServiceBase::drain() {
       id.reply_reader_gid = detail::to_gid(related);
     }
     bool replied = false;
-    const bool ok =
-        handle(sample.bytes, id, [&](const void* typed, dds::TopicDataType* support) {
-          send_reply(id, typed, support);
-          replied = true;
-        });
+    const bool ok = handle(sample.bytes, id, [&](const void* typed, dds::TopicDataType* support) {
+      send_reply(id, typed, support);
+      replied = true;
+    });
     if (!ok) {
       VEER_WARN(node_.logger(), "service '" << name_ << "' dropped a malformed request");
     }
   }
 }
 
-void ServiceBase::send_reply(const RequestId& id, const void* typed,
-                             dds::TopicDataType* support) {
+void ServiceBase::send_reply(const RequestId& id, const void* typed, dds::TopicDataType* support) {
   // The client's reply reader may not be matched yet when its request arrives (discovery
   // races); wait a little for it as rmw_fastrtps does, or the volatile reply would be lost.
   if (id.reply_reader_gid != Gid{}) {
     std::unique_lock<std::mutex> lock(matched_mutex_);
-    matched_cv_.wait_for(lock, std::chrono::seconds(2), [&] {
-      return matched_reply_readers_.count(id.reply_reader_gid) > 0;
-    });
+    matched_cv_.wait_for(lock, std::chrono::seconds(2),
+                         [&] { return matched_reply_readers_.count(id.reply_reader_gid) > 0; });
   }
   WriteParams params;
   SampleIdentity related;
@@ -206,7 +205,8 @@ class ClientBase::ReplyListener : public dds::DataReaderListener {
  public:
   explicit ReplyListener(ClientBase& c) : c_(c) {}
   void on_data_available(dds::DataReader*) override { c_.on_replies(); }
-  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& st) override {
+  void on_subscription_matched(dds::DataReader*,
+                               const dds::SubscriptionMatchedStatus& st) override {
     {
       std::lock_guard<std::mutex> lock(c_.mutex_);
       c_.matched_reply_writers_ = st.current_count;

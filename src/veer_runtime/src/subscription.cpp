@@ -6,7 +6,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-
 #include <fastdds/dds/topic/Topic.hpp>
 
 #include "veer_runtime/detail/guid.hpp"

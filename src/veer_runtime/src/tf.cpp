@@ -72,9 +72,8 @@ void StaticTransformBroadcaster::send(const StampedTransform& transform) {
 TransformListener::TransformListener(Node& node, TransformBuffer& buffer)
     : node_(node), buffer_(buffer) {
   tf_ = node.create_subscription<tf2_msgs::msg::TFMessage>(
-      "/tf", qos::tf(), [this](const tf2_msgs::msg::TFMessage& m, const MessageInfo& i) {
-        add(m, false, i);
-      });
+      "/tf", qos::tf(),
+      [this](const tf2_msgs::msg::TFMessage& m, const MessageInfo& i) { add(m, false, i); });
   tf_static_ = node.create_subscription<tf2_msgs::msg::TFMessage>(
       "/tf_static", qos::tf_static(),
       [this](const tf2_msgs::msg::TFMessage& m, const MessageInfo& i) { add(m, true, i); });

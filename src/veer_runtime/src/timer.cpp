@@ -6,8 +6,8 @@ namespace veer {
 
 Timer::Timer(Clock clock, Duration period, std::function<void()> callback)
     : clock_(std::move(clock)), period_(period), callback_(std::move(callback)) {
-  if (period_.ns <= 0) throw Error("timer period must be positive, got " +
-                                   std::to_string(period_.seconds()) + " s");
+  if (period_.ns <= 0)
+    throw Error("timer period must be positive, got " + std::to_string(period_.seconds()) + " s");
   next_due_ = clock_.now() + period_;
 }
 

@@ -95,8 +95,8 @@ TEST(Container, TwoComponentsTalkIntraProcess) {
   ComponentSpec talker = make_spec("veer_runtime", "veer_demo::Talker", "talker");
   talker.parameters = parse_command_line_overrides({"rate_hz:=1000.0", "message:=hi"});
   // The container's loader searches the environment; load the library explicitly instead.
-  container.loader().load_library((prefix.root / "lib" /
-                                   fs::path(VEER_DEMO_COMPONENTS_LIB).filename()).string());
+  container.loader().load_library(
+      (prefix.root / "lib" / fs::path(VEER_DEMO_COMPONENTS_LIB).filename()).string());
   talker.package.clear();
   container.load(talker);
   ComponentSpec listener = make_spec("", "veer_demo::Listener", "listener");
@@ -116,8 +116,8 @@ TEST(Container, UnknownWrongTypedOrOutOfRangeParametersStopTheStart) {
   FakePrefix prefix;
   auto ctx = no_dds();
   Container container(ctx);
-  container.loader().load_library((prefix.root / "lib" /
-                                   fs::path(VEER_DEMO_COMPONENTS_LIB).filename()).string());
+  container.loader().load_library(
+      (prefix.root / "lib" / fs::path(VEER_DEMO_COMPONENTS_LIB).filename()).string());
   const fs::path file = prefix.root / "bad.yaml";
   std::ofstream(file) << "talker:\n  ros__parameters:\n    rate_hz: 5.0\n    rate_hzz: 3.0\n";
   ComponentSpec spec = make_spec("", "veer_demo::Talker", "talker");

@@ -27,8 +27,7 @@ TEST(ContextOptions, DiscoveryRangeAsRcl) {
   EXPECT_EQ(ContextOptions::parse_discovery_range("SUBNET"), DiscoveryRange::Subnet);
   EXPECT_EQ(ContextOptions::parse_discovery_range("LOCALHOST"), DiscoveryRange::Localhost);
   EXPECT_EQ(ContextOptions::parse_discovery_range("OFF"), DiscoveryRange::Off);
-  EXPECT_EQ(ContextOptions::parse_discovery_range("SYSTEM_DEFAULT"),
-            DiscoveryRange::SystemDefault);
+  EXPECT_EQ(ContextOptions::parse_discovery_range("SYSTEM_DEFAULT"), DiscoveryRange::SystemDefault);
   // rcl: an invalid value means LOCALHOST.
   EXPECT_EQ(ContextOptions::parse_discovery_range("bogus"), DiscoveryRange::Localhost);
 }

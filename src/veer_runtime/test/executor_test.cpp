@@ -54,8 +54,8 @@ TEST(Executor, DestroyedTimersAreDropped) {
   Executor ex;
   int fired = 0;
   {
-    auto timer = std::make_shared<Timer>(Clock(ClockType::Ros, source),
-                                         Duration::from_seconds(0.1), [&] { ++fired; });
+    auto timer = std::make_shared<Timer>(Clock(ClockType::Ros, source), Duration::from_seconds(0.1),
+                                         [&] { ++fired; });
     ex.add_timer(timer);
   }
   source->set_sim_time(Time::from_seconds(1.0));

@@ -16,30 +16,13 @@ namespace {
 
 using std_msgs::msg::String;
 
-NodeOptions named(const std::string& n) {
-  NodeOptions o;
-  o.name = n;
-  o.parameter_services = false;
-  return o;
-}
-
-struct Spinner {
-  explicit Spinner(Context& c) : ctx(c), thread([this] { ctx.executor().spin(); }) {}
-  ~Spinner() {
-    ctx.executor().shutdown();
-    thread.join();
-  }
-  Context& ctx;
-  std::thread thread;
-};
-
 }  // namespace
 
 TEST(PubSub, IntraProcessDeliversTheSameObjectWithoutDds) {
   ContextOptions o;
   o.dds_enabled = false;
   auto ctx = Context::create(o);
-  Node a(ctx, named("a")), b(ctx, named("b"));
+  Node a(ctx, testing::node_options("a")), b(ctx, testing::node_options("b"));
   auto pub = a.create_publisher<String>("chatter", qos::default_profile());
   std::vector<std::string> got;
   const void* seen = nullptr;
@@ -66,7 +49,7 @@ TEST(PubSub, IntraProcessKeepsLastDepthAndHonoursQosCompatibility) {
   ContextOptions o;
   o.dds_enabled = false;
   auto ctx = Context::create(o);
-  Node n(ctx, named("n"));
+  Node n(ctx, testing::node_options("n"));
   auto best_effort_pub = n.create_publisher<String>("t", qos::sensor_data());
   int reliable_got = 0;
   auto reliable_sub = n.create_subscription<String>("t", QoS{}.keep_last(2),
@@ -86,7 +69,7 @@ TEST(PubSub, TransientLocalReplaysToLateIntraProcessSubscription) {
   ContextOptions o;
   o.dds_enabled = false;
   auto ctx = Context::create(o);
-  Node n(ctx, named("map_server"));
+  Node n(ctx, testing::node_options("map_server"));
   auto pub = n.create_publisher<nav_msgs::msg::OccupancyGrid>("map", qos::map());
   nav_msgs::msg::OccupancyGrid grid;
   grid.info().width(3);
@@ -109,7 +92,8 @@ TEST(PubSub, TwoParticipantsExchangeOverDds) {
   testing::DomainLease domain;
   auto ctx_a = Context::create();
   auto ctx_b = Context::create();
-  Node talker(ctx_a, named("talker")), listener(ctx_b, named("listener"));
+  Node talker(ctx_a, testing::node_options("talker")),
+      listener(ctx_b, testing::node_options("listener"));
   auto pub = talker.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", qos::default_profile());
   std::atomic<int> got{0};
   std::atomic<double> vx{0};
@@ -121,7 +105,7 @@ TEST(PubSub, TwoParticipantsExchangeOverDds) {
         intra = i.intra_process;
         ++got;
       });
-  Spinner spin_b(*ctx_b);
+  testing::Spinner spin_b(*ctx_b);
   ASSERT_TRUE(testing::wait_until([&] { return pub->remote_subscription_count() == 1; }));
   geometry_msgs::msg::Twist t;
   t.linear().x(0.25);
@@ -135,14 +119,15 @@ TEST(PubSub, SameProcessSubscriberGetsEachMessageOnceEvenWithRemoteReaders) {
   testing::DomainLease domain;
   auto ctx_a = Context::create();
   auto ctx_b = Context::create();
-  Node a(ctx_a, named("a")), local(ctx_a, named("local")), remote(ctx_b, named("remote"));
+  Node a(ctx_a, testing::node_options("a")), local(ctx_a, testing::node_options("local")),
+      remote(ctx_b, testing::node_options("remote"));
   auto pub = a.create_publisher<String>("chatter", qos::default_profile());
   std::atomic<int> local_got{0}, remote_got{0};
   auto s1 = local.create_subscription<String>("chatter", qos::default_profile(),
                                               [&](const String&) { ++local_got; });
   auto s2 = remote.create_subscription<String>("chatter", qos::default_profile(),
                                                [&](const String&) { ++remote_got; });
-  Spinner spin_a(*ctx_a), spin_b(*ctx_b);
+  testing::Spinner spin_a(*ctx_a), spin_b(*ctx_b);
   ASSERT_TRUE(testing::wait_until([&] { return pub->remote_subscription_count() == 1; }));
   String m;
   m.data("x");
@@ -161,17 +146,17 @@ TEST(PubSub, GenericSubscriptionGetsCdrBytes) {
   testing::DomainLease domain;
   auto ctx_a = Context::create();
   auto ctx_b = Context::create();
-  Node a(ctx_a, named("a")), b(ctx_b, named("b"));
+  Node a(ctx_a, testing::node_options("a")), b(ctx_b, testing::node_options("b"));
   auto pub = a.create_publisher<String>("chatter", qos::default_profile());
   std::mutex m;
   std::vector<uint8_t> bytes;
-  auto sub = b.create_generic_subscription(
-      "chatter", "std_msgs/msg/String", qos::default_profile(),
-      [&](const std::vector<uint8_t>& cdr, const MessageInfo&) {
-        std::lock_guard<std::mutex> lock(m);
-        bytes = cdr;
-      });
-  Spinner spin_b(*ctx_b);
+  auto sub =
+      b.create_generic_subscription("chatter", "std_msgs/msg/String", qos::default_profile(),
+                                    [&](const std::vector<uint8_t>& cdr, const MessageInfo&) {
+                                      std::lock_guard<std::mutex> lock(m);
+                                      bytes = cdr;
+                                    });
+  testing::Spinner spin_b(*ctx_b);
   ASSERT_TRUE(testing::wait_until([&] { return pub->remote_subscription_count() == 1; }));
   String s;
   s.data("hi");
@@ -191,7 +176,7 @@ TEST(PubSub, UnknownGenericTypeIsAClearError) {
   ContextOptions o;
   o.dds_enabled = false;
   auto ctx = Context::create(o);
-  Node n(ctx, named("n"));
+  Node n(ctx, testing::node_options("n"));
   try {
     n.create_generic_publisher("x", "nope_msgs/msg/Nothing", qos::default_profile());
     FAIL();

@@ -1,8 +1,9 @@
 #include "veer_runtime/qos.hpp"
 
+#include <gtest/gtest.h>
+
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-#include <gtest/gtest.h>
 
 namespace veer {
 

@@ -16,35 +16,19 @@ namespace {
 
 namespace srv = rcl_interfaces::srv;
 
-struct Spinner {
-  explicit Spinner(Context& c) : ctx(c), thread([this] { ctx.executor().spin(); }) {}
-  ~Spinner() {
-    ctx.executor().shutdown();
-    thread.join();
-  }
-  Context& ctx;
-  std::thread thread;
-};
-
-NodeOptions named(const std::string& n, bool services) {
-  NodeOptions o;
-  o.name = n;
-  o.parameter_services = services;
-  return o;
-}
-
 }  // namespace
 
 TEST(Service, RequestAndReplyAcrossParticipants) {
   testing::DomainLease domain;
   auto server_ctx = Context::create();
   auto client_ctx = Context::create();
-  Node server(server_ctx, named("server", false)), client_node(client_ctx, named("client", false));
+  Node server(server_ctx, testing::node_options("server", false)),
+      client_node(client_ctx, testing::node_options("client", false));
   auto service = server.create_service<srv::GetParameterTypes>(
       "types", [](const srv::GetParameterTypes_Request& req, srv::GetParameterTypes_Response& r) {
         for (std::size_t i = 0; i < req.names().size(); ++i) r.types().push_back(uint8_t(i + 1));
       });
-  Spinner spin(*server_ctx);
+  testing::Spinner spin(*server_ctx);
   auto client = client_node.create_client<srv::GetParameterTypes>("/types");
   ASSERT_TRUE(client->wait_for_service(std::chrono::seconds(20)));
   for (int round = 0; round < 3; ++round) {
@@ -59,7 +43,7 @@ TEST(Service, RequestAndReplyAcrossParticipants) {
 TEST(Service, MissingServerTimesOutWithItsName) {
   testing::DomainLease domain;
   auto ctx = Context::create();
-  Node n(ctx, named("n", false));
+  Node n(ctx, testing::node_options("n", false));
   auto client = n.create_client<srv::GetParameterTypes>("/nobody");
   try {
     client->call(srv::GetParameterTypes_Request(), std::chrono::milliseconds(200));
@@ -73,11 +57,11 @@ TEST(ParameterService, ListGetSetDescribeAsRos2Param) {
   testing::DomainLease domain;
   auto node_ctx = Context::create();
   auto cli_ctx = Context::create();
-  Node node(node_ctx, named("talker", true));
+  Node node(node_ctx, testing::node_options("talker", true));
   node.parameters().declare<double>("rate_hz", 10.0, "rate", FloatingPointRange{0.1, 100.0});
   node.parameters().declare<std::string>("message", "hello", "text");
-  Spinner spin(*node_ctx);
-  Node cli(cli_ctx, named("cli", false));
+  testing::Spinner spin(*node_ctx);
+  Node cli(cli_ctx, testing::node_options("cli", false));
 
   auto list = cli.create_client<srv::ListParameters>("/talker/list_parameters");
   ASSERT_TRUE(list->wait_for_service(std::chrono::seconds(20)));

@@ -4,31 +4,14 @@
 
 #include <gtest/gtest.h>
 
-#include <rosgraph_msgs/msg/clock.hpp>
 #include <atomic>
+#include <rosgraph_msgs/msg/clock.hpp>
 #include <thread>
 
 #include "veer_runtime/testing.hpp"
 
 namespace veer {
 namespace {
-
-struct Spinner {
-  explicit Spinner(Context& c) : ctx(c), thread([this] { ctx.executor().spin(); }) {}
-  ~Spinner() {
-    ctx.executor().shutdown();
-    thread.join();
-  }
-  Context& ctx;
-  std::thread thread;
-};
-
-NodeOptions named(const std::string& n) {
-  NodeOptions o;
-  o.name = n;
-  o.parameter_services = false;
-  return o;
-}
 
 StampedTransform make(const std::string& parent, const std::string& child, double t, double x,
                       double yaw) {
@@ -48,15 +31,17 @@ TEST(TfOverDds, ListenerBuildsTheTreeFromTfAndTfStatic) {
   testing::DomainLease domain;
   auto pub_ctx = Context::create();
   auto sub_ctx = Context::create();
-  Node pub_node(pub_ctx, named("tf_pub")), sub_node(sub_ctx, named("tf_sub"));
+  Node pub_node(pub_ctx, testing::node_options("tf_pub")),
+      sub_node(sub_ctx, testing::node_options("tf_sub"));
   TransformBroadcaster tf(pub_node);
   StaticTransformBroadcaster tf_static(pub_node);
   // Static before the listener exists: transient local must still deliver it.
   tf_static.send(make("base_link", "laser", 0, 0.2, 0));
   TransformBuffer buffer;
   TransformListener listener(sub_node, buffer);
-  Spinner spin(*sub_ctx);
-  ASSERT_TRUE(testing::wait_until([&] { return buffer.can_transform("base_link", "laser", Time{}); }));
+  testing::Spinner spin(*sub_ctx);
+  ASSERT_TRUE(
+      testing::wait_until([&] { return buffer.can_transform("base_link", "laser", Time{}); }));
   for (int i = 0; i <= 10; ++i) {
     tf.send({make("map", "odom", i * 0.1, 1.0, 0), make("odom", "base_link", i * 0.1, i * 0.1, 0)});
   }
@@ -78,14 +63,14 @@ TEST(SimTime, UseSimTimeFollowsClock) {
   testing::DomainLease domain;
   auto sim_ctx = Context::create();
   auto node_ctx = Context::create();
-  Node sim(sim_ctx, named("sim"));
-  NodeOptions o = named("follower");
+  Node sim(sim_ctx, testing::node_options("sim"));
+  NodeOptions o = testing::node_options("follower");
   o.parameter_overrides = parse_command_line_overrides({"use_sim_time:=true"});
   Node follower(node_ctx, o);
   EXPECT_EQ(follower.now().ns, 0) << "sim time is zero until /clock arrives";
   std::atomic<int> fired{0};
   auto timer = follower.create_timer(Duration::from_seconds(1.0), [&] { ++fired; });
-  Spinner spin(*node_ctx);
+  testing::Spinner spin(*node_ctx);
   auto clock = sim.create_publisher<rosgraph_msgs::msg::Clock>("/clock", qos::clock());
   ASSERT_TRUE(testing::wait_until([&] { return clock->remote_subscription_count() == 1; }));
   rosgraph_msgs::msg::Clock c;

@@ -72,10 +72,10 @@ class ComponentRegistrar {
 #define VEER_COMPONENT_CONCAT_INNER(a, b) a##b
 #define VEER_COMPONENT_CONCAT(a, b) VEER_COMPONENT_CONCAT_INNER(a, b)
 /// Registers `Class` (fully qualified) as a component of the library it is compiled into.
-#define VEER_REGISTER_COMPONENT(Class)                                                        \
-  namespace {                                                                                 \
+#define VEER_REGISTER_COMPONENT(Class)                                                         \
+  namespace {                                                                                  \
   const ::veer::ComponentRegistrar VEER_COMPONENT_CONCAT(veer_component_registrar_, __LINE__)( \
-      #Class, [](const ::veer::ComponentOptions& options) {                                   \
-        return std::unique_ptr<::veer::Component>(new Class(options));                        \
-      });                                                                                     \
+      #Class, [](const ::veer::ComponentOptions& options) {                                    \
+        return std::unique_ptr<::veer::Component>(new Class(options));                         \
+      });                                                                                      \
   }

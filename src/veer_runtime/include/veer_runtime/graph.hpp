@@ -100,9 +100,9 @@ class Graph {
   std::unique_ptr<DiscoveryReaderListener> reader_listener_;
   eprosima::fastdds::dds::DataWriter* writer_{nullptr};
   eprosima::fastdds::dds::DataReader* reader_{nullptr};
-  std::map<std::string, NodeInfo> local_nodes_;                 // by fqn
-  std::map<Gid, EndpointInfo> endpoints_;                       // by endpoint gid
-  std::map<Gid, std::vector<NodeInfo>> remote_nodes_;           // by participant gid
+  std::map<std::string, NodeInfo> local_nodes_;        // by fqn
+  std::map<Gid, EndpointInfo> endpoints_;              // by endpoint gid
+  std::map<Gid, std::vector<NodeInfo>> remote_nodes_;  // by participant gid
 };
 
 }  // namespace veer

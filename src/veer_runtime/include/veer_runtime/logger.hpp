@@ -44,13 +44,13 @@ class Logger {
 
 }  // namespace veer
 
-#define VEER_LOG_AT(logger, level, stream_expr)                                        \
-  do {                                                                                 \
-    if ((logger).enabled(level)) {                                                     \
-      std::ostringstream veer_log_stream_;                                             \
-      veer_log_stream_ << stream_expr;                                                 \
-      (logger).log(level, veer_log_stream_.str(), __FILE__, __func__, __LINE__);       \
-    }                                                                                  \
+#define VEER_LOG_AT(logger, level, stream_expr)                                  \
+  do {                                                                           \
+    if ((logger).enabled(level)) {                                               \
+      std::ostringstream veer_log_stream_;                                       \
+      veer_log_stream_ << stream_expr;                                           \
+      (logger).log(level, veer_log_stream_.str(), __FILE__, __func__, __LINE__); \
+    }                                                                            \
   } while (0)
 #define VEER_DEBUG(logger, s) VEER_LOG_AT(logger, ::veer::LogLevel::Debug, s)
 #define VEER_INFO(logger, s) VEER_LOG_AT(logger, ::veer::LogLevel::Info, s)

@@ -9,7 +9,6 @@
 #include <mutex>
 #include <set>
 #include <string>
-
 #include <veer_interfaces/message_traits.hpp>
 
 #include "veer_runtime/context.hpp"
@@ -30,8 +29,7 @@ class PublisherBase {
  public:
   /// `topic` is the fully qualified ROS name; `intra` marks a typed publisher.
   PublisherBase(Node& node, const std::string& topic, const std::string& dds_type,
-                const std::string& type_hash, const QoS& qos, uint32_t max_size_hint,
-                bool intra);
+                const std::string& type_hash, const QoS& qos, uint32_t max_size_hint, bool intra);
   virtual ~PublisherBase();
   PublisherBase(const PublisherBase&) = delete;
   PublisherBase& operator=(const PublisherBase&) = delete;

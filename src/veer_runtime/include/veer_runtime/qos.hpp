@@ -29,12 +29,31 @@ struct QoS {
   Duration lifespan{};
   Duration deadline{};
 
-  QoS& keep_last(std::size_t d) { history = History::KeepLast; depth = d; return *this; }
-  QoS& keep_all() { history = History::KeepAll; return *this; }
-  QoS& reliable() { reliability = Reliability::Reliable; return *this; }
-  QoS& best_effort() { reliability = Reliability::BestEffort; return *this; }
-  QoS& transient_local() { durability = Durability::TransientLocal; return *this; }
-  QoS& durability_volatile() { durability = Durability::Volatile; return *this; }
+  QoS& keep_last(std::size_t d) {
+    history = History::KeepLast;
+    depth = d;
+    return *this;
+  }
+  QoS& keep_all() {
+    history = History::KeepAll;
+    return *this;
+  }
+  QoS& reliable() {
+    reliability = Reliability::Reliable;
+    return *this;
+  }
+  QoS& best_effort() {
+    reliability = Reliability::BestEffort;
+    return *this;
+  }
+  QoS& transient_local() {
+    durability = Durability::TransientLocal;
+    return *this;
+  }
+  QoS& durability_volatile() {
+    durability = Durability::Volatile;
+    return *this;
+  }
 
   bool operator==(const QoS& o) const {
     return history == o.history && depth == o.depth && reliability == o.reliability &&

@@ -14,7 +14,6 @@
 #include <set>
 #include <string>
 #include <vector>
-
 #include <veer_interfaces/message_traits.hpp>
 
 #include "veer_runtime/context.hpp"
@@ -53,8 +52,8 @@ template <class S>
 ServiceTypes service_types() {
   using Req = typename S::Request;
   using Resp = typename S::Response;
-  return ServiceTypes{MessageTraits<Req>::dds_name, MessageTraits<Req>::type_hash,
-                      detail::max_size_hint<Req>(), MessageTraits<Resp>::dds_name,
+  return ServiceTypes{MessageTraits<Req>::dds_name,   MessageTraits<Req>::type_hash,
+                      detail::max_size_hint<Req>(),   MessageTraits<Resp>::dds_name,
                       MessageTraits<Resp>::type_hash, detail::max_size_hint<Resp>()};
 }
 
@@ -110,8 +109,8 @@ class Service : public ServiceBase {
 
  protected:
   bool handle(const std::vector<uint8_t>& bytes, const RequestId&,
-              const std::function<void(const void*, eprosima::fastdds::dds::TopicDataType*)>&
-                  reply) override {
+              const std::function<void(const void*, eprosima::fastdds::dds::TopicDataType*)>& reply)
+      override {
     Request req;
     if (!detail::deserialize(bytes, req)) return false;
     Response resp;
@@ -172,8 +171,7 @@ class Client : public ClientBase {
   using Response = typename S::Response;
   using SharedPtr = std::shared_ptr<Client<S>>;
 
-  Client(Node& node, const std::string& service)
-      : ClientBase(node, service, service_types<S>()) {}
+  Client(Node& node, const std::string& service) : ClientBase(node, service, service_types<S>()) {}
 
   /// Sends `request`; the future holds the reply (or an exception for a malformed one).
   std::future<Response> async_send_request(const Request& request) {
@@ -185,8 +183,8 @@ class Client : public ClientBase {
            if (detail::deserialize(bytes, resp)) {
              promise->set_value(std::move(resp));
            } else {
-             promise->set_exception(std::make_exception_ptr(
-                 Error("malformed reply from service '" + name + "'")));
+             promise->set_exception(
+                 std::make_exception_ptr(Error("malformed reply from service '" + name + "'")));
            }
          });
     return future;

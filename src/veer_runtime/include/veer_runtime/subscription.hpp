@@ -11,7 +11,6 @@
 #include <string>
 #include <type_traits>
 #include <vector>
-
 #include <veer_interfaces/message_traits.hpp>
 
 #include "veer_runtime/context.hpp"
@@ -93,8 +92,8 @@ class Subscription : public SubscriptionBase {
   using Callback = std::function<void(const std::shared_ptr<const T>&, const MessageInfo&)>;
 
   Subscription(Node& node, const std::string& topic, const QoS& qos, Callback callback)
-      : SubscriptionBase(node, topic, MessageTraits<T>::dds_name, MessageTraits<T>::type_hash,
-                         qos, detail::max_size_hint<T>(), true),
+      : SubscriptionBase(node, topic, MessageTraits<T>::dds_name, MessageTraits<T>::type_hash, qos,
+                         detail::max_size_hint<T>(), true),
         callback_(std::move(callback)) {}
 
  protected:

@@ -18,6 +18,9 @@
 #include <string>
 #include <thread>
 
+#include "veer_runtime/context.hpp"
+#include "veer_runtime/node.hpp"
+
 namespace veer::testing {
 
 class DomainLease {
@@ -66,6 +69,31 @@ inline bool wait_until(const std::function<bool()>& condition,
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return true;
+}
+
+/// Spins a context's executor on its own thread for the lifetime of the object.
+class Spinner {
+ public:
+  explicit Spinner(Context& context)
+      : context_(context), thread_([this] { context_.executor().spin(); }) {}
+  ~Spinner() {
+    context_.executor().shutdown();
+    thread_.join();
+  }
+  Spinner(const Spinner&) = delete;
+  Spinner& operator=(const Spinner&) = delete;
+
+ private:
+  Context& context_;
+  std::thread thread_;
+};
+
+/// Options of a node named `name`, without parameter services unless asked.
+inline NodeOptions node_options(const std::string& name, bool parameter_services = false) {
+  NodeOptions o;
+  o.name = name;
+  o.parameter_services = parameter_services;
+  return o;
 }
 
 }  // namespace veer::testing

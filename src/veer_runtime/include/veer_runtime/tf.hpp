@@ -2,12 +2,11 @@
 // a listener that fills a TransformBuffer from both.
 #pragma once
 
+#include <geometry_msgs/msg/transform_stamped.hpp>
 #include <memory>
 #include <mutex>
-#include <vector>
-
-#include <geometry_msgs/msg/transform_stamped.hpp>
 #include <tf2_msgs/msg/tf_message.hpp>
+#include <vector>
 
 #include "veer_runtime/node.hpp"
 #include "veer_runtime/tf_buffer.hpp"

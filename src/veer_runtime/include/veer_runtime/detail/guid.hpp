@@ -1,10 +1,10 @@
 // Conversions between Fast DDS GUIDs and the 16-byte gids of ROS 2 Jazzy.
 #pragma once
 
-#include <cstring>
-
 #include <fastdds/rtps/common/Guid.h>
 #include <fastdds/rtps/common/InstanceHandle.h>
+
+#include <cstring>
 
 #include "veer_runtime/intra_process.hpp"
 

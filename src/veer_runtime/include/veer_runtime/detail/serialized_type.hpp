@@ -5,18 +5,17 @@
 #pragma once
 
 #include <cstdint>
+#include <fastdds/dds/topic/TopicDataType.hpp>
 #include <string>
 #include <vector>
-
-#include <fastdds/dds/topic/TopicDataType.hpp>
 
 namespace veer::detail {
 
 /// What a writer hands to DataWriter::write.
 struct OutgoingSample {
-  const void* typed{nullptr};                                 // a generated message object
+  const void* typed{nullptr};                                     // a generated message object
   eprosima::fastdds::dds::TopicDataType* typed_support{nullptr};  // its PubSubType
-  const uint8_t* raw{nullptr};                                // or CDR bytes with header
+  const uint8_t* raw{nullptr};                                    // or CDR bytes with header
   std::size_t raw_size{0};
 };
 

@@ -1,10 +1,10 @@
 // Per-type helpers over the fastddsgen type support named by veer::MessageTraits.
 #pragma once
 
+#include <fastdds/rtps/common/SerializedPayload.h>
+
 #include <cstdint>
 #include <vector>
-
-#include <fastdds/rtps/common/SerializedPayload.h>
 #include <veer_interfaces/message_traits.hpp>
 
 namespace veer::detail {
