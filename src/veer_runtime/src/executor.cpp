@@ -8,14 +8,12 @@
 namespace veer {
 namespace {
 
-std::mutex g_executors_mutex;
-std::vector<Executor*> g_executors;
 std::atomic<bool> g_interrupted{false};
 std::atomic<bool> g_handlers_installed{false};
 
 void on_signal(int) {
+  // Only async-signal-safe work here; spinning executors poll the flag and stop.
   g_interrupted.store(true);
-  // Only async-signal-safe work here: a watcher thread does the shutdown.
 }
 
 }  // namespace
@@ -116,15 +114,9 @@ std::size_t Executor::spin_until_idle() {
 }
 
 void Executor::spin() {
-  {
-    std::lock_guard<std::mutex> lock(g_executors_mutex);
-    g_executors.push_back(this);
-  }
   while (!shutdown_.load() && !g_interrupted.load()) {
     spin_once(std::chrono::milliseconds(100));
   }
-  std::lock_guard<std::mutex> lock(g_executors_mutex);
-  g_executors.erase(std::remove(g_executors.begin(), g_executors.end(), this), g_executors.end());
 }
 
 bool Executor::spin_until(const std::function<bool()>& done, std::chrono::nanoseconds timeout) {

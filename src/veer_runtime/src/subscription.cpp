@@ -86,10 +86,11 @@ SubscriptionBase::~SubscriptionBase() {
 }
 
 std::size_t SubscriptionBase::publisher_count() const {
-  std::size_t n = static_cast<std::size_t>(std::max(0, matched_publishers_.load()));
-  if (intra_) {
-    // DDS also matched this process's writers; count them once, as intra-process publishers.
-    return n;
+  // DDS matches this process's writers too, so the matched count covers both kinds.
+  if (reader_ != nullptr) return static_cast<std::size_t>(std::max(0, matched_publishers_.load()));
+  std::size_t n = 0;
+  for (PublisherBase* p : context_->intra_process().publishers(topic_)) {
+    if (p->dds_type() == dds_type_ && QoS::compatible(p->qos(), qos_)) ++n;
   }
   return n;
 }
