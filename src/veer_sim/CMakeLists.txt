@@ -39,3 +39,16 @@ if(BUILD_TESTING)
   gtest_discover_tests(veer_sim_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 120)
 endif()
+
+# The laser benchmark, built only when Google Benchmark (libbenchmark-dev) is found.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  file(GLOB VEER_SIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  add_executable(veer_sim_bench ${VEER_SIM_BENCH_SOURCES})
+  target_link_libraries(veer_sim_bench PRIVATE veer_sim benchmark::benchmark)
+  target_compile_definitions(veer_sim_bench PRIVATE
+    VEER_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data")
+  # The installed binary finds libveer_sim.so beside it, in ../lib.
+  set_target_properties(veer_sim_bench PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+  install(TARGETS veer_sim_bench RUNTIME DESTINATION bin)
+endif()
