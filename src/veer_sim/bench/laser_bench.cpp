@@ -19,7 +19,7 @@ namespace {
 using namespace veer::sim;
 
 #ifndef VEER_SHARED_DATA_DIR
-#define VEER_SHARED_DATA_DIR "/work/shared/data"
+#error "VEER_SHARED_DATA_DIR must be defined by the build (see CMakeLists.txt)"
 #endif
 
 const World& barn() {
