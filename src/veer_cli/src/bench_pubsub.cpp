@@ -114,23 +114,13 @@ double percentile(std::vector<int64_t> v, double p) {
 }
 
 // ------------------------------------------------------------ plain Fast DDS pair
+/// The plain pair uses the same transports as Veer (configure_transports) and nothing else of
+/// Veer's runtime.
 dds::DomainParticipant* plain_participant() {
   auto* f = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos q = f->get_default_participant_qos();
   const auto opts = ContextOptions::from_environment();
-  q.transport().use_builtin_transports = false;
-  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-  if (opts.discovery_range == DiscoveryRange::Localhost) {
-    udp->interfaceWhiteList.push_back("127.0.0.1");
-    udp->maxInitialPeersRange = 32;
-    q.wire_protocol().builtin.metatrafficMulticastLocatorList.clear();
-    eprosima::fastrtps::rtps::Locator_t l;
-    eprosima::fastrtps::rtps::IPLocator::setIPv4(l, 127, 0, 0, 1);
-    q.wire_protocol().builtin.initialPeersList.push_back(l);
-    q.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(l);
-    q.wire_protocol().default_unicast_locator_list.push_back(l);
-  }
-  q.transport().user_transports.push_back(udp);
+  configure_transports(opts, q);
   auto* p = f->create_participant(opts.domain_id, q);
   if (p == nullptr) throw Error("cannot create the plain Fast DDS participant");
   return p;

@@ -32,10 +32,6 @@ std::string find_package_share(const std::string& package) {
   throw Error("package '" + package + "' not found (is the workspace sourced?)");
 }
 
-std::map<std::string, std::string> parse_args(const std::vector<std::string>& items) {
-  return parse_launch_arguments(items);
-}
-
 ComponentSpec to_spec(const ComponentDescription& c) {
   ComponentSpec s;
   s.package = c.package;
@@ -85,7 +81,7 @@ int run_process(const std::string& file, std::size_t index,
 std::vector<pid_t> g_children;
 
 int supervise(const std::string& file, const std::vector<std::string>& raw_args) {
-  const auto args = parse_args(raw_args);
+  const auto args = parse_launch_arguments(raw_args);
   const auto desc = load_launch_file(file, args, find_package_share);
   if (desc.processes.empty()) throw Error(file + ": the launch file starts no process");
   for (const auto& [k, v] : desc.env) ::setenv(k.c_str(), v.c_str(), 1);
@@ -170,7 +166,7 @@ void add_launch_commands(CLI::App& root, int& rc) {
   launch->add_option("--process", process, "Internal: run only process N of the file.")->group("");
   launch->callback([&] {
     if (show_args) {
-      const auto desc = load_launch_file(file, parse_args(args), find_package_share);
+      const auto desc = load_launch_file(file, parse_launch_arguments(args), find_package_share);
       for (const auto& a : desc.arguments) {
         std::cout << "'" << a.name << "':\n    " << a.description << "\n    (default: '"
                   << a.default_value.value_or("") << "')\n\n";
@@ -178,8 +174,9 @@ void add_launch_commands(CLI::App& root, int& rc) {
       rc = 0;
       return;
     }
-    rc = process >= 0 ? run_process(file, static_cast<std::size_t>(process), parse_args(args))
-                      : supervise(file, args);
+    rc = process >= 0
+             ? run_process(file, static_cast<std::size_t>(process), parse_launch_arguments(args))
+             : supervise(file, args);
   });
 }
 

@@ -22,15 +22,6 @@
 namespace veer::cli {
 namespace {
 
-const introspection::TypeDescription& type_or_throw(const std::string& name) {
-  const auto* t = introspection::find_type(name);
-  if (t == nullptr) {
-    throw Error("unknown message type '" + name +
-                "' (known: the types of interfaces/, e.g. geometry_msgs/msg/Twist)");
-  }
-  return *t;
-}
-
 std::string fq_topic(const std::string& t) { return names::expand(t, "_veer_cli", "/"); }
 
 struct QosFlags {
@@ -100,7 +91,7 @@ int topic_echo(const EchoOptions& o) {
   auto s = CliSession::create();
   const std::string topic = fq_topic(o.topic);
   const std::string type = o.type.empty() ? discover_topic_type(s, topic, o.discovery_s) : o.type;
-  const auto& desc = type_or_throw(type);
+  const auto& desc = find_message_type(type);
   // As ros2 topic echo: reliable only if every publisher is, transient local likewise.
   QoS q = qos::sensor_data();
   bool all_reliable = true, all_tl = true, any = false;
@@ -167,7 +158,7 @@ struct PubOptions {
 };
 
 int topic_pub(const PubOptions& o) {
-  const auto& desc = type_or_throw(o.type);
+  const auto& desc = find_message_type(o.type);
   YAML::Node values;
   try {
     values = YAML::Load(o.values);

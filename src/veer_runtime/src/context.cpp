@@ -95,6 +95,43 @@ ContextOptions ContextOptions::from_environment() {
   return o;
 }
 
+void configure_transports(const ContextOptions& options, dds::DomainParticipantQos& pqos) {
+  pqos.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  auto& builtin = pqos.wire_protocol().builtin;
+  const bool local_only = options.discovery_range == DiscoveryRange::Localhost ||
+                          options.discovery_range == DiscoveryRange::Off;
+  if (local_only) {
+    udp->interfaceWhiteList.push_back("127.0.0.1");
+    builtin.metatrafficMulticastLocatorList.clear();
+    Locator_t meta;
+    IPLocator::setIPv4(meta, 127, 0, 0, 1);
+    builtin.metatrafficUnicastLocatorList.push_back(meta);
+    Locator_t user;
+    IPLocator::setIPv4(user, 127, 0, 0, 1);
+    pqos.wire_protocol().default_unicast_locator_list.push_back(user);
+  }
+  if (options.discovery_range == DiscoveryRange::Localhost) {
+    udp->maxInitialPeersRange = 32;
+    Locator_t peer;
+    IPLocator::setIPv4(peer, 127, 0, 0, 1);
+    builtin.initialPeersList.push_back(peer);
+  }
+  for (const auto& p : options.static_peers) {
+    Locator_t peer;
+    if (!IPLocator::setIPv4(peer, p)) {
+      throw Error("ROS_STATIC_PEERS entry '" + p + "' is not an IPv4 address");
+    }
+    udp->maxInitialPeersRange = 32;
+    builtin.initialPeersList.push_back(peer);
+  }
+  pqos.transport().user_transports.push_back(udp);
+  if (options.shared_memory) {
+    pqos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  }
+}
+
 std::shared_ptr<Context> Context::create(const ContextOptions& options) {
   std::shared_ptr<Context> ctx(new Context(options));
   if (options.dds_enabled) ctx->create_participant();
@@ -119,42 +156,7 @@ void Context::create_participant() {
   user_data.push_back(0);  // rmw writes the trailing NUL
   pqos.user_data().setValue(user_data);
 
-  if (options_.profiles_file.empty()) {
-    pqos.transport().use_builtin_transports = false;
-    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
-    auto& builtin = pqos.wire_protocol().builtin;
-    const bool local_only = options_.discovery_range == DiscoveryRange::Localhost ||
-                            options_.discovery_range == DiscoveryRange::Off;
-    if (local_only) {
-      udp->interfaceWhiteList.push_back("127.0.0.1");
-      builtin.metatrafficMulticastLocatorList.clear();
-      Locator_t meta;
-      IPLocator::setIPv4(meta, 127, 0, 0, 1);
-      builtin.metatrafficUnicastLocatorList.push_back(meta);
-      Locator_t user;
-      IPLocator::setIPv4(user, 127, 0, 0, 1);
-      pqos.wire_protocol().default_unicast_locator_list.push_back(user);
-    }
-    if (options_.discovery_range == DiscoveryRange::Localhost) {
-      udp->maxInitialPeersRange = 32;
-      Locator_t peer;
-      IPLocator::setIPv4(peer, 127, 0, 0, 1);
-      builtin.initialPeersList.push_back(peer);
-    }
-    for (const auto& p : options_.static_peers) {
-      Locator_t peer;
-      if (!IPLocator::setIPv4(peer, p)) {
-        throw Error("ROS_STATIC_PEERS entry '" + p + "' is not an IPv4 address");
-      }
-      udp->maxInitialPeersRange = 32;
-      builtin.initialPeersList.push_back(peer);
-    }
-    pqos.transport().user_transports.push_back(udp);
-    if (options_.shared_memory) {
-      pqos.transport().user_transports.push_back(
-          std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
-    }
-  }
+  if (options_.profiles_file.empty()) configure_transports(options_, pqos);
 
   participant_ = factory->create_participant(options_.domain_id, pqos, graph_->listener(),
                                              dds::StatusMask::none());

@@ -74,9 +74,7 @@ std::string Node::resolve_name(const std::string& name) const {
   return names::remap(names::expand(name, name_, ns_), remaps_, name_, ns_);
 }
 
-namespace {
-
-const introspection::TypeDescription& find_type_or_throw(const std::string& ros_type) {
+const introspection::TypeDescription& find_message_type(const std::string& ros_type) {
   const auto* t = introspection::find_type(ros_type);
   if (t == nullptr) {
     throw Error("unknown message type '" + ros_type +
@@ -85,12 +83,10 @@ const introspection::TypeDescription& find_type_or_throw(const std::string& ros_
   return *t;
 }
 
-}  // namespace
-
 std::shared_ptr<GenericPublisher> Node::create_generic_publisher(const std::string& topic,
                                                                  const std::string& ros_type,
                                                                  const QoS& qos) {
-  const auto& t = find_type_or_throw(ros_type);
+  const auto& t = find_message_type(ros_type);
   return std::make_shared<GenericPublisher>(*this, resolve_name(topic), std::string(t.dds_name),
                                             std::string(t.type_hash), qos);
 }
@@ -98,7 +94,7 @@ std::shared_ptr<GenericPublisher> Node::create_generic_publisher(const std::stri
 std::shared_ptr<GenericSubscription> Node::create_generic_subscription(
     const std::string& topic, const std::string& ros_type, const QoS& qos,
     GenericSubscription::Callback callback) {
-  const auto& t = find_type_or_throw(ros_type);
+  const auto& t = find_message_type(ros_type);
   auto sub =
       std::make_shared<GenericSubscription>(*this, resolve_name(topic), std::string(t.dds_name),
                                             std::string(t.type_hash), qos, std::move(callback));

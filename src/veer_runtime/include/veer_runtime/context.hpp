@@ -16,6 +16,7 @@
 
 namespace eprosima::fastdds::dds {
 class DomainParticipant;
+class DomainParticipantQos;
 class Publisher;
 class Subscriber;
 class Topic;
@@ -104,6 +105,13 @@ class Context : public std::enable_shared_from_this<Context> {
   std::unique_ptr<Graph> graph_;
   std::unique_ptr<RosoutWriter> rosout_;
 };
+
+/// Sets the transports and discovery locators of `options` on `qos`, as ROS 2 Jazzy's
+/// rmw_fastrtps does for the discovery range: UDPv4 only (plus shared memory by option);
+/// LOCALHOST and OFF listen on 127.0.0.1 only, LOCALHOST finds peers by unicast to participant
+/// ids 0 to 31; static peers are added as initial peers. Throws veer::Error on a bad peer.
+void configure_transports(const ContextOptions& options,
+                          eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 /// Encodes "key=value;" USER_DATA as rmw does for endpoints (no NUL).
 std::vector<uint8_t> endpoint_user_data(const std::string& type_hash);

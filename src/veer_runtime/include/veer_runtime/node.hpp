@@ -19,7 +19,15 @@
 #include "veer_runtime/subscription.hpp"
 #include "veer_runtime/timer.hpp"
 
+namespace veer::introspection {
+struct TypeDescription;
+}
+
 namespace veer {
+
+/// The introspection of message type `ros_type` ("geometry_msgs/msg/Twist"); throws
+/// veer::Error naming it when interfaces/ has no such type.
+const introspection::TypeDescription& find_message_type(const std::string& ros_type);
 
 class ParameterService;
 class ClockSubscriber;
