@@ -8,6 +8,8 @@
   <buildtool_depend>cmake</buildtool_depend>
   <depend>veer_runtime</depend>
   <depend>veer_interfaces</depend>
+  <depend>veer_sim</depend>
+  <build_depend>nlohmann-json3-dev</build_depend>
   <export>
     <build_type>cmake</build_type>
   </export>

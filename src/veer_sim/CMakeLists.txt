@@ -11,6 +11,7 @@ add_compile_options(-Wall -Wextra -Werror=return-type)
 
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(veer_runtime REQUIRED)
 
 file(GLOB VEER_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(veer_sim SHARED ${VEER_SIM_SOURCES})
@@ -19,8 +20,20 @@ target_include_directories(veer_sim PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(veer_sim PUBLIC yaml-cpp Eigen3::Eigen)
 
+# The components: the simulator, and the go-to-goal controller of the runner's own tests.
+add_library(veer_sim_components SHARED component/simulator.cpp component/go_to_goal.cpp)
+target_include_directories(veer_sim_components PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/component>
+  $<INSTALL_INTERFACE:include/veer_sim_components>)
+target_link_libraries(veer_sim_components PUBLIC veer_sim veer_runtime::veer_runtime)
+set_target_properties(veer_sim_components PROPERTIES INSTALL_RPATH "$ORIGIN")
+veer_register_component(veer_sim_components "veer_sim::Simulator")
+veer_register_component(veer_sim_components "veer_sim::GoToGoal")
+veer_install_component_index()
+
 install(DIRECTORY include/ DESTINATION include)
-install(TARGETS veer_sim EXPORT veer_simTargets
+install(FILES component/simulator.hpp DESTINATION include/veer_sim_components)
+install(TARGETS veer_sim veer_sim_components EXPORT veer_simTargets
   LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin)
 install(EXPORT veer_simTargets NAMESPACE veer_sim:: DESTINATION share/veer_sim/cmake)
 configure_file(cmake/veer_simConfig.cmake.in
@@ -33,9 +46,11 @@ if(BUILD_TESTING)
   include(GoogleTest)
   file(GLOB VEER_SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
   add_executable(veer_sim_tests ${VEER_SIM_TESTS})
-  target_link_libraries(veer_sim_tests PRIVATE veer_sim GTest::gtest GTest::gtest_main)
+  target_link_libraries(veer_sim_tests PRIVATE veer_sim veer_sim_components GTest::gtest
+    GTest::gtest_main)
   target_compile_definitions(veer_sim_tests PRIVATE
-    VEER_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data")
+    VEER_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data"
+    VEER_SIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   gtest_discover_tests(veer_sim_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 120)
 endif()

@@ -1,5 +1,7 @@
 #include "cli_common.hpp"
 
+#include <filesystem>
+
 #include <unistd.h>
 
 #include <chrono>
@@ -75,6 +77,31 @@ std::string discover_topic_type(const CliSession& s, const std::string& topic, d
     throw Error("topic '" + topic + "' has more than one type (" + list + "); give the type");
   }
   return names::dds_to_ros_type(*types.begin());
+}
+
+std::string find_package_share(const std::string& package) {
+  ComponentLoader loader;
+  for (const auto& prefix : loader.prefixes()) {
+    const std::filesystem::path p = std::filesystem::path(prefix) / "share" / package;
+    if (std::filesystem::is_directory(p)) return p.string();
+  }
+  throw Error("package '" + package + "' not found (is the workspace sourced?)");
+}
+
+ComponentSpec to_spec(const ComponentDescription& c) {
+  ComponentSpec s;
+  s.package = c.package;
+  s.plugin = c.plugin;
+  s.name = c.name;
+  s.ns = c.ns.empty() ? "/" : c.ns;
+  s.parameter_files = c.parameter_files;
+  for (std::size_t i = 0; i < c.parameters.size(); ++i) {
+    const auto& p = c.parameters[i];
+    const int line = i < c.parameter_lines.size() ? c.parameter_lines[i] : c.line;
+    s.parameters[p.name] = ParameterOverride{p.value, c.file, line, p.name, false, ""};
+  }
+  for (const auto& r : c.remaps) s.remaps.push_back(names::Remap{r.from, r.to});
+  return s;
 }
 
 }  // namespace veer::cli

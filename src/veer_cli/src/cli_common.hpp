@@ -4,7 +4,9 @@
 #include <memory>
 #include <string>
 
+#include "veer_runtime/container.hpp"
 #include "veer_runtime/context.hpp"
+#include "veer_runtime/launch_description.hpp"
 #include "veer_runtime/node.hpp"
 
 namespace veer::cli {
@@ -25,5 +27,12 @@ int fail(const std::string& msg);
 /// Finds the type of `topic` (fully qualified) in the graph, waiting up to `timeout_s`;
 /// throws veer::Error when none or several types are seen.
 std::string discover_topic_type(const CliSession& s, const std::string& topic, double timeout_s);
+
+/// The share folder of an installed package (for $(find-pkg-share PKG)); throws veer::Error
+/// naming the package when no prefix has it.
+std::string find_package_share(const std::string& package);
+
+/// What the container loads for one component of a launch file.
+ComponentSpec to_spec(const ComponentDescription& c);
 
 }  // namespace veer::cli

@@ -1,8 +1,35 @@
 // veer bench ...: benchmarks that measure against a baseline in the same run.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
 #include "bench_pubsub.hpp"
 #include "commands.hpp"
+#include "veer_runtime/error.hpp"
 
 namespace veer::cli {
+
+namespace {
+
+// Runs the Google Benchmark program `program` installed beside veer, with `args`.
+[[noreturn]] void exec_benchmark(const std::string& program, std::vector<std::string> args) {
+  const auto self = std::filesystem::read_symlink("/proc/self/exe");
+  const auto path = self.parent_path() / program;
+  if (!std::filesystem::exists(path)) {
+    throw Error(program + " is not installed beside veer (" + path.string() +
+                "); it is built when libbenchmark-dev is present");
+  }
+  args.insert(args.begin(), path.string());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(path.c_str(), argv.data());
+  throw Error("cannot run " + path.string() + ": " + std::strerror(errno));
+}
+
+}  // namespace
 
 void add_bench_commands(CLI::App& root, int& rc) {
   auto* bench =
@@ -28,6 +55,12 @@ void add_bench_commands(CLI::App& root, int& rc) {
   pubsub->add_option("--phase", o.phase, "Internal.")->group("");
   pubsub->add_option("--count", o.count, "Internal.")->group("");
   pubsub->callback([&] { rc = run_pubsub_bench(o); });
+
+  auto* sim = bench->add_subcommand(
+      "sim", "Simulator: laser ray casting (grid index vs all obstacles) and physics steps, on "
+             "BARN worlds. Extra arguments go to Google Benchmark (e.g. --benchmark_filter=Scan).");
+  sim->allow_extras();
+  sim->callback([sim] { exec_benchmark("veer_sim_bench", sim->remaining()); });
 }
 
 }  // namespace veer::cli

@@ -23,31 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string find_package_share(const std::string& package) {
-  ComponentLoader loader;
-  for (const auto& prefix : loader.prefixes()) {
-    const fs::path p = fs::path(prefix) / "share" / package;
-    if (fs::is_directory(p)) return p.string();
-  }
-  throw Error("package '" + package + "' not found (is the workspace sourced?)");
-}
-
-ComponentSpec to_spec(const ComponentDescription& c) {
-  ComponentSpec s;
-  s.package = c.package;
-  s.plugin = c.plugin;
-  s.name = c.name;
-  s.ns = c.ns.empty() ? "/" : c.ns;
-  s.parameter_files = c.parameter_files;
-  for (std::size_t i = 0; i < c.parameters.size(); ++i) {
-    const auto& p = c.parameters[i];
-    const int line = i < c.parameter_lines.size() ? c.parameter_lines[i] : c.line;
-    s.parameters[p.name] = ParameterOverride{p.value, c.file, line, p.name, false, ""};
-  }
-  for (const auto& r : c.remaps) s.remaps.push_back(names::Remap{r.from, r.to});
-  return s;
-}
-
 std::string process_label(const ProcessDescription& p, std::size_t index) {
   if (!p.name.empty()) return p.name;
   if (!p.components.empty()) return p.components.front().name;

@@ -8,7 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "veer: a ROS 2-compatible navigation stack on Fast DDS.\n"
       "Run components (veer run, veer launch), look at the system (veer topic, node, param),\n"
-      "and measure it (veer bench)."};
+      "drive worlds to an outcome (veer scenario), and measure it (veer bench)."};
   app.require_subcommand(1);
   int rc = 0;
   veer::cli::add_launch_commands(app, rc);
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   veer::cli::add_topic_commands(app, rc);
   veer::cli::add_node_commands(app, rc);
   veer::cli::add_param_commands(app, rc);
+  veer::cli::add_scenario_commands(app, rc);
   veer::cli::add_bench_commands(app, rc);
   try {
     app.parse(argc, argv);

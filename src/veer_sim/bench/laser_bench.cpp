@@ -1,5 +1,7 @@
 // A NAV245 scan on barn_000 through the ObstacleIndex, against the same beams cast by a
-// brute-force loop over every shape (the baseline).
+// brute-force loop over every shape (the baseline); and one second of simulation (physics at
+// 100 Hz, collision and clearance every step, the scans due) with the index, which bounds how
+// fast a lockstep run can go.
 #include <cstdlib>
 #include <limits>
 #include <iostream>
@@ -12,6 +14,7 @@
 #include "veer_sim/geometry.hpp"
 #include "veer_sim/laser.hpp"
 #include "veer_sim/obstacle_index.hpp"
+#include "veer_sim/simulation.hpp"
 #include "veer_sim/world_loader.hpp"
 
 namespace {
@@ -74,6 +77,33 @@ void BM_ScanBruteForce(benchmark::State& state) {
     benchmark::DoNotOptimize(ranges.data());
   }
 }
+
+// One sim second of a robot driving a slow arc through the BARN field (no noise), with the
+// scans of the laser given by the argument: 0 the NAV245 (1440 beams at 25 Hz), 1 the BARN
+// laser (720 beams at 10 Hz).
+void BM_SimulateOneSecond(benchmark::State& state) {
+  SimulationConfig c;
+  c.robot = RobotConfig::barn();
+  c.laser = state.range(0) == 0 ? nav245() : LaserConfig::barn();
+  c.laser.noise_stddev = 0.0;
+  World world = barn();
+  world.time_limit_s = 1e9;
+  int64_t steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Simulation sim(world, c);
+    state.ResumeTiming();
+    for (int i = 0; i < 100; ++i) {
+      sim.set_command(0.3, 0.05);
+      if (sim.step().scan) benchmark::DoNotOptimize(sim.scan().ranges.data());
+      ++steps;
+    }
+  }
+  state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_SimulateOneSecond)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond)->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 // Arguments: the pose's number and the cell size in millimetres (500 is the default).
 BENCHMARK(BM_ScanIndex)->ArgsProduct({{0, 1, 2, 3}, {250, 500, 1000}})->Unit(benchmark::kMicrosecond)->Repetitions(5)

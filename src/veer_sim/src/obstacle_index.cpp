@@ -61,6 +61,30 @@ bool intersects(const Polygon& polygon, const Shape& shape) {
   return false;
 }
 
+double distance(const Polygon& polygon, const Shape& shape) {
+  if (polygon.points.empty()) return kInf;
+  if (intersects(polygon, shape)) return 0.0;
+  if (const auto* c = std::get_if<Circle>(&shape)) {
+    return std::max(0.0, distance(c->center, polygon) - c->radius);
+  }
+  // Apart, the nearest points of two polygons include a corner of one of them.
+  const auto& a = polygon.points;
+  const auto& b = std::get<Polygon>(shape).points;
+  if (b.empty()) return kInf;
+  double best = kInf;
+  auto corners_to_edges = [&best](const std::vector<Eigen::Vector2d>& corners,
+                                  const std::vector<Eigen::Vector2d>& edges) {
+    for (const auto& p : corners) {
+      for (size_t i = 0, j = edges.size() - 1; i < edges.size(); j = i++) {
+        best = std::min(best, distance_to_segment(p, edges[j], edges[i]));
+      }
+    }
+  };
+  corners_to_edges(a, b);
+  corners_to_edges(b, a);
+  return best;
+}
+
 Bounds bounding_box(const Shape& shape) {
   if (const auto* c = std::get_if<Circle>(&shape)) {
     return {c->center.x() - c->radius, c->center.y() - c->radius, c->center.x() + c->radius,
@@ -226,23 +250,39 @@ std::optional<double> ObstacleIndex::ray_cast(const Eigen::Vector2d& origin, dou
   return best;
 }
 
-bool ObstacleIndex::intersects(const Polygon& footprint) const {
-  for (const auto& s : moving_) {
-    if (veer::sim::intersects(footprint, s)) return true;
-  }
-  if (footprint.points.empty()) return false;
-  const Bounds box = bounding_box(footprint);
-  int cx0, cy0, cx1, cy1;
-  if (!cell_range(box, cx0, cy0, cx1, cy1)) return false;
-  for (int iy = cy0; iy <= cy1; ++iy) {
-    for (int ix = cx0; ix <= cx1; ++ix) {
-      const int c = iy * nx_ + ix;
-      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-        if (veer::sim::intersects(footprint, shapes_[cell_items_[k]])) return true;
+template <class Visit>
+double ObstacleIndex::ring_search(int bx0, int by0, int bx1, int by1, Visit&& visit) const {
+  double best = kInf;
+  auto cell = [&](int ix, int iy) {
+    if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return;
+    const int c = iy * nx_ + ix;
+    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      best = std::min(best, visit(cell_items_[k]));
+    }
+  };
+  // No cell of ring r lies nearer than (r - 1) cells to the box, and past max_r no ring
+  // meets the grid.
+  const int max_r = std::max({std::abs(bx0), std::abs(bx1 - (nx_ - 1)), std::abs(by0),
+                              std::abs(by1 - (ny_ - 1)), std::abs(bx1), std::abs(by1),
+                              std::abs(bx0 - (nx_ - 1)), std::abs(by0 - (ny_ - 1))});
+  for (int r = 0; r <= max_r; ++r) {
+    if ((r - 1) * cell_ > best) break;
+    if (r == 0) {
+      for (int iy = std::max(0, by0); iy <= std::min(ny_ - 1, by1); ++iy) {
+        for (int ix = std::max(0, bx0); ix <= std::min(nx_ - 1, bx1); ++ix) cell(ix, iy);
       }
+      continue;
+    }
+    for (int ix = bx0 - r; ix <= bx1 + r; ++ix) {
+      cell(ix, by0 - r);
+      cell(ix, by1 + r);
+    }
+    for (int iy = by0 - r + 1; iy <= by1 + r - 1; ++iy) {
+      cell(bx0 - r, iy);
+      cell(bx1 + r, iy);
     }
   }
-  return false;
+  return best;
 }
 
 double ObstacleIndex::clearance(const Eigen::Vector2d& p) const {
@@ -252,32 +292,45 @@ double ObstacleIndex::clearance(const Eigen::Vector2d& p) const {
   // The cell of p, which may lie outside the grid.
   const int px = static_cast<int>(std::floor((p.x() - x0_) / cell_));
   const int py = static_cast<int>(std::floor((p.y() - y0_) / cell_));
-  // No cell of ring r lies nearer than (r - 1) cells, and past max_r no ring meets the grid.
-  const int max_r = std::max({std::abs(px), std::abs(px - (nx_ - 1)), std::abs(py),
-                              std::abs(py - (ny_ - 1))});
-  auto visit = [&](int ix, int iy) {
-    if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return;
-    const int c = iy * nx_ + ix;
-    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-      best = std::min(best, distance(p, shapes_[cell_items_[k]]));
-    }
+  return std::min(best, ring_search(px, py, px, py, [&](int i) { return distance(p, shapes_[i]); }));
+}
+
+double ObstacleIndex::clearance(const Polygon& polygon) const {
+  double best = kInf;
+  if (polygon.points.empty()) return best;
+  for (const auto& s : moving_) best = std::min(best, distance(polygon, s));
+  if (nx_ == 0) return best;
+  const Bounds box = bounding_box(polygon);
+  auto cell_of = [this](double v, double origin) {
+    return static_cast<int>(std::floor((v - origin) / cell_));
   };
-  for (int r = 0; r <= max_r; ++r) {
-    if ((r - 1) * cell_ > best) break;
-    if (r == 0) {
-      visit(px, py);
-      continue;
-    }
-    for (int i = -r; i <= r; ++i) {
-      visit(px + i, py - r);
-      visit(px + i, py + r);
-    }
-    for (int i = -r + 1; i <= r - 1; ++i) {
-      visit(px - r, py + i);
-      visit(px + r, py + i);
+  return std::min(best, ring_search(cell_of(box.xmin, x0_), cell_of(box.ymin, y0_),
+                                    cell_of(box.xmax, x0_), cell_of(box.ymax, y0_),
+                                    [&](int i) { return distance(polygon, shapes_[i]); }));
+}
+
+std::optional<ObstacleIndex::Contact> ObstacleIndex::contact(const Polygon& footprint) const {
+  for (size_t i = 0; i < moving_.size(); ++i) {
+    if (veer::sim::intersects(footprint, moving_[i])) return Contact{true, static_cast<int>(i)};
+  }
+  if (footprint.points.empty()) return std::nullopt;
+  int cx0, cy0, cx1, cy1;
+  if (!cell_range(bounding_box(footprint), cx0, cy0, cx1, cy1)) return std::nullopt;
+  for (int iy = cy0; iy <= cy1; ++iy) {
+    for (int ix = cx0; ix <= cx1; ++ix) {
+      const int c = iy * nx_ + ix;
+      for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+        if (veer::sim::intersects(footprint, shapes_[cell_items_[k]])) {
+          return Contact{false, cell_items_[k]};
+        }
+      }
     }
   }
-  return best;
+  return std::nullopt;
+}
+
+bool ObstacleIndex::intersects(const Polygon& footprint) const {
+  return contact(footprint).has_value();
 }
 
 }  // namespace veer::sim

@@ -145,5 +145,50 @@ TEST(ObstacleIndex, ClearanceAndIntersectsAgreeWithBruteForceOnBarn) {
   EXPECT_LT(hits, 2900);
 }
 
+TEST(ObstacleIndex, FootprintClearanceAgreesWithBruteForceOnBarn) {
+  if (!std::filesystem::exists(kBarn)) GTEST_SKIP() << "no " << kBarn;
+  const World world = barn_or_skip();
+  ObstacleIndex index(world);
+  index.set_moving_shapes({Circle{{-2.0, 8.0}, 0.3}});
+  const auto shapes = all_shapes(index);
+  std::mt19937_64 rng(12);
+  // Points inside and well outside the grid.
+  std::uniform_real_distribution<double> x(-20.0, 15.0), y(-15.0, 30.0), a(-M_PI, M_PI);
+  int touching = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Polygon footprint = make_rectangle({x(rng), y(rng)}, 0.5, 0.4, a(rng));
+    double expected = std::numeric_limits<double>::infinity();
+    for (const auto& s : shapes) expected = std::min(expected, distance(footprint, s));
+    ASSERT_NEAR(index.clearance(footprint), expected, 1e-12) << "footprint " << i;
+    touching += expected == 0.0;
+  }
+  EXPECT_GT(touching, 20);
+}
+
+TEST(PolygonDistance, MatchesTheClosedForm) {
+  const Polygon box = make_box(0.0, 0.0, 1.0, 1.0);
+  // Apart along x, at a corner's diagonal, overlapping, and crossing without a corner inside.
+  EXPECT_DOUBLE_EQ(distance(box, Shape{make_box(3.0, 0.2, 4.0, 0.8)}), 2.0);
+  EXPECT_DOUBLE_EQ(distance(box, Shape{make_box(4.0, 5.0, 5.0, 6.0)}), 5.0);
+  EXPECT_DOUBLE_EQ(distance(box, Shape{make_box(0.5, 0.5, 2.0, 2.0)}), 0.0);
+  EXPECT_DOUBLE_EQ(distance(box, Shape{make_box(-1.0, 0.4, 2.0, 0.6)}), 0.0);
+  EXPECT_DOUBLE_EQ(distance(box, Shape{Circle{{3.0, 0.5}, 0.5}}), 1.5);
+  EXPECT_DOUBLE_EQ(distance(box, Shape{Circle{{0.5, 0.5}, 0.1}}), 0.0);
+}
+
+TEST(ObstacleIndex, ContactNamesTheShape) {
+  ObstacleIndex index({Shape{make_box(0.0, 0.0, 1.0, 1.0)}, Shape{Circle{{5.0, 5.0}, 1.0}}});
+  index.set_moving_shapes({Circle{{10.0, 10.0}, 0.5}});
+  const auto c = index.contact(make_rectangle({5.0, 6.1}, 0.4, 0.4, 0.0));
+  ASSERT_TRUE(c.has_value());
+  EXPECT_FALSE(c->moving);
+  EXPECT_EQ(c->index, 1);
+  const auto m = index.contact(make_rectangle({10.0, 10.6}, 0.4, 0.4, 0.0));
+  ASSERT_TRUE(m.has_value());
+  EXPECT_TRUE(m->moving);
+  EXPECT_EQ(m->index, 0);
+  EXPECT_FALSE(index.contact(make_rectangle({3.0, 3.0}, 0.4, 0.4, 0.0)).has_value());
+}
+
 }  // namespace
 }  // namespace veer::sim

@@ -18,6 +18,9 @@ using Shape = std::variant<Circle, Polygon>;
 /// True when the polygon and the shape overlap or touch (either may contain the other).
 bool intersects(const Polygon& polygon, const Shape& shape);
 
+/// The distance between the polygon and the shape: zero when they overlap or touch.
+double distance(const Polygon& polygon, const Shape& shape);
+
 /// The axis-aligned bounding box of a shape.
 Bounds bounding_box(const Shape& shape);
 
@@ -47,6 +50,19 @@ class ObstacleIndex {
   /// True when the footprint overlaps or touches any shape.
   bool intersects(const Polygon& footprint) const;
 
+  /// A shape that the footprint overlaps or touches: a static one (its index in
+  /// static_shapes(); for a World, the obstacles in file order and then the walls) or a
+  /// moving one (its index in moving_shapes()).
+  struct Contact {
+    bool moving{false};
+    int index{0};
+  };
+  std::optional<Contact> contact(const Polygon& footprint) const;
+
+  /// The distance from the polygon to the nearest shape: zero when they touch, +inf when
+  /// there is none.
+  double clearance(const Polygon& polygon) const;
+
   /// The distance from p to the nearest shape (zero inside one, +inf when there is none).
   double clearance(const Eigen::Vector2d& p) const;
 
@@ -60,6 +76,11 @@ class ObstacleIndex {
   // The range of cell indices [x0, x1] x [y0, y1] that a box touches, clamped to the grid;
   // false when the box misses the grid.
   bool cell_range(const Bounds& box, int& x0, int& y0, int& x1, int& y1) const;
+  // Visits the cells of the rings around the cell box [x0, x1] x [y0, y1] (ring 0 is the box
+  // itself, which may lie partly outside the grid), nearest ring first, until the visitor's
+  // best distance is nearer than the next ring can hold; returns that best.
+  template <class Visit>
+  double ring_search(int x0, int y0, int x1, int y1, Visit&& visit) const;
 
   std::vector<Shape> shapes_;
   // A disc around each static shape (x, y, radius), so that rays can skip shapes cheaply.

@@ -1,0 +1,43 @@
+# The paper's robot (Nguyen and Vu): two driven wheels and two castors, a body of about
+# 0.5 m x 0.4 m, top speed 0.6 m/s reached about 2 s after the start (0.3 m/s^2), and a SICK
+# NAV245 laser (360 degrees in 0.25 degree steps, 25 Hz, 0.5 m to 35 m). Braking, reverse
+# speed and the turn limits are our assumptions: the paper does not state them.
+# Picked by `veer scenario` for worlds with robot.profile: paper (the default).
+simulator:
+  ros__parameters:
+    physics_rate_hz: 100.0
+    robot:
+      footprint: [0.25, 0.2, -0.25, 0.2, -0.25, -0.2, 0.25, -0.2]
+      radius: 0.0
+      max_v: 0.6
+      min_v: -0.2
+      max_w: 1.0
+      max_acc_v: 0.3
+      max_dec_v: 0.3
+      max_acc_w: 1.0
+      cmd_timeout_s: 0.5
+    laser:
+      angle_min: -3.141592653589793
+      angle_max: 3.1372293535897931   # -pi + 1439 * 0.25 degrees
+      beams: 1440
+      range_min: 0.5
+      range_max: 35.0
+      rate_hz: 25.0
+      noise_stddev: 0.012              # the data sheet's statistical error, one sigma
+      dropout_probability: 0.0
+      x: 0.0
+      y: 0.0
+      z: 0.3
+      yaw: 0.0
+    odometry:
+      rate_hz: 50.0
+      v_noise: 0.01
+      w_noise: 0.02
+      slip: 0.0
+
+go_to_goal:
+  ros__parameters:
+    max_v: 0.6
+    max_w: 1.0
+    corridor_half_width: 0.3
+    stop_distance: 0.6

@@ -1,0 +1,71 @@
+// veer scenario run | suite.
+#include "commands.hpp"
+#include "scenario.hpp"
+
+namespace veer::cli {
+
+void add_scenario_commands(CLI::App& root, int& rc) {
+  auto* scenario = root.add_subcommand(
+      "scenario", "Drive the simulator and the stack on world files, to an outcome.");
+  scenario->require_subcommand(1);
+
+  static ScenarioOptions o;
+  static int64_t seed = 0;
+  static bool realtime = false, lockstep = false, no_report = false, dds = false, no_dds = false;
+  auto* run = scenario->add_subcommand(
+      "run", "One world: writes result.json, trajectory.csv, world.json, report.png/svg. Exit "
+             "status 0 when the robot reached the goal, 3 for any other outcome.");
+  run->add_option("world", o.world, "World file (world-format.md).")->required();
+  run->add_option("--params", o.params,
+                  "Parameter file(s) for every component (default: the robot set of the world's "
+                  "robot.profile, params/robot_<profile>.yaml).");
+  run->add_option("--out", o.out_dir, "Output folder (default: veer_runs/<world name>).");
+  auto* lock_flag = run->add_flag("--lockstep", lockstep, "Lockstep on sim time (the default).");
+  run->add_flag("--realtime", realtime, "Step against the wall clock, as a launched system.")
+      ->excludes(lock_flag);
+  auto* seed_opt = run->add_option("--seed", seed, "Seed of the simulated noise.");
+  run->add_option("--stack", o.stack,
+                  "Stack launch file (components only; it declares the arg 'world'). Default: "
+                  "launch-scripts/scenario_go_to_goal.launch.yaml.");
+  auto* dds_flag = run->add_flag("--dds", dds, "Carry the topics over Fast DDS too.");
+  run->add_flag("--no-dds", no_dds, "Keep the topics in the process.")->excludes(dds_flag);
+  run->add_flag("--no-report", no_report, "Do not draw report.png/svg.");
+  run->add_option("--record-hz", o.record_hz, "Rows of trajectory.csv per sim second.")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 1000.0));
+  run->add_flag("--quiet", o.quiet, "Print nothing but errors.");
+  run->callback([seed_opt, &rc] {
+    o.realtime = realtime;
+    if (*seed_opt) {
+      if (seed < 0) throw CLI::ValidationError("--seed", "must not be negative");
+      o.seed = seed;
+    }
+    if (dds) o.dds = true;
+    if (no_dds) o.dds = false;
+    o.report = !no_report;
+    rc = run_scenario(o);
+  });
+
+  static SuiteOptions so;
+  static int64_t suite_seed = 0;
+  auto* suite = scenario->add_subcommand(
+      "suite", "Many worlds, each in its own process: summary.json, summary.csv, runs.csv.");
+  suite->add_option("worlds", so.worlds, "A folder of world files or a glob ('barn/*.yaml').")
+      ->required();
+  suite->add_option("--out", so.out_dir, "Output folder: one subfolder per world.")->required();
+  suite->add_option("--jobs,-j", so.jobs, "Runs at once (default: one per core).")
+      ->check(CLI::Range(0, 256));
+  suite->add_option("--params", so.params, "Parameter file(s) for every run.");
+  auto* suite_seed_opt = suite->add_option("--seed", suite_seed, "Seed of every run.");
+  suite->add_option("--stack", so.stack, "Stack launch file of every run.");
+  suite->add_flag("--reports", so.reports, "Draw every run's report.png (slower).");
+  suite->callback([suite_seed_opt, &rc] {
+    if (*suite_seed_opt) {
+      if (suite_seed < 0) throw CLI::ValidationError("--seed", "must not be negative");
+      so.seed = suite_seed;
+    }
+    rc = run_suite(so);
+  });
+}
+
+}  // namespace veer::cli

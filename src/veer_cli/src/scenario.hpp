@@ -1,0 +1,58 @@
+// veer scenario run | suite: the simulator and the navigation stack on a world, to an outcome.
+//
+// A run loads a stack launch file (the simulator and the components that drive the robot),
+// puts every component of it into one container in this process, sends the world's goal on
+// goal_pose, and ends on the world's outcome (world-format.md). In lockstep (the default)
+// one executor on sim time runs everything: each physics step, then every message and timer
+// it made due, until nothing is pending; so the same world, parameters and seed give the same
+// run on any machine, whatever its load. --realtime lets the simulator step against the wall
+// clock instead, as a launched system does.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace veer::cli {
+
+struct ScenarioOptions {
+  std::string world;
+  /// Parameter files for every component; when empty, the robot set of the world's
+  /// robot.profile (share/veer/params/robot_<profile>.yaml).
+  std::vector<std::string> params;
+  /// Where the results go; default: veer_runs/<world name>.
+  std::string out_dir;
+  bool realtime{false};
+  std::optional<int64_t> seed;
+  /// The stack launch file; default: share/veer/launch-scripts/scenario_go_to_goal.launch.yaml.
+  std::string stack;
+  /// Carry the topics over Fast DDS too (default: only with --realtime).
+  std::optional<bool> dds;
+  bool report{true};
+  double record_hz{20.0};
+  bool quiet{false};
+};
+
+/// Exit status: 0 succeeded, 3 the run ended otherwise (collided, timed_out, aborted);
+/// a bad world, parameter or launch file throws veer::Error (exit status 1 in main).
+int run_scenario(const ScenarioOptions& options);
+
+struct SuiteOptions {
+  std::string worlds;  // A folder (its *.yaml) or a glob pattern.
+  std::string out_dir;
+  int jobs{0};  // 0: one per core.
+  std::vector<std::string> params;
+  std::optional<int64_t> seed;
+  std::string stack;
+  bool reports{false};
+};
+
+/// Runs every world as its own `veer scenario run` process and writes summary.json,
+/// summary.csv and runs.csv. Exit status 0 when every run produced a result.
+int run_suite(const SuiteOptions& options);
+
+/// The installed share folder of the repository's launch-scripts/, params/ and scripts.
+std::string veer_share_dir();
+
+}  // namespace veer::cli

@@ -1,0 +1,328 @@
+// veer scenario run: one world, one outcome, the result files.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <geometry_msgs/msg/pose_stamped.hpp>
+#include <nlohmann/json.hpp>
+#include <veer_sim_components/simulator.hpp>
+
+#include "cli_common.hpp"
+#include "scenario.hpp"
+#include "veer_runtime/error.hpp"
+#include "veer_runtime/tf.hpp"
+#include "veer_sim/motion.hpp"
+#include "veer_sim/world_loader.hpp"
+
+namespace veer::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using sim::Outcome;
+
+constexpr const char* kDefaultStack = "scenario_go_to_goal.launch.yaml";
+constexpr const char* kSimulatorClass = "veer_sim::Simulator";
+
+// One row of trajectory.csv.
+struct Row {
+  double t, x, y, yaw, x_est, y_est, yaw_est, v_cmd, w_cmd, v, w;
+};
+
+json shape_json(const sim::Shape& shape) {
+  if (const auto* c = std::get_if<sim::Circle>(&shape)) {
+    return {{"type", "circle"}, {"x", c->center.x()}, {"y", c->center.y()}, {"radius", c->radius}};
+  }
+  json points = json::array();
+  for (const auto& p : std::get<sim::Polygon>(shape).points) points.push_back({p.x(), p.y()});
+  return {{"type", "polygon"}, {"points", points}};
+}
+
+json optional_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw Error("cannot write " + path.string());
+}
+
+// The world as the report draws it: shapes, moving obstacles' tracks, start, goal, footprint.
+json world_json(const sim::Simulation& s, double end_time) {
+  const sim::World& w = s.world();
+  json j;
+  j["name"] = w.name;
+  j["bounds"] = w.bounds ? json{{"xmin", w.bounds->xmin}, {"ymin", w.bounds->ymin},
+                                {"xmax", w.bounds->xmax}, {"ymax", w.bounds->ymax}}
+                         : json(nullptr);
+  j["static_obstacles"] = json::array();
+  for (const auto& shape : s.index().static_shapes()) j["static_obstacles"].push_back(shape_json(shape));
+  j["dynamic_obstacles"] = json::array();
+  for (const auto& d : w.dynamic_obstacles) {
+    json o = d.shape == sim::DynamicObstacle::Shape::Circle
+                 ? json{{"type", "circle"}, {"radius", d.radius}}
+                 : json{{"type", "rectangle"}, {"width", d.width}, {"height", d.height}};
+    json track = json::array();
+    const int n = static_cast<int>(std::floor(end_time / 0.1 + 1e-9));
+    for (int i = 0; i <= n; ++i) {
+      const Eigen::Vector2d c = sim::dynamic_obstacle_center(d, 0.1 * i);
+      track.push_back({0.1 * i, c.x(), c.y()});
+    }
+    o["track"] = track;
+    j["dynamic_obstacles"].push_back(o);
+  }
+  j["start"] = {{"x", w.start.x}, {"y", w.start.y}, {"yaw", w.start.yaw}};
+  j["goal"] = {{"x", w.goal.x}, {"y", w.goal.y}, {"yaw", optional_json(w.goal.yaw)},
+               {"xy_tolerance", w.goal.xy_tolerance}};
+  json footprint = json::array();
+  for (const auto& p : s.config().robot.footprint_at(sim::Pose2D{}).points)
+    footprint.push_back({p.x(), p.y()});
+  j["footprint"] = footprint;
+  if (s.outcome() == Outcome::Collided) {
+    const auto& p = s.ground_truth();
+    j["collision"] = {{"t", s.outcome_time()}, {"x", p.x}, {"y", p.y}, {"yaw", p.yaw}};
+  } else {
+    j["collision"] = nullptr;
+  }
+  return j;
+}
+
+std::string csv(const std::vector<Row>& rows) {
+  std::string out = "t,x,y,yaw,x_est,y_est,yaw_est,v_cmd,w_cmd,v,w\n";
+  char line[512];
+  for (const Row& r : rows) {
+    std::snprintf(line, sizeof(line), "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n",
+                  r.t, r.x, r.y, r.yaw, r.x_est, r.y_est, r.yaw_est, r.v_cmd, r.w_cmd, r.v, r.w);
+    out += line;
+  }
+  return out;
+}
+
+// The robot set that drives a world of this profile.
+std::string robot_params_for(const std::string& profile) {
+  const fs::path p = fs::path(veer_share_dir()) / "params" / ("robot_" + profile + ".yaml");
+  if (!fs::exists(p)) {
+    throw Error("no parameter set for robot profile '" + profile + "' (looked for " + p.string() +
+                ")");
+  }
+  return p.string();
+}
+
+double yaw_of(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d r = t.linear();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+// Renders report.png and report.svg with the matplotlib script; a failure is a warning.
+void render_report(const fs::path& out_dir, bool quiet) {
+  const char* env_python = std::getenv("VEER_PYTHON");
+  const std::string python = env_python ? env_python : "/usr/bin/python3";
+  const fs::path script = fs::path(veer_share_dir()) / "scripts" / "scenario_report.py";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(python.c_str(), python.c_str(), script.c_str(), out_dir.c_str(),
+          static_cast<char*>(nullptr));
+    std::perror(("veer scenario: cannot run " + python).c_str());
+    _exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cerr << "veer scenario: warning: the report was not drawn (" << script.string() << ")"
+              << std::endl;
+  } else if (!quiet) {
+    std::cerr << "veer scenario: report " << (out_dir / "report.png").string() << std::endl;
+  }
+}
+
+}  // namespace
+
+std::string veer_share_dir() { return find_package_share("veer"); }
+
+int run_scenario(const ScenarioOptions& o) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  // The world first: a bad file is an error before anything starts.
+  sim::World world;
+  try {
+    world = sim::load_world(o.world);
+  } catch (const sim::WorldError& e) {
+    throw ConfigError(e.file(), e.line(), e.key(), e.reason());
+  }
+  const std::string world_path = fs::absolute(o.world).lexically_normal().string();
+  std::vector<std::string> param_files = o.params;
+  if (param_files.empty()) param_files.push_back(robot_params_for(world.robot_profile));
+  for (auto& f : param_files) {
+    if (!fs::exists(f)) throw ConfigError(f, 0, "", "parameter file not found");
+    f = fs::absolute(f).lexically_normal().string();
+  }
+  const std::string stack =
+      o.stack.empty() ? (fs::path(veer_share_dir()) / "launch-scripts" / kDefaultStack).string()
+                      : o.stack;
+  const fs::path out_dir = o.out_dir.empty() ? fs::path("veer_runs") / world.name : fs::path(o.out_dir);
+  fs::create_directories(out_dir);
+
+  // One process, one context, one executor on sim time.
+  ContextOptions copts = ContextOptions::from_environment();
+  copts.dds_enabled = o.dds.value_or(o.realtime);
+  auto context = Context::create(copts);
+  context->time_source()->set_active(true);
+  context->time_source()->set_sim_time(Time{0});
+
+  const auto desc = load_launch_file(stack, {{"world", world_path}}, find_package_share);
+  Container container(context);
+  veer_sim::Simulator* simulator = nullptr;
+  for (const auto& process : desc.processes) {
+    if (process.kind == ProcessKind::Executable) {
+      throw ConfigError(process.file, process.line, "executable",
+                        "a scenario stack holds components only (it runs in one process)");
+    }
+    for (const auto& c : process.components) {
+      ComponentSpec spec = to_spec(c);
+      spec.parameter_files.insert(spec.parameter_files.end(), param_files.begin(),
+                                  param_files.end());
+      auto set = [&](const std::string& name, ParameterValue value) {
+        spec.parameters[name] = ParameterOverride{std::move(value), "<veer scenario>", 0, name,
+                                                  false, ""};
+      };
+      set("use_sim_time", ParameterValue(true));
+      if (c.plugin == kSimulatorClass) {
+        set("world_file", ParameterValue(world_path));
+        set("lockstep", ParameterValue(!o.realtime));
+        if (o.seed) set("seed", ParameterValue(*o.seed));
+      }
+      Component& loaded = container.load(spec);
+      if (c.plugin == kSimulatorClass) {
+        if (simulator != nullptr) throw ConfigError(c.file, c.line, "plugin", "a second simulator");
+        simulator = dynamic_cast<veer_sim::Simulator*>(&loaded);
+      }
+    }
+  }
+  container.check_wildcard_parameters();
+  if (simulator == nullptr) {
+    throw ConfigError(stack, 0, "", "the stack has no veer_sim::Simulator component");
+  }
+  const sim::Simulation& s = simulator->simulation();
+
+  // The runner's own node: sends the goal, reads the estimated pose from tf.
+  NodeOptions nopts;
+  nopts.name = "scenario_runner";
+  nopts.parameter_services = false;
+  Node node(context, nopts);
+  TransformBuffer tf_buffer;
+  TransformListener tf_listener(node, tf_buffer);
+  auto goal_pub = node.create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose",
+                                                                         qos::default_profile());
+  Executor& executor = context->executor();
+  executor.spin_until_idle();
+  {
+    geometry_msgs::msg::PoseStamped goal;
+    goal.header().frame_id(simulator->map_frame());
+    goal.pose().position().x(world.goal.x);
+    goal.pose().position().y(world.goal.y);
+    const double gyaw = world.goal.yaw.value_or(0.0);
+    goal.pose().orientation().z(std::sin(0.5 * gyaw));
+    goal.pose().orientation().w(std::cos(0.5 * gyaw));
+    goal_pub->publish(goal);
+  }
+  executor.spin_until_idle();
+
+  std::vector<Row> rows;
+  bool estimate_from_tf = false;
+  auto record = [&] {
+    const sim::Pose2D& truth = s.ground_truth();
+    Row r{s.time(), truth.x, truth.y, truth.yaw, 0, 0, 0, simulator->received_v(),
+          simulator->received_w(), s.robot().v(), s.robot().w()};
+    // The stack's estimate: map -> base_link from tf when something publishes map -> odom,
+    // else the odometry from the start pose.
+    std::string why;
+    if (tf_buffer.can_transform(simulator->map_frame(), simulator->base_frame(), Time{0}, &why)) {
+      const auto t = tf_buffer.lookup(simulator->map_frame(), simulator->base_frame(), Time{0});
+      r.x_est = t.transform.translation().x();
+      r.y_est = t.transform.translation().y();
+      r.yaw_est = yaw_of(t.transform);
+      estimate_from_tf = true;
+    } else {
+      const sim::Pose2D& odo = s.odometry().pose();
+      const double c = std::cos(world.start.yaw), sn = std::sin(world.start.yaw);
+      r.x_est = world.start.x + c * odo.x - sn * odo.y;
+      r.y_est = world.start.y + sn * odo.x + c * odo.y;
+      r.yaw_est = std::remainder(world.start.yaw + odo.yaw, 2.0 * M_PI);
+    }
+    rows.push_back(r);
+  };
+
+  const auto record_period_ns = static_cast<int64_t>(std::llround(1e9 / o.record_hz));
+  int64_t next_record_ns = 0;
+  auto record_if_due = [&] {
+    if (s.time_ns() < next_record_ns) return;
+    record();
+    while (next_record_ns <= s.time_ns()) next_record_ns += record_period_ns;
+  };
+  record_if_due();
+
+  bool interrupted = false;
+  if (!o.realtime) {
+    while (true) {
+      const bool running = simulator->step();
+      executor.spin_until_idle();
+      if (!running || s.finished()) break;
+      record_if_due();
+    }
+  } else {
+    Executor::install_signal_handlers();
+    while (!s.finished()) {
+      if (Executor::interrupted()) {
+        interrupted = true;
+        break;
+      }
+      executor.spin_once(std::chrono::milliseconds(10));
+      record_if_due();
+    }
+  }
+  if (rows.empty() || rows.back().t < s.time()) record();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  // The outcome and the files.
+  const std::string outcome =
+      interrupted ? "aborted" : sim::to_string(s.finished() ? s.outcome() : Outcome::Aborted);
+  const std::string reason = interrupted ? "interrupted (Ctrl-C)" : s.outcome_reason();
+  json result;
+  result["outcome"] = outcome;
+  result["reason"] = reason;
+  result["time_to_goal_s"] =
+      s.outcome() == Outcome::Succeeded ? json(s.outcome_time()) : json(nullptr);
+  result["path_length_m"] = s.path_length();
+  result["min_clearance_m"] = s.min_clearance();
+  result["collisions"] = s.collisions();
+  result["mean_speed_mps"] = s.mean_speed();
+  result["max_speed_mps"] = s.max_speed();
+  result["barn_score"] = optional_json(sim::barn_score(world, s.outcome(), s.outcome_time()));
+  result["seed"] = s.config().seed;
+  result["parameter_files"] = param_files;
+  result["world"] = world_path;
+  result["world_name"] = world.name;
+  result["robot_profile"] = world.robot_profile;
+  result["reference_path_length"] = optional_json(world.reference_path_length);
+  result["stack"] = stack;
+  result["mode"] = o.realtime ? "realtime" : "lockstep";
+  result["sim_time_s"] = s.time();
+  result["wall_time_s"] = wall_s;
+  result["estimated_pose"] = estimate_from_tf ? "tf map -> base_link" : "odometry from the start";
+  write_text(out_dir / "result.json", result.dump(2) + "\n");
+  write_text(out_dir / "trajectory.csv", csv(rows));
+  write_text(out_dir / "world.json", world_json(s, s.time()).dump() + "\n");
+  if (!o.quiet) {
+    std::cerr << "veer scenario: " << world.name << ": " << outcome << " at " << s.time()
+              << " s sim time (" << wall_s << " s wall): " << reason << std::endl;
+  }
+  if (o.report) render_report(out_dir, o.quiet);
+  return outcome == "succeeded" ? 0 : 3;
+}
+
+}  // namespace veer::cli

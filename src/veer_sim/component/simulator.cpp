@@ -1,0 +1,445 @@
+#include "simulator.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "veer_runtime/error.hpp"
+#include "veer_sim/world_loader.hpp"
+
+namespace veer_sim {
+namespace {
+
+using veer::FloatingPointRange;
+using veer::IntegerRange;
+using veer::sim::Outcome;
+using veer::sim::Pose2D;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kBig = 1e6;
+
+template <class Header>
+void stamp(Header& header, veer::Time t, const std::string& frame) {
+  header.stamp().sec(t.sec());
+  header.stamp().nanosec(t.nanosec());
+  header.frame_id(frame);
+}
+
+void set_yaw(geometry_msgs::msg::Quaternion& q, double yaw) {
+  q.x(0.0);
+  q.y(0.0);
+  q.z(std::sin(0.5 * yaw));
+  q.w(std::cos(0.5 * yaw));
+}
+
+veer::StampedTransform planar_transform(veer::Time t, const std::string& parent,
+                                        const std::string& child, double x, double y, double z,
+                                        double yaw) {
+  veer::StampedTransform tf;
+  tf.stamp = t;
+  tf.parent_frame = parent;
+  tf.child_frame = child;
+  tf.transform = Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+  return tf;
+}
+
+void fill_odometry(nav_msgs::msg::Odometry& m, veer::Time t, const std::string& frame,
+                   const std::string& child, const Pose2D& pose, double v, double w) {
+  stamp(m.header(), t, frame);
+  m.child_frame_id(child);
+  m.pose().pose().position().x(pose.x);
+  m.pose().pose().position().y(pose.y);
+  m.pose().pose().position().z(0.0);
+  set_yaw(m.pose().pose().orientation(), pose.yaw);
+  m.twist().twist().linear().x(v);
+  m.twist().twist().angular().z(w);
+}
+
+uint8_t status_code(Outcome o) {
+  switch (o) {
+    case Outcome::Running: return veer_msgs::msg::SimulationStatus_Constants::RUNNING;
+    case Outcome::Succeeded: return veer_msgs::msg::SimulationStatus_Constants::SUCCEEDED;
+    case Outcome::Collided: return veer_msgs::msg::SimulationStatus_Constants::COLLIDED;
+    case Outcome::TimedOut: return veer_msgs::msg::SimulationStatus_Constants::TIMED_OUT;
+    case Outcome::Aborted: return veer_msgs::msg::SimulationStatus_Constants::ABORTED;
+  }
+  return veer_msgs::msg::SimulationStatus_Constants::RUNNING;
+}
+
+}  // namespace
+
+Simulator::Simulator(const veer::ComponentOptions& options) : veer::Component(options) {
+  declare_parameters();
+  veer::sim::World world;
+  try {
+    world = veer::sim::load_world(world_file_);
+  } catch (const veer::sim::WorldError& e) {
+    throw veer::ConfigError(e.file(), e.line(), e.key(), e.reason());
+  }
+  try {
+    sim_ = std::make_unique<veer::sim::Simulation>(std::move(world), config_);
+  } catch (const std::invalid_argument& e) {
+    throw veer::ConfigError(node().fqn() + ": " + e.what());
+  }
+
+  // The simulator is the clock of the run.
+  auto time_source = node().context().time_source();
+  time_source->set_active(true);
+  time_source->set_sim_time(veer::Time{0});
+
+  auto& n = node();
+  clock_pub_ = n.create_publisher<rosgraph_msgs::msg::Clock>("/clock", veer::qos::clock());
+  odom_pub_ = n.create_publisher<nav_msgs::msg::Odometry>("odom", veer::qos::default_profile());
+  truth_pub_ =
+      n.create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", veer::qos::default_profile());
+  scan_pub_ = n.create_publisher<sensor_msgs::msg::LaserScan>("scan", veer::qos::sensor_data());
+  obstacles_pub_ = n.create_publisher<visualization_msgs::msg::MarkerArray>(
+      "sim/obstacles", veer::qos::default_profile());
+  status_pub_ = n.create_publisher<veer_msgs::msg::SimulationStatus>(
+      "sim/status", veer::QoS{}.transient_local().keep_last(1));
+  tf_ = std::make_unique<veer::TransformBroadcaster>(n);
+  tf_static_ = std::make_unique<veer::StaticTransformBroadcaster>(n);
+
+  const bool stamped = n.parameters().get_as<bool>("cmd_vel_stamped");
+  if (stamped) {
+    cmd_stamped_sub_ = n.create_subscription<geometry_msgs::msg::TwistStamped>(
+        "cmd_vel", veer::qos::default_profile(),
+        [this](const geometry_msgs::msg::TwistStamped& m) {
+          on_command(m.twist().linear().x(), m.twist().angular().z());
+        });
+  } else {
+    cmd_sub_ = n.create_subscription<geometry_msgs::msg::Twist>(
+        "cmd_vel", veer::qos::default_profile(),
+        [this](const geometry_msgs::msg::Twist& m) { on_command(m.linear().x(), m.angular().z()); });
+  }
+  nav_status_sub_ = n.create_subscription<veer_msgs::msg::NavigationStatus>(
+      "navigation_status", veer::qos::default_profile(),
+      [this](const veer_msgs::msg::NavigationStatus& m) {
+        if (m.state() != veer_msgs::msg::NavigationStatus_Constants::ABORTED) return;
+        sim_->abort(m.reason().empty() ? "the navigator aborted" : "the navigator aborted: " +
+                                                                        m.reason());
+        publish_status();
+      });
+
+  VEER_INFO(n.logger(), "world '" << sim_->world().name << "' from " << world_file_ << ": "
+                                  << sim_->world().obstacles.size() << " obstacles, "
+                                  << sim_->world().dynamic_obstacles.size() << " moving, goal ("
+                                  << sim_->world().goal.x << ", " << sim_->world().goal.y
+                                  << "), " << (lockstep_ ? "lockstep" : "real time"));
+
+  publish_static_transforms();
+  publish_clock();
+  publish_due(sim_->poll_due());
+  publish_obstacles();
+  publish_status();
+
+  if (!lockstep_) {
+    const double period_s = 1.0 / (config_.physics_rate_hz * real_time_factor_);
+    wall_start_ = veer::Clock::steady_now();
+    wall_timer_ = n.create_wall_timer(veer::Duration::from_seconds(period_s), [this] {
+      on_wall_tick();
+    });
+  }
+}
+
+void Simulator::declare_parameters() {
+  auto& p = node().parameters();
+  const auto positive = [](double hi) { return FloatingPointRange{1e-9, hi}; };
+  const auto non_negative = [](double hi) { return FloatingPointRange{0.0, hi}; };
+
+  world_file_ = p.declare<std::string>("world_file", "", "World file to load (world-format.md).");
+  if (world_file_.empty()) {
+    throw veer::ConfigError(node().fqn() + ": parameter 'world_file' is required (a world YAML)");
+  }
+  lockstep_ = p.declare<bool>("lockstep", false,
+                              "Step only when the scenario runner says so (no timer of its own).");
+  real_time_factor_ = p.declare<double>("real_time_factor", 1.0,
+                                        "Sim seconds per wall second without lockstep.",
+                                        FloatingPointRange{0.01, 100.0});
+  config_.physics_rate_hz = p.declare<double>("physics_rate_hz", 100.0,
+                                              "Physics steps per sim second.",
+                                              FloatingPointRange{1.0, 10000.0});
+  config_.seed = static_cast<uint64_t>(p.declare<int64_t>(
+      "seed", 0, "Seed of the laser and odometry noise.", IntegerRange{0, INT64_MAX}));
+  fake_localization_ = p.declare<bool>(
+      "fake_localization", false,
+      "Publish map -> odom so that map -> base_link is the ground truth (no SLAM or AMCL).");
+  map_frame_ = p.declare<std::string>("map_frame", "map", "The world's frame.");
+  odom_frame_ = p.declare<std::string>("odom_frame", "odom", "The odometry frame.");
+  base_frame_ = p.declare<std::string>("base_frame", "base_link", "The robot's frame.");
+  laser_frame_ = p.declare<std::string>("laser_frame", "laser", "The laser's frame.");
+  p.declare<bool>("cmd_vel_stamped", false, "Read cmd_vel as TwistStamped instead of Twist.");
+  obstacles_period_s_ = 1.0 / p.declare<double>("obstacles_rate_hz", 2.0,
+                                                 "Rate of sim/obstacles markers.", positive(100.0));
+
+  // The robot: footprint and limits (defaults: the paper's robot).
+  auto& r = config_.robot;
+  const auto paper = veer::sim::RobotConfig::paper();
+  const auto& paper_poly = std::get<veer::sim::Polygon>(paper.footprint).points;
+  std::vector<double> paper_flat;
+  for (const auto& pt : paper_poly) {
+    paper_flat.push_back(pt.x());
+    paper_flat.push_back(pt.y());
+  }
+  const auto flat = p.declare<std::vector<double>>(
+      "robot.footprint", paper_flat,
+      "Footprint polygon in base_link as [x0, y0, x1, y1, ...] (at least 3 points).");
+  const double radius = p.declare<double>(
+      "robot.radius", 0.0, "When positive, a round footprint of this radius (m) instead.",
+      non_negative(10.0));
+  if (radius > 0.0) {
+    r.footprint = veer::sim::Circle{{0.0, 0.0}, radius};
+  } else {
+    if (flat.size() % 2 != 0 || flat.size() < 6) {
+      throw veer::ConfigError(node().fqn() + ": 'robot.footprint' needs an even number of values "
+                              "for at least 3 points, got " + std::to_string(flat.size()));
+    }
+    veer::sim::Polygon poly;
+    for (size_t i = 0; i < flat.size(); i += 2) poly.points.emplace_back(flat[i], flat[i + 1]);
+    r.footprint = poly;
+  }
+  r.max_v = p.declare<double>("robot.max_v", paper.max_v, "Top forward speed (m/s).", positive(kBig));
+  r.min_v = p.declare<double>("robot.min_v", paper.min_v, "Top reverse speed, <= 0 (m/s).",
+                              FloatingPointRange{-kBig, 0.0});
+  r.max_w = p.declare<double>("robot.max_w", paper.max_w, "Top turn rate (rad/s).", positive(kBig));
+  r.max_acc_v = p.declare<double>("robot.max_acc_v", paper.max_acc_v,
+                                  "Largest rise in |v| (m/s^2).", positive(kBig));
+  r.max_dec_v = p.declare<double>("robot.max_dec_v", paper.max_dec_v,
+                                  "Largest fall in |v|, braking (m/s^2).", positive(kBig));
+  r.max_acc_w = p.declare<double>("robot.max_acc_w", paper.max_acc_w,
+                                  "Largest change in w (rad/s^2).", positive(kBig));
+  r.cmd_timeout_s = p.declare<double>("robot.cmd_timeout_s", 0.5,
+                                      "Without a command for this long the base brakes (s).",
+                                      positive(60.0));
+
+  // The laser (defaults: the SICK NAV245).
+  auto& l = config_.laser;
+  const auto nav = veer::sim::LaserConfig::sick_nav245();
+  l.angle_min = p.declare<double>("laser.angle_min", nav.angle_min, "First beam (rad).",
+                                  FloatingPointRange{-2 * kPi, 2 * kPi});
+  l.angle_max = p.declare<double>("laser.angle_max", nav.angle_max, "Last beam (rad).",
+                                  FloatingPointRange{-2 * kPi, 2 * kPi});
+  l.beams = static_cast<int>(p.declare<int64_t>("laser.beams", nav.beams, "Beams per scan.",
+                                                IntegerRange{1, 100000}));
+  l.range_min = p.declare<double>("laser.range_min", nav.range_min, "Nearest range (m).",
+                                  non_negative(kBig));
+  l.range_max = p.declare<double>("laser.range_max", nav.range_max, "Farthest range (m).",
+                                  positive(kBig));
+  l.rate_hz = p.declare<double>("laser.rate_hz", nav.rate_hz, "Scans per second.", positive(1000.0));
+  l.noise_stddev = p.declare<double>("laser.noise_stddev", nav.noise_stddev,
+                                     "Gaussian range noise, one sigma (m).", non_negative(10.0));
+  l.dropout_probability = p.declare<double>("laser.dropout_probability", 0.0,
+                                            "Chance that a beam returns nothing (NaN).",
+                                            FloatingPointRange{0.0, 1.0});
+  const double lx = p.declare<double>("laser.x", 0.0, "Laser mount in base_link, x (m).",
+                                      FloatingPointRange{-10.0, 10.0});
+  const double ly = p.declare<double>("laser.y", 0.0, "Laser mount in base_link, y (m).",
+                                      FloatingPointRange{-10.0, 10.0});
+  laser_z_ = p.declare<double>("laser.z", 0.2, "Laser height above base_link (m), for tf only.",
+                               FloatingPointRange{-10.0, 10.0});
+  const double lyaw = p.declare<double>("laser.yaw", 0.0, "Laser mount yaw (rad).",
+                                        FloatingPointRange{-2 * kPi, 2 * kPi});
+  l.mount = Eigen::Vector3d(lx, ly, lyaw);
+
+  // Odometry.
+  config_.odometry_rate_hz = p.declare<double>("odometry.rate_hz", 50.0,
+                                               "odom messages per second.", positive(10000.0));
+  config_.odometry.v_stddev_per_mps = p.declare<double>(
+      "odometry.v_noise", 0.0, "Gaussian noise on v, stddev per m/s of speed.", non_negative(1.0));
+  config_.odometry.w_stddev_per_radps = p.declare<double>(
+      "odometry.w_noise", 0.0, "Gaussian noise on w, stddev per rad/s.", non_negative(1.0));
+  config_.odometry.slip_fraction = p.declare<double>(
+      "odometry.slip", 0.0, "Systematic under-reading of translation, e.g. 0.02.",
+      FloatingPointRange{0.0, 0.99});
+}
+
+void Simulator::on_command(double v, double w) {
+  if (!std::isfinite(v) || !std::isfinite(w)) {
+    VEER_WARN(node().logger(), "cmd_vel: ignoring a non-finite command (v " << v << ", w " << w
+                                                                           << ")");
+    return;
+  }
+  received_v_ = v;
+  received_w_ = w;
+  sim_->set_command(v, w);
+}
+
+bool Simulator::step() {
+  if (sim_->finished()) return false;
+  const auto events = sim_->step();
+  node().context().time_source()->set_sim_time(veer::Time{sim_->time_ns()});
+  publish_clock();
+  publish_due(events);
+  if (sim_->time() + 1e-9 >= next_obstacles_t_) publish_obstacles();
+  if (sim_->outcome() != last_outcome_ || sim_->time() + 1e-9 >= next_status_t_) publish_status();
+  return !sim_->finished();
+}
+
+void Simulator::on_wall_tick() {
+  // Catch up with the wall clock, a few steps at most, so that a stall does not turn into a
+  // burst of steps.
+  const double elapsed = (veer::Clock::steady_now() - wall_start_).seconds() * real_time_factor_;
+  const auto target = static_cast<int64_t>(elapsed * config_.physics_rate_hz);
+  for (int i = 0; i < 10 && wall_steps_ < target; ++i, ++wall_steps_) {
+    if (!step()) {
+      wall_timer_->cancel();
+      return;
+    }
+  }
+  if (wall_steps_ < target) wall_steps_ = target;  // Give up on the backlog.
+}
+
+void Simulator::publish_due(const veer::sim::StepEvents& events) {
+  if (events.odometry) publish_odometry();
+  if (events.scan) publish_scan();
+}
+
+void Simulator::publish_clock() {
+  rosgraph_msgs::msg::Clock m;
+  const veer::Time t{sim_->time_ns()};
+  m.clock().sec(t.sec());
+  m.clock().nanosec(t.nanosec());
+  clock_pub_->publish(m);
+}
+
+void Simulator::publish_odometry() {
+  const veer::Time t{sim_->time_ns()};
+  const auto& odo = sim_->odometry();
+  nav_msgs::msg::Odometry m;
+  fill_odometry(m, t, odom_frame_, base_frame_, odo.pose(), odo.v(), odo.w());
+  // A diagonal covariance from the noise model: small but never zero, as robot bases report.
+  auto pose_cov = m.pose().covariance();
+  auto twist_cov = m.twist().covariance();
+  const auto& noise = config_.odometry;
+  const double sv = std::max(1e-3, noise.v_stddev_per_mps * std::abs(odo.v()));
+  const double sw = std::max(1e-3, noise.w_stddev_per_radps * std::abs(odo.w()));
+  for (int i : {0, 7, 14, 21, 28, 35}) pose_cov[i] = 1e-3;
+  for (int i : {0, 7, 14, 21, 28, 35}) twist_cov[i] = 1e-3;
+  twist_cov[0] = sv * sv;
+  twist_cov[35] = sw * sw;
+  m.pose().covariance(pose_cov);
+  m.twist().covariance(twist_cov);
+  odom_pub_->publish(m);
+
+  std::vector<veer::StampedTransform> tfs;
+  tfs.push_back(planar_transform(t, odom_frame_, base_frame_, odo.pose().x, odo.pose().y, 0.0,
+                                 odo.pose().yaw));
+  const Pose2D& truth = sim_->ground_truth();
+  if (fake_localization_) {
+    // map -> odom = map -> base_link (truth) * (odom -> base_link)^-1.
+    const Eigen::Isometry3d map_base =
+        planar_transform(t, "", "", truth.x, truth.y, 0.0, truth.yaw).transform;
+    veer::StampedTransform map_odom;
+    map_odom.stamp = t;
+    map_odom.parent_frame = map_frame_;
+    map_odom.child_frame = odom_frame_;
+    map_odom.transform = map_base * tfs.front().transform.inverse();
+    tfs.push_back(map_odom);
+  }
+  tf_->send(tfs);
+
+  nav_msgs::msg::Odometry gt;
+  fill_odometry(gt, t, map_frame_, base_frame_, truth, sim_->robot().v(), sim_->robot().w());
+  truth_pub_->publish(gt);
+}
+
+void Simulator::publish_scan() {
+  const veer::Time t{sim_->time_ns()};
+  const auto scan = sim_->scan();
+  const auto& c = config_.laser;
+  sensor_msgs::msg::LaserScan m;
+  stamp(m.header(), t, laser_frame_);
+  m.angle_min(static_cast<float>(scan.angle_min));
+  m.angle_max(static_cast<float>(scan.angle_min + scan.angle_increment * (c.beams - 1)));
+  m.angle_increment(static_cast<float>(scan.angle_increment));
+  // The simulated laser takes all its beams at once.
+  m.time_increment(0.0f);
+  m.scan_time(static_cast<float>(1.0 / c.rate_hz));
+  m.range_min(static_cast<float>(c.range_min));
+  m.range_max(static_cast<float>(c.range_max));
+  m.ranges(scan.ranges);
+  scan_pub_->publish(m);
+}
+
+void Simulator::publish_static_transforms() {
+  const auto& mount = config_.laser.mount;
+  tf_static_->send(planar_transform(veer::Time{0}, base_frame_, laser_frame_, mount.x(), mount.y(),
+                                    laser_z_, mount.z()));
+}
+
+void Simulator::publish_obstacles() {
+  next_obstacles_t_ = sim_->time() + obstacles_period_s_;
+  using visualization_msgs::msg::Marker;
+  namespace K = visualization_msgs::msg::Marker_Constants;
+  const veer::Time t{sim_->time_ns()};
+  visualization_msgs::msg::MarkerArray array;
+  int id = 0;
+  auto add_shape = [&](const veer::sim::Shape& shape, const std::string& ns, float r, float g,
+                       float b) {
+    Marker m;
+    stamp(m.header(), t, map_frame_);
+    m.ns(ns);
+    m.id(id++);
+    m.action(K::ADD);
+    m.pose().orientation().w(1.0);
+    m.color().r(r);
+    m.color().g(g);
+    m.color().b(b);
+    m.color().a(0.9f);
+    if (const auto* c = std::get_if<veer::sim::Circle>(&shape)) {
+      m.type(K::CYLINDER);
+      m.pose().position().x(c->center.x());
+      m.pose().position().y(c->center.y());
+      m.pose().position().z(0.25);
+      m.scale().x(2.0 * c->radius);
+      m.scale().y(2.0 * c->radius);
+      m.scale().z(0.5);
+    } else {
+      m.type(K::LINE_STRIP);
+      m.scale().x(0.03);
+      const auto& pts = std::get<veer::sim::Polygon>(shape).points;
+      std::vector<geometry_msgs::msg::Point> line;
+      for (size_t i = 0; i <= pts.size(); ++i) {
+        geometry_msgs::msg::Point q;
+        q.x(pts[i % pts.size()].x());
+        q.y(pts[i % pts.size()].y());
+        line.push_back(q);
+      }
+      m.points(line);
+    }
+    array.markers().push_back(m);
+  };
+  for (const auto& s : sim_->index().static_shapes()) add_shape(s, "static", 0.5f, 0.5f, 0.5f);
+  for (const auto& s : sim_->index().moving_shapes()) add_shape(s, "moving", 0.9f, 0.4f, 0.1f);
+  obstacles_pub_->publish(array);
+}
+
+void Simulator::publish_status() {
+  next_status_t_ = sim_->time() + 1.0;
+  if (sim_->outcome() != last_outcome_) {
+    if (sim_->outcome() == Outcome::Succeeded) {
+      VEER_INFO(node().logger(), "run ended at " << sim_->time() << " s: "
+                                                 << veer::sim::to_string(sim_->outcome()) << ": "
+                                                 << sim_->outcome_reason());
+    } else {
+      VEER_WARN(node().logger(), "run ended at " << sim_->time() << " s: "
+                                                 << veer::sim::to_string(sim_->outcome()) << ": "
+                                                 << sim_->outcome_reason());
+    }
+    last_outcome_ = sim_->outcome();
+  }
+  veer_msgs::msg::SimulationStatus m;
+  stamp(m.header(), veer::Time{sim_->time_ns()}, map_frame_);
+  m.world(sim_->world().name);
+  m.outcome(status_code(sim_->outcome()));
+  m.reason(sim_->outcome_reason());
+  m.distance_to_goal(sim_->distance_to_goal());
+  m.clearance(sim_->clearance());
+  m.min_clearance(sim_->min_clearance());
+  m.path_length(sim_->path_length());
+  status_pub_->publish(m);
+}
+
+}  // namespace veer_sim
+
+VEER_REGISTER_COMPONENT(veer_sim::Simulator)
