@@ -40,4 +40,4 @@ go_to_goal:
     max_v: 0.6
     max_w: 1.0
     corridor_half_width: 0.3
-    stop_distance: 0.6
+    stop_distance: 1.0

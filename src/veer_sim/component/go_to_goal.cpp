@@ -9,6 +9,7 @@
 //             navigation_status (veer_msgs/NavigationStatus), default QoS.
 // Parameters: declared at the top of the constructor, one line each.
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
@@ -98,7 +99,9 @@ class GoToGoal : public veer::Component {
     }
     blocked_now_ = false;
     for (size_t i = 0; i < n; ++i) {
-      const float r = m.ranges()[i];
+      float r = m.ranges()[i];
+      // REP 117: -inf is something nearer than range_min, +inf nothing within range_max.
+      if (r == -std::numeric_limits<float>::infinity()) r = m.range_min();
       if (!std::isfinite(r) || r < m.range_min() || r > m.range_max()) continue;
       const double a = m.angle_min() + static_cast<double>(i) * m.angle_increment();
       const Eigen::Vector3d q = base_laser * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);

@@ -1,0 +1,223 @@
+"""veer scenario run | suite end to end: outcomes, result files, robot profiles, determinism."""
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "cli"))
+from veer_test_support import REPO, DomainLease, veer  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+WORLDS = os.path.join(HERE, "worlds")
+BARN = os.path.join(REPO, "..", "shared", "data", "barn", "barn_000.yaml")
+
+RESULT_KEYS = ["outcome", "time_to_goal_s", "path_length_m", "min_clearance_m", "collisions",
+               "mean_speed_mps", "max_speed_mps", "barn_score", "seed"]
+TRAJECTORY_COLUMNS = ["t", "x", "y", "yaw", "x_est", "y_est", "yaw_est", "v_cmd", "w_cmd", "v",
+                      "w"]
+
+
+def world(name):
+    return os.path.join(WORLDS, name + ".yaml")
+
+
+class ScenarioTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="veer-scenario-")
+        self.env = dict(os.environ)
+        # Lockstep runs keep their topics in the process; nothing goes on any network.
+        self.env.pop("ROS_DOMAIN_ID", None)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def run_world(self, path, *args, out=None, report=False, env=None, timeout=120):
+        out = out or os.path.join(self.tmp.name, os.path.basename(path).split(".")[0])
+        cmd = ["scenario", "run", path, "--out", out] + list(args)
+        if not report:
+            cmd.append("--no-report")
+        proc = veer(cmd, env or self.env, timeout=timeout)
+        result = None
+        if os.path.exists(os.path.join(out, "result.json")):
+            with open(os.path.join(out, "result.json")) as f:
+                result = json.load(f)
+        return proc, result, out
+
+    def read_trajectory(self, out):
+        with open(os.path.join(out, "trajectory.csv")) as f:
+            return list(csv.DictReader(f))
+
+    def test_a_trivially_reachable_goal_succeeds(self):
+        proc, r, out = self.run_world(world("reachable"), report=True)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        for key in RESULT_KEYS:
+            self.assertIn(key, r)
+        self.assertEqual(r["outcome"], "succeeded")
+        self.assertEqual(r["collisions"], 0)
+        self.assertIsNone(r["barn_score"], "no reference_path_length in this world")
+        # 1.75 m from the start to the tolerance circle, straight ahead.
+        self.assertAlmostEqual(r["path_length_m"], 1.75, delta=0.05)
+        self.assertGreater(r["time_to_goal_s"], 1.75 / 0.6)
+        self.assertLessEqual(r["max_speed_mps"], 0.6 + 1e-9)
+        self.assertGreater(r["min_clearance_m"], 0.5)
+        rows = self.read_trajectory(out)
+        self.assertEqual(list(rows[0].keys()), TRAJECTORY_COLUMNS)
+        # 20 rows a sim second, from t = 0 to the end.
+        self.assertEqual(float(rows[0]["t"]), 0.0)
+        self.assertAlmostEqual(float(rows[-1]["t"]), r["time_to_goal_s"], delta=0.051)
+        self.assertAlmostEqual(float(rows[1]["t"]), 0.05, delta=1e-9)
+        self.assertTrue(all(abs(float(row["y"]) - 2.0) < 1e-6 for row in rows))
+        for name in ("report.png", "report.svg"):
+            self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
+        with open(os.path.join(out, "world.json")) as f:
+            self.assertEqual(len(json.load(f)["static_obstacles"]), 4, "the four walls")
+        self.assertIn("robot_paper.yaml", r["parameter_files"][0])
+
+    def test_an_unreachable_goal_is_aborted_by_the_stack(self):
+        proc, r, _ = self.run_world(world("unreachable"))
+        self.assertEqual(proc.returncode, 3, proc.stderr)
+        self.assertEqual(r["outcome"], "aborted")
+        self.assertIn("blocked", r["reason"])
+        self.assertIsNone(r["time_to_goal_s"])
+        self.assertEqual(r["collisions"], 0)
+
+    def test_driving_into_a_wall_is_a_collision(self):
+        params = [os.path.join(REPO, "params", "robot_paper.yaml"),
+                  os.path.join(HERE, "ram_the_wall.yaml")]
+        proc, r, out = self.run_world(world("unreachable"), "--params", *params)
+        self.assertEqual(proc.returncode, 3, proc.stderr)
+        self.assertEqual(r["outcome"], "collided")
+        self.assertEqual(r["collisions"], 1)
+        self.assertEqual(r["min_clearance_m"], 0.0)
+        self.assertIn("obstacle 0", r["reason"])
+        with open(os.path.join(out, "world.json")) as f:
+            w = json.load(f)
+        # The front edge (0.25 m ahead) meets the segment's face at x = 2.9.
+        self.assertAlmostEqual(w["collision"]["x"], 2.65, delta=0.01)
+
+    def test_a_moving_obstacle_that_hits_the_robot_is_a_collision(self):
+        proc, r, _ = self.run_world(world("head_on"))
+        self.assertEqual(proc.returncode, 3, proc.stderr)
+        self.assertEqual(r["outcome"], "collided")
+        self.assertIn("moving obstacle 0", r["reason"])
+
+    def test_a_far_goal_times_out(self):
+        proc, r, out = self.run_world(world("far_goal"))
+        self.assertEqual(proc.returncode, 3, proc.stderr)
+        self.assertEqual(r["outcome"], "timed_out")
+        self.assertAlmostEqual(r["sim_time_s"], 3.0, delta=1e-9)
+        rows = self.read_trajectory(out)
+        self.assertAlmostEqual(float(rows[-1]["t"]), 3.0, delta=1e-9)
+        self.assertGreater(float(rows[-1]["x"]), 1.5, "it was on its way")
+
+    def test_the_same_seed_gives_the_same_run_under_load(self):
+        args = ["--seed", "42"]
+        _, idle, idle_out = self.run_world(world("busy_room"), *args,
+                                           out=os.path.join(self.tmp.name, "idle"))
+        burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+                   for _ in range(3)]
+        try:
+            _, loaded, loaded_out = self.run_world(world("busy_room"), *args,
+                                                   out=os.path.join(self.tmp.name, "loaded"))
+        finally:
+            for b in burners:
+                b.kill()
+                b.wait()
+        with open(os.path.join(idle_out, "trajectory.csv")) as f:
+            a = f.read()
+        with open(os.path.join(loaded_out, "trajectory.csv")) as f:
+            b = f.read()
+        self.assertGreater(len(a.splitlines()), 50)
+        self.assertEqual(a, b, "the trajectory depends on the machine's load")
+        for key in RESULT_KEYS:
+            self.assertEqual(idle[key], loaded[key], key)
+        # The noise is real: another seed drives another trajectory.
+        _, _, other_out = self.run_world(world("busy_room"), "--seed", "43",
+                                         out=os.path.join(self.tmp.name, "other"))
+        with open(os.path.join(other_out, "trajectory.csv")) as f:
+            self.assertNotEqual(a, f.read())
+
+    def test_a_barn_world_drives_the_barn_robot_without_a_flag(self):
+        if not os.path.exists(BARN):
+            self.skipTest("no shared BARN data at " + BARN)
+        proc, r, out = self.run_world(BARN)
+        self.assertIn(proc.returncode, (0, 3), proc.stderr)
+        self.assertIn("robot_barn.yaml", r["parameter_files"][0])
+        self.assertEqual(r["robot_profile"], "barn")
+        self.assertIsNotNone(r["barn_score"])
+        self.assertGreaterEqual(r["barn_score"], 0.0)
+        self.assertLessEqual(r["barn_score"], 0.5)
+        with open(os.path.join(out, "world.json")) as f:
+            footprint = json.load(f)["footprint"]
+        xs = [p[0] for p in footprint]
+        self.assertAlmostEqual(max(xs) - min(xs), 0.508, places=6)
+
+    def test_bad_input_is_named(self):
+        bad = os.path.join(self.tmp.name, "bad.yaml")
+        with open(bad, "w") as f:
+            f.write("name: bad\nrobot:\n  start: {x: 1, y: 1, yaw: 0}\ngoal: {x: 2, y: 2}\n"
+                    "obstacles:\n  - {type: blob, x: 1}\n")
+        proc, r, _ = self.run_world(bad)
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn("bad.yaml:6: 'obstacles[0].type'", proc.stderr)
+        self.assertIsNone(r)
+        proc, _, _ = self.run_world(os.path.join(self.tmp.name, "missing.yaml"))
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn("missing.yaml", proc.stderr)
+        proc, _, _ = self.run_world(world("reachable"), "--params",
+                                    os.path.join(self.tmp.name, "nope.yaml"))
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn("nope.yaml", proc.stderr)
+        typo = os.path.join(self.tmp.name, "typo.yaml")
+        with open(typo, "w") as f:
+            f.write("simulator:\n  ros__parameters:\n    robot:\n      max_vel: 1.0\n")
+        proc, _, _ = self.run_world(world("reachable"), "--params", typo)
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn("robot.max_vel", proc.stderr)
+
+    def test_realtime_runs_against_the_clock_over_dds(self):
+        lease = DomainLease()
+        try:
+            proc, r, _ = self.run_world(world("reachable"), "--realtime", env=lease.env)
+        finally:
+            lease.release()
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        self.assertEqual(r["mode"], "realtime")
+        self.assertEqual(r["outcome"], "succeeded")
+        # Real time: the wall clock ran at least as long as the sim clock, less a step.
+        self.assertGreater(r["wall_time_s"], r["sim_time_s"] - 0.1)
+
+    def test_a_suite_writes_the_summary(self):
+        out = os.path.join(self.tmp.name, "suite")
+        pattern = os.path.join(WORLDS, "[fhru]*.yaml")  # far_goal, head_on, reachable, unreachable
+        proc = veer(["scenario", "suite", pattern, "--jobs", "2", "--out", out], self.env,
+                    timeout=300)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        self.assertEqual(s["runs"], 4)
+        self.assertAlmostEqual(s["success_rate"], 0.25)
+        self.assertAlmostEqual(s["collision_rate"], 0.25)
+        self.assertAlmostEqual(s["timeout_rate"], 0.25)
+        self.assertAlmostEqual(s["abort_rate"], 0.25)
+        self.assertIsNone(s["mean_barn_score"])
+        self.assertGreater(s["mean_time_s"], 0.0)
+        with open(os.path.join(out, "summary.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 1)
+        self.assertEqual(rows[0]["runs"], "4")
+        with open(os.path.join(out, "runs.csv")) as f:
+            runs = list(csv.DictReader(f))
+        self.assertEqual(sorted(r["outcome"] for r in runs),
+                         ["aborted", "collided", "succeeded", "timed_out"])
+        proc = veer(["scenario", "suite", os.path.join(self.tmp.name, "none*.yaml"), "--out", out],
+                    self.env)
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn("no world files", proc.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
