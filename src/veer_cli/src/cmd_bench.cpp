@@ -7,19 +7,28 @@
 
 #include "bench_pubsub.hpp"
 #include "commands.hpp"
+#include "veer_runtime/component_loader.hpp"
 #include "veer_runtime/error.hpp"
 
 namespace veer::cli {
 
 namespace {
 
-// Runs the Google Benchmark program `program` installed beside veer, with `args`.
+// Runs the Google Benchmark program `program` from the bin folder of an install prefix (a
+// colcon install keeps each package under its own prefix), with `args`.
 [[noreturn]] void exec_benchmark(const std::string& program, std::vector<std::string> args) {
-  const auto self = std::filesystem::read_symlink("/proc/self/exe");
-  const auto path = self.parent_path() / program;
-  if (!std::filesystem::exists(path)) {
-    throw Error(program + " is not installed beside veer (" + path.string() +
-                "); it is built when libbenchmark-dev is present");
+  std::filesystem::path path;
+  const ComponentLoader loader;
+  for (const auto& prefix : loader.prefixes()) {
+    const auto candidate = std::filesystem::path(prefix) / "bin" / program;
+    if (std::filesystem::exists(candidate)) {
+      path = candidate;
+      break;
+    }
+  }
+  if (path.empty()) {
+    throw Error(program + " is not installed in any prefix (is the workspace sourced? it is "
+                "built when libbenchmark-dev is present)");
   }
   args.insert(args.begin(), path.string());
   std::vector<char*> argv;
