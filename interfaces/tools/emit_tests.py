@@ -137,6 +137,19 @@ class FillCode:
                 self.field(expression, field, values[field.name], indent)
 
 
+def _carries_data(info, types):
+    """Whether a sample can differ from the default: false for std_msgs/Empty and for types
+    whose only fields are single messages that carry nothing (a request of std_msgs/Empty)."""
+    if info.is_empty():
+        return False
+    for f in info.fields:
+        if f.container != 'None' or not f.nested_type or f.nested_type not in types:
+            return True
+        if _carries_data(types[f.nested_type], types):
+            return True
+    return False
+
+
 def _test(info, types):
     values = SampleValues(types).message(info)
     fill = FillCode(types)
@@ -144,7 +157,7 @@ def _test(info, types):
     body = '\n'.join(fill.lines)
     yaml = cpp_string(yaml_flow(values))
     name = info.identifier
-    differs = 'false' if info.is_empty() else 'true'
+    differs = 'true' if _carries_data(info, types) else 'false'
     return f"""
 namespace {{
 {info.cpp_name} sample_{name}() {{

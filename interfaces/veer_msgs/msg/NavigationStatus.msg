@@ -30,3 +30,9 @@ geometry_msgs/PoseStamped goal
 
 # Remaining path length to the goal [m].
 float64 distance_remaining
+
+# Time since the goal was accepted [s].
+float64 time_elapsed
+
+# Recoveries run for this goal so far.
+uint16 recoveries

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <yaml-cpp/yaml.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -186,7 +189,13 @@ TEST(ShippedLaunchFilesTest, AllLoad) {
     const std::string path = entry.path().string();
     if (path.size() < 12 || path.compare(path.size() - 12, 12, ".launch.yaml") != 0) continue;
     SCOPED_TRACE(path);
-    const LaunchDescription launch = load_launch_file(path, {}, [&](const std::string& package) {
+    // Arguments without a default (a scenario stack's `world`) get a stand-in value.
+    std::map<std::string, std::string> args;
+    for (const YAML::Node& action : YAML::LoadFile(path)["launch"]) {
+      const YAML::Node arg = action["arg"];
+      if (arg && !arg["default"]) args[arg["name"].as<std::string>()] = "stand-in";
+    }
+    const LaunchDescription launch = load_launch_file(path, args, [&](const std::string& package) {
       const fs::path share = root / "src" / package;
       return fs::is_directory(share) ? share.string() : std::string();
     });

@@ -6,7 +6,7 @@
 //
 // Topics:     subscribes goal_pose (geometry_msgs/PoseStamped), scan (sensor_msgs/LaserScan,
 //             sensor data QoS), tf and tf_static; publishes cmd_vel (geometry_msgs/Twist) and
-//             navigation_status (veer_msgs/NavigationStatus), default QoS.
+//             navigation/status (veer_msgs/NavigationStatus), default QoS.
 // Parameters: declared at the top of the constructor, one line each.
 #include <cmath>
 #include <limits>
@@ -55,7 +55,7 @@ class GoToGoal : public veer::Component {
     listener_ = std::make_unique<veer::TransformListener>(n, buffer_);
     cmd_pub_ = n.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", veer::qos::default_profile());
     status_pub_ = n.create_publisher<veer_msgs::msg::NavigationStatus>(
-        "navigation_status", veer::qos::default_profile());
+        "navigation/status", veer::qos::default_profile());
     goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
         "goal_pose", veer::qos::default_profile(),
         [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });

@@ -113,7 +113,7 @@ Simulator::Simulator(const veer::ComponentOptions& options) : veer::Component(op
         [this](const geometry_msgs::msg::Twist& m) { on_command(m.linear().x(), m.angular().z()); });
   }
   nav_status_sub_ = n.create_subscription<veer_msgs::msg::NavigationStatus>(
-      "navigation_status", veer::qos::default_profile(),
+      "navigation/status", veer::qos::default_profile(),
       [this](const veer_msgs::msg::NavigationStatus& m) {
         if (m.state() != veer_msgs::msg::NavigationStatus_Constants::ABORTED) return;
         sim_->abort(m.reason().empty() ? "the navigator aborted" : "the navigator aborted: " +

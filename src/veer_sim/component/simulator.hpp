@@ -3,7 +3,7 @@
 //
 // Topics (names relative, so they follow the namespace and remappings):
 //   subscribes cmd_vel            geometry_msgs/Twist (TwistStamped with cmd_vel_stamped), default QoS
-//              navigation_status  veer_msgs/NavigationStatus: ABORTED ends the run as aborted
+//              navigation/status  veer_msgs/NavigationStatus: ABORTED ends the run as aborted
 //   publishes  clock              rosgraph_msgs/Clock, best effort keep last 1, every step
 //              odom               nav_msgs/Odometry (odom -> base_link), default QoS
 //              tf                 odom -> base_link (and map -> odom with fake_localization)

@@ -55,7 +55,7 @@ struct Probe {
         [this](const visualization_msgs::msg::MarkerArray& m) { marker_count = m.markers().size(); });
     listener = std::make_unique<veer::TransformListener>(node, buffer);
     cmd = node.create_publisher<geometry_msgs::msg::Twist>("/cmd_vel", veer::qos::default_profile());
-    nav = node.create_publisher<veer_msgs::msg::NavigationStatus>("/navigation_status",
+    nav = node.create_publisher<veer_msgs::msg::NavigationStatus>("/navigation/status",
                                                                   veer::qos::default_profile());
   }
   void send(double v, double w) {
