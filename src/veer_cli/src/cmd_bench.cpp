@@ -65,11 +65,22 @@ void add_bench_commands(CLI::App& root, int& rc) {
   pubsub->add_option("--count", o.count, "Internal.")->group("");
   pubsub->callback([&] { rc = run_pubsub_bench(o); });
 
-  auto* sim = bench->add_subcommand(
-      "sim", "Simulator: laser ray casting (grid index vs all obstacles) and physics steps, on "
-             "BARN worlds. Extra arguments go to Google Benchmark (e.g. --benchmark_filter=Scan).");
-  sim->allow_extras();
-  sim->callback([sim] { exec_benchmark("veer_sim_bench", sim->remaining()); });
+  // The benchmark programs of the algorithm packages; extra arguments go to them.
+  const std::vector<std::pair<std::string, std::string>> programs = {
+      {"sim", "Simulator: laser ray casting (grid index vs all obstacles) and physics steps on "
+              "BARN worlds (Google Benchmark)."},
+      {"costmap", "Costmap: scan insertion into the octree vs OctoMap's own and a plain grid, "
+                  "incremental vs full inflation, a full local update (Google Benchmark)."},
+      {"dwa", "DWA: one control cycle with the distance field vs the straightforward search "
+              "(Google Benchmark)."},
+  };
+  for (const auto& [name, help] : programs) {
+    auto* sub = bench->add_subcommand(name, help + " Extra arguments go to the program.");
+    sub->allow_extras();
+    sub->callback([sub, program = "veer_" + name + "_bench"] {
+      exec_benchmark(program, sub->remaining());
+    });
+  }
 }
 
 }  // namespace veer::cli
