@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.16)
+project(veer_dwa VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra -Werror=return-type)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(veer_core REQUIRED)
+
+# The library: pure C++, no DDS.
+file(GLOB VEER_DWA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(veer_dwa SHARED ${VEER_DWA_SOURCES})
+target_include_directories(veer_dwa PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(veer_dwa PUBLIC veer_core::veer_core Eigen3::Eigen)
+
+install(DIRECTORY include/ DESTINATION include)
+install(TARGETS veer_dwa EXPORT veer_dwaTargets
+  LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin)
+install(EXPORT veer_dwaTargets NAMESPACE veer_dwa:: DESTINATION share/veer_dwa/cmake)
+configure_file(cmake/veer_dwaConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/veer_dwaConfig.cmake @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/veer_dwaConfig.cmake DESTINATION share/veer_dwa/cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB VEER_DWA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
+  add_executable(veer_dwa_tests ${VEER_DWA_TESTS})
+  target_link_libraries(veer_dwa_tests PRIVATE veer_dwa GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(veer_dwa_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 120)
+endif()
+
+# The control-cycle benchmark, built when Google Benchmark (libbenchmark-dev) is found.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(veer_dwa_bench bench/dwa_bench.cpp)
+  target_link_libraries(veer_dwa_bench PRIVATE veer_dwa benchmark::benchmark)
+  set_target_properties(veer_dwa_bench PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+  install(TARGETS veer_dwa_bench RUNTIME DESTINATION bin)
+endif()

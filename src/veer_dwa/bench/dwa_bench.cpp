@@ -1,0 +1,124 @@
+// One DWA control cycle on a realistic local costmap: a 200 x 200 window of 0.05 m cells
+// (10 m x 10 m) holding a BARN-like field of posts, the paper's robot at the centre at
+// 0.5 m/s. The fast search (distance field, precomputed once a cycle, and the skip of steps
+// far from obstacles) runs beside the straightforward one (a brute-force cell search for
+// every disc of every step) on the same window; both must pick the same command.
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "veer_dwa/dwa.hpp"
+
+namespace {
+
+using namespace veer;
+using namespace veer::dwa;
+
+struct Scene {
+  core::GridGeometry geometry;
+  std::vector<uint8_t> costs;
+  core::CostmapView view() const { return core::CostmapView(geometry, "odom", costs.data()); }
+};
+
+const Scene& scene() {
+  static const Scene s = [] {
+    Scene s;
+    s.geometry.size_x = s.geometry.size_y = 200;
+    s.geometry.resolution = 0.05;
+    s.geometry.origin = {-5.0, -5.0};
+    s.costs.assign(200 * 200, 0);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> pos(-5.0, 5.0), radius(0.075, 0.15);
+    int placed = 0;
+    while (placed < 60) {
+      const double cx = pos(rng), cy = pos(rng), r = radius(rng);
+      if (std::hypot(cx, cy) < 0.8) continue;  // leave the robot room
+      ++placed;
+      for (int my = 0; my < 200; ++my) {
+        for (int mx = 0; mx < 200; ++mx) {
+          const Eigen::Vector2d c = s.geometry.map_to_world(mx, my);
+          if (std::hypot(c.x() - cx, c.y() - cy) <= r) s.costs[my * 200 + mx] = core::kLethalObstacle;
+        }
+      }
+    }
+    return s;
+  }();
+  return s;
+}
+
+const core::Footprint kFootprint =
+    core::Footprint::polygon({{0.25, 0.2}, {-0.25, 0.2}, {-0.25, -0.2}, {0.25, -0.2}});
+
+Dwa make_dwa(int samples) {
+  DwaConfig c;
+  c.v_samples = samples;
+  c.w_samples = samples;
+  c.sim_time = 2.0;
+  c.sim_dt = 0.05;
+  c.acc_v = 3.0;  // a window wide enough that the samples differ
+  c.acc_w = 6.0;
+  return Dwa(c, kFootprint);
+}
+
+const Pose2 kPose{0.0, 0.0, 0.4};
+const Eigen::Vector2d kTarget{4.0, 3.0};
+
+void BM_DistanceField(benchmark::State& state) {
+  const Dwa dwa = make_dwa(10);
+  DistanceField field;
+  for (auto _ : state) {
+    field.update(scene().view(), dwa.field_max_distance(0.05));
+    benchmark::DoNotOptimize(field.cell(100, 100));
+  }
+}
+
+void BM_CycleFast(benchmark::State& state) {
+  const int samples = static_cast<int>(state.range(0));
+  const Dwa dwa = make_dwa(samples);
+  DistanceField field;
+  int64_t trajectories = 0;
+  DwaResult r;
+  for (auto _ : state) {
+    // A cycle builds its field from the newest costmap, then searches.
+    field.update(scene().view(), dwa.field_max_distance(0.05));
+    r = dwa.compute(kPose, 0.5, 0.0, kTarget, field);
+    trajectories += r.candidates;
+  }
+  state.counters["trajectories"] = r.candidates;
+  state.counters["admissible"] = r.admissible;
+  state.counters["traj/s"] = benchmark::Counter(static_cast<double>(trajectories),
+                                                benchmark::Counter::kIsRate);
+}
+
+void BM_CycleStraightforward(benchmark::State& state) {
+  const int samples = static_cast<int>(state.range(0));
+  const Dwa dwa = make_dwa(samples);
+  // The result must equal the fast search's.
+  const DistanceField field(scene().view(), dwa.field_max_distance(0.05));
+  const DwaResult fast = dwa.compute(kPose, 0.5, 0.0, kTarget, field);
+  int64_t trajectories = 0;
+  DwaResult r;
+  for (auto _ : state) {
+    r = dwa.compute_reference(kPose, 0.5, 0.0, kTarget, scene().view());
+    trajectories += r.candidates;
+  }
+  if (r.v != fast.v || r.w != fast.w || r.admissible != fast.admissible) {
+    state.SkipWithError("the straightforward search picked another command");
+  }
+  state.counters["trajectories"] = r.candidates;
+  state.counters["traj/s"] = benchmark::Counter(static_cast<double>(trajectories),
+                                                benchmark::Counter::kIsRate);
+}
+
+// 20 x 20 = 400 trajectories (about DWB's default), 100 x 100 = 10,000 (the target).
+BENCHMARK(BM_DistanceField)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_CycleFast)->Arg(20)->Arg(100)->Unit(benchmark::kMicrosecond)->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_CycleStraightforward)->Arg(20)->Unit(benchmark::kMillisecond)->Repetitions(3)
+    ->Iterations(2)->ReportAggregatesOnly(true);
+
+}  // namespace
+
+BENCHMARK_MAIN();

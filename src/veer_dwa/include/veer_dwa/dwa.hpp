@@ -1,0 +1,163 @@
+// The Dynamic Window Approach (Fox, Burgard and Thrun 1997) exactly as the paper ("Obstacle
+// Avoidance for Autonomous Mobile Robots Based on Mapping Method") writes it, and fast:
+//
+//   window (eq. 2)       V_d = {(v, w) : |v - v0| <= a_v dt, |w - w0| <= a_w dt}
+//   admissible (eq. 1)   V_a = {(v, w) : v <= sqrt(2 dist(v, w) a_v), |w| <= sqrt(2 dist(v, w) a_w)}
+//   search space (eq. 3) V_r = V_s ∩ V_d ∩ V_a
+//   objective (eq. 4)    G = alpha heading + beta dist + gamma velocity, each term normalized
+//                        over the cycle's admissible candidates, maximized over V_r.
+//
+// Each candidate (v, w) is rolled forward as a circular arc over sim_time at sim_dt steps; at
+// every step the footprint (covered by a few discs, see FootprintDiscs) is checked against a
+// DistanceField of the local costmap, and optionally against the predicted positions of
+// moving obstacles at that step's time.
+//
+// Definitions (where the paper leaves them open, ours):
+// - dist(v, w) for admissibility is the distance travelled along the arc before the first
+//   pose in collision (the centre's arc length plus the circumscribed radius times the
+//   turned angle, so that turning in place counts); +inf when the whole horizon is free.
+//   Braking uses the deceleration limit a_v (max_dec_v) for v, a_w for w.
+// - heading is 1 - |angle| / pi, with `angle` between the robot's heading at the end of the
+//   arc (the last pose before any collision) and the direction from there to the target
+//   (the look-ahead point on the global plan, or the goal).
+// - dist for the score is the clearance: the smallest distance between the footprint and an
+//   obstacle along the arc, capped at clearance_cap.
+// - velocity is v.
+// - normalization divides each term by its largest value over the admissible candidates (a
+//   term that is zero for all of them contributes zero).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "veer_core/footprint.hpp"
+#include "veer_dwa/distance_field.hpp"
+
+namespace veer::dwa {
+
+struct DwaConfig {
+  // Velocity and acceleration limits of the robot (V_s and the window).
+  double max_v{0.6};      ///< m/s
+  double min_v{0.0};      ///< m/s, <= 0 to allow reversing
+  double max_w{1.0};      ///< rad/s
+  double acc_v{0.3};      ///< m/s^2, speeding up
+  double dec_v{0.3};      ///< m/s^2, braking (also used by eq. 1)
+  double acc_w{1.0};      ///< rad/s^2
+  double control_period{0.05};  ///< s, the window's dt (20 Hz)
+  // Sampling and rollout.
+  int v_samples{21};
+  int w_samples{41};
+  double sim_time{2.0};   ///< s
+  double sim_dt{0.05};    ///< s
+  // The objective (Table 1, case 1 by default).
+  double alpha{0.85};
+  double beta{0.15};
+  double gamma{0.1};
+  double clearance_cap{1.0};  ///< m, the dist term saturates here
+  // Moving obstacles: their predicted positions enter dist in space-time.
+  bool predict_moving_obstacles{false};
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+
+/// A planar pose in the costmap's frame.
+struct Pose2 {
+  double x{0.0}, y{0.0}, yaw{0.0};
+};
+
+/// A moving obstacle as the tracker sees it, in the costmap's frame: a disc moving at
+/// constant velocity from `position` at the cycle's time.
+struct MovingObstacle {
+  Eigen::Vector2d position{0.0, 0.0};
+  Eigen::Vector2d velocity{0.0, 0.0};
+  double radius{0.0};
+};
+
+/// The discs that cover a footprint: their centres in base_link and radii. A disc footprint
+/// is one disc; a polygon is covered by discs along its longer axis of its bounding box, each
+/// covering a slice of the box, so the cover contains the polygon.
+struct FootprintDiscs {
+  std::vector<Eigen::Vector2d> centres;
+  std::vector<double> radii;
+  double circumscribed_radius{0.0};  ///< Of the footprint itself.
+  double reach{0.0};                 ///< max over discs of |centre| + radius
+  static FootprintDiscs cover(const core::Footprint& footprint, int max_discs = 4);
+};
+
+/// One evaluated candidate.
+struct Candidate {
+  double v{0.0}, w{0.0};
+  bool admissible{false};
+  bool collides{false};          ///< Some pose of the horizon is in collision.
+  double collision_distance{0.0};  ///< dist(v, w) of eq. 1 (+inf when free)
+  double clearance{0.0};          ///< capped
+  double heading{0.0};            ///< in [0, 1]
+  double score{0.0};              ///< G, normalized; 0 when inadmissible
+  Pose2 end;                      ///< the last pose before any collision
+};
+
+struct DwaResult {
+  bool found{false};   ///< An admissible candidate exists.
+  double v{0.0}, w{0.0};  ///< The command: the best candidate, or braking when none.
+  int candidates{0};
+  int admissible{0};
+  Candidate best{};
+  std::string stop_reason;  ///< Why it brakes, when it does.
+};
+
+class Dwa {
+ public:
+  /// Throws std::invalid_argument on a bad config.
+  Dwa(DwaConfig config, const core::Footprint& footprint);
+
+  const DwaConfig& config() const { return config_; }
+  const FootprintDiscs& discs() const { return discs_; }
+
+  /// The window (eq. 2) intersected with the limits: [v_lo, v_hi] x [w_lo, w_hi].
+  struct Window {
+    double v_lo, v_hi, w_lo, w_hi;
+  };
+  Window window(double v0, double w0) const;
+
+  /// One control cycle: the robot at `pose` moving at (v0, w0), heading for `target`, with the
+  /// costmap's distance field and (when predict_moving_obstacles) the moving obstacles.
+  /// `max_v_now` caps v this cycle (e.g. to stop at the goal). When `all` is given it
+  /// receives every candidate.
+  DwaResult compute(const Pose2& pose, double v0, double w0, const Eigen::Vector2d& target,
+                    const DistanceField& field, const std::vector<MovingObstacle>& moving = {},
+                    std::optional<double> max_v_now = std::nullopt,
+                    std::vector<Candidate>* all = nullptr) const;
+
+  /// The same search done the straightforward way: no distance field, every disc of every
+  /// step measured by searching the costmap's cells (distance_brute_force), no shortcuts. It
+  /// gives the same result as compute(); the benchmark's baseline.
+  DwaResult compute_reference(const Pose2& pose, double v0, double w0,
+                              const Eigen::Vector2d& target, const core::CostmapView& view,
+                              const std::vector<MovingObstacle>& moving = {},
+                              std::optional<double> max_v_now = std::nullopt,
+                              std::vector<Candidate>* all = nullptr) const;
+
+  /// The poses of the arc (v, w) from `pose`, one per sim_dt, for /local_plan.
+  std::vector<Pose2> rollout(const Pose2& pose, double v, double w) const;
+
+  /// The cap of the DistanceField that compute() wants for a costmap of this resolution:
+  /// far enough that a step whose centre cell is beyond it needs no disc checked.
+  double field_max_distance(double resolution) const;
+
+ private:
+  template <class Distance>
+  DwaResult search(const Pose2& pose, double v0, double w0, const Eigen::Vector2d& target,
+                   const Distance& distance, bool shortcut, const std::vector<MovingObstacle>& moving,
+                   std::optional<double> max_v_now, std::vector<Candidate>* all) const;
+
+  DwaConfig config_;
+  FootprintDiscs discs_;
+  int steps_{0};
+};
+
+}  // namespace veer::dwa

@@ -1,0 +1,315 @@
+#include "veer_dwa/dwa.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace veer::dwa {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+void require(bool ok, const char* field, const char* reason) {
+  if (!ok) throw std::invalid_argument(std::string("DwaConfig.") + field + ": " + reason);
+}
+
+bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+// `n` values from lo to hi, both included (one value when they meet).
+std::vector<double> samples(double lo, double hi, int n, bool add_zero) {
+  std::vector<double> out;
+  if (!(hi > lo) || n <= 1) {
+    out.push_back(hi > lo ? 0.5 * (lo + hi) : lo);
+  } else {
+    for (int i = 0; i < n; ++i) out.push_back(lo + (hi - lo) * i / (n - 1));
+  }
+  // Straight ahead (w = 0) is always worth a look when the window holds it.
+  if (add_zero && lo < 0.0 && hi > 0.0 &&
+      std::none_of(out.begin(), out.end(), [](double x) { return x == 0.0; })) {
+    out.insert(std::upper_bound(out.begin(), out.end(), 0.0), 0.0);
+  }
+  return out;
+}
+
+// What the search asks of a distance source.
+struct FieldDistance {
+  const DistanceField& field;
+  double operator()(double x, double y) const { return field.at(x, y); }
+  bool on_grid(double x, double y) const {
+    int mx, my;
+    return field.geometry().world_to_map(x, y, mx, my);
+  }
+  double resolution() const { return field.geometry().resolution; }
+};
+
+struct BruteForceDistance {
+  const core::CostmapView& view;
+  double max_distance;
+  double operator()(double x, double y) const {
+    return distance_brute_force(view, x, y, max_distance);
+  }
+  bool on_grid(double, double) const { return false; }  // never used: no shortcut
+  double resolution() const { return view.resolution(); }
+};
+
+}  // namespace
+
+void DwaConfig::validate() const {
+  require(finite_positive(max_v), "max_v", "must be positive");
+  require(std::isfinite(min_v) && min_v <= 0.0, "min_v",
+          "must not be positive (0 forbids reversing)");
+  require(finite_positive(max_w), "max_w", "must be positive");
+  require(finite_positive(acc_v), "acc_v", "must be positive");
+  require(finite_positive(dec_v), "dec_v", "must be positive");
+  require(finite_positive(acc_w), "acc_w", "must be positive");
+  require(finite_positive(control_period), "control_period", "must be positive");
+  require(v_samples >= 1 && v_samples <= 10000, "v_samples", "must lie in [1, 10000]");
+  require(w_samples >= 1 && w_samples <= 10000, "w_samples", "must lie in [1, 10000]");
+  require(finite_positive(sim_dt), "sim_dt", "must be positive");
+  require(std::isfinite(sim_time) && sim_time >= sim_dt, "sim_time", "must be at least sim_dt");
+  require(std::isfinite(alpha) && alpha >= 0.0, "alpha", "must not be negative");
+  require(std::isfinite(beta) && beta >= 0.0, "beta", "must not be negative");
+  require(std::isfinite(gamma) && gamma >= 0.0, "gamma", "must not be negative");
+  require(alpha + beta + gamma > 0.0, "alpha", "alpha, beta and gamma must not all be zero");
+  require(finite_positive(clearance_cap), "clearance_cap", "must be positive");
+}
+
+FootprintDiscs FootprintDiscs::cover(const core::Footprint& footprint, int max_discs) {
+  FootprintDiscs d;
+  d.circumscribed_radius = footprint.circumscribed_radius();
+  if (footprint.is_circle()) {
+    d.centres.emplace_back(0.0, 0.0);
+    d.radii.push_back(footprint.circumscribed_radius());
+  } else {
+    double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
+    for (const auto& p : footprint.points()) {
+      x0 = std::min(x0, p.x());
+      y0 = std::min(y0, p.y());
+      x1 = std::max(x1, p.x());
+      y1 = std::max(y1, p.y());
+    }
+    const bool along_x = (x1 - x0) >= (y1 - y0);
+    const double length = along_x ? x1 - x0 : y1 - y0;
+    const double width = along_x ? y1 - y0 : x1 - x0;
+    // Equal slices of the box along its longer side (at most max_discs); each disc covers its
+    // slice's rectangle, so the discs cover the box and the polygon in it.
+    // Slices of half the width keep the discs' bulge past the sides small (about 3 %).
+    const int n = std::clamp(static_cast<int>(std::ceil(2.0 * length / std::max(width, 1e-9) - 1e-9)),
+                             1, std::max(1, max_discs));
+    const double slice = length / n;
+    const double r = 0.5 * std::hypot(slice, width);
+    for (int i = 0; i < n; ++i) {
+      const double a = (along_x ? x0 : y0) + (i + 0.5) * slice;
+      const double b = along_x ? 0.5 * (y0 + y1) : 0.5 * (x0 + x1);
+      d.centres.push_back(along_x ? Eigen::Vector2d(a, b) : Eigen::Vector2d(b, a));
+      d.radii.push_back(r);
+    }
+  }
+  for (size_t i = 0; i < d.centres.size(); ++i) {
+    d.reach = std::max(d.reach, d.centres[i].norm() + d.radii[i]);
+  }
+  return d;
+}
+
+Dwa::Dwa(DwaConfig config, const core::Footprint& footprint)
+    : config_((config.validate(), config)), discs_(FootprintDiscs::cover(footprint)) {
+  steps_ = std::max(1, static_cast<int>(std::lround(config_.sim_time / config_.sim_dt)));
+}
+
+double Dwa::field_max_distance(double resolution) const {
+  return config_.clearance_cap + discs_.reach + 2.0 * resolution;
+}
+
+Dwa::Window Dwa::window(double v0, double w0) const {
+  const DwaConfig& c = config_;
+  const double dt = c.control_period;
+  Window win;
+  // Braking lowers |v| at dec_v, speeding up raises it at acc_v.
+  const double down = v0 > 0.0 ? c.dec_v : c.acc_v;
+  const double up = v0 < 0.0 ? c.dec_v : c.acc_v;
+  win.v_lo = std::max(c.min_v, v0 - down * dt);
+  win.v_hi = std::min(c.max_v, v0 + up * dt);
+  if (win.v_hi < win.v_lo) win.v_hi = win.v_lo = std::clamp(v0, c.min_v, c.max_v);
+  win.w_lo = std::max(-c.max_w, w0 - c.acc_w * dt);
+  win.w_hi = std::min(c.max_w, w0 + c.acc_w * dt);
+  if (win.w_hi < win.w_lo) win.w_hi = win.w_lo = std::clamp(w0, -c.max_w, c.max_w);
+  return win;
+}
+
+std::vector<Pose2> Dwa::rollout(const Pose2& pose, double v, double w) const {
+  std::vector<Pose2> out;
+  out.push_back(pose);
+  for (int k = 1; k <= steps_; ++k) {
+    const double t = k * config_.sim_dt;
+    const double th = pose.yaw + w * t;
+    Pose2 p;
+    if (std::abs(w) > 1e-9) {
+      p.x = pose.x + v / w * (std::sin(th) - std::sin(pose.yaw));
+      p.y = pose.y - v / w * (std::cos(th) - std::cos(pose.yaw));
+    } else {
+      p.x = pose.x + v * t * std::cos(pose.yaw);
+      p.y = pose.y + v * t * std::sin(pose.yaw);
+    }
+    p.yaw = std::remainder(th, 2.0 * kPi);
+    out.push_back(p);
+  }
+  return out;
+}
+
+template <class Distance>
+DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vector2d& target,
+                      const Distance& distance, bool shortcut,
+                      const std::vector<MovingObstacle>& moving, std::optional<double> max_v_now,
+                      std::vector<Candidate>* all) const {
+  const DwaConfig& c = config_;
+  Window win = window(v0, w0);
+  if (max_v_now) {
+    // Slow down for the goal, but never faster than the brakes allow.
+    win.v_hi = std::max(win.v_lo, std::min(win.v_hi, *max_v_now));
+  }
+  const std::vector<double> vs = samples(win.v_lo, win.v_hi, c.v_samples, false);
+  const std::vector<double> ws = samples(win.w_lo, win.w_hi, c.w_samples, true);
+  const double cap = c.clearance_cap;
+  const bool predict = c.predict_moving_obstacles && !moving.empty();
+  const size_t n_discs = discs_.centres.size();
+  // Beyond this distance of the centre cell, no disc of the footprint can be nearer than the
+  // cap to an obstacle (cell centres: half a diagonal at each end).
+  const double skip_beyond = cap + discs_.reach + distance.resolution() * std::sqrt(2.0);
+
+  std::vector<Candidate> candidates;
+  candidates.reserve(vs.size() * ws.size());
+  for (double v : vs) {
+    for (double w : ws) {
+      Candidate cand;
+      cand.v = v;
+      cand.w = w;
+      const double cos_d = std::cos(w * c.sim_dt), sin_d = std::sin(w * c.sim_dt);
+      double ch = std::cos(pose.yaw), sh = std::sin(pose.yaw);
+      const double c0 = ch, s0 = sh;
+      double x = pose.x, y = pose.y;
+      double clearance = cap;
+      int free_steps = 0;
+      bool collided = false;
+      for (int k = 1; k <= steps_; ++k) {
+        // The pose after k steps, exactly on the arc, with the heading rotated incrementally.
+        const double t = k * c.sim_dt;
+        const double nc = ch * cos_d - sh * sin_d;
+        const double ns = sh * cos_d + ch * sin_d;
+        ch = nc;
+        sh = ns;
+        if (std::abs(w) > 1e-9) {
+          x = pose.x + v / w * (sh - s0);
+          y = pose.y - v / w * (ch - c0);
+        } else {
+          x = pose.x + v * t * c0;
+          y = pose.y + v * t * s0;
+        }
+        double step_clear = cap;
+        bool skip = false;
+        if (shortcut && distance.on_grid(x, y)) skip = distance(x, y) >= skip_beyond;
+        if (!skip) {
+          for (size_t i = 0; i < n_discs; ++i) {
+            const Eigen::Vector2d& o = discs_.centres[i];
+            const double dx = x + ch * o.x() - sh * o.y();
+            const double dy = y + sh * o.x() + ch * o.y();
+            step_clear = std::min(step_clear, distance(dx, dy) - discs_.radii[i]);
+          }
+        }
+        if (predict) {
+          for (const MovingObstacle& m : moving) {
+            const Eigen::Vector2d p = m.position + m.velocity * t;
+            for (size_t i = 0; i < n_discs; ++i) {
+              const Eigen::Vector2d& o = discs_.centres[i];
+              const double dx = x + ch * o.x() - sh * o.y() - p.x();
+              const double dy = y + sh * o.x() + ch * o.y() - p.y();
+              step_clear =
+                  std::min(step_clear, std::hypot(dx, dy) - discs_.radii[i] - m.radius);
+            }
+          }
+        }
+        if (step_clear <= 0.0) {
+          collided = true;
+          break;
+        }
+        clearance = std::min(clearance, step_clear);
+        free_steps = k;
+      }
+      // The last free pose.
+      const double t_free = free_steps * c.sim_dt;
+      const double th = pose.yaw + w * t_free;
+      if (std::abs(w) > 1e-9) {
+        cand.end = {pose.x + v / w * (std::sin(th) - s0), pose.y - v / w * (std::cos(th) - c0), th};
+      } else {
+        cand.end = {pose.x + v * t_free * c0, pose.y + v * t_free * s0, th};
+      }
+      cand.collides = collided;
+      cand.collision_distance =
+          collided ? std::abs(v) * t_free + discs_.circumscribed_radius * std::abs(w) * t_free
+                   : kInf;
+      cand.clearance = collided ? 0.0 : std::max(0.0, clearance);
+      cand.admissible = !collided || (std::abs(v) <= std::sqrt(2.0 * cand.collision_distance * c.dec_v) &&
+                                      std::abs(w) <= std::sqrt(2.0 * cand.collision_distance * c.acc_w));
+      const double bearing = std::atan2(target.y() - cand.end.y, target.x() - cand.end.x);
+      const double angle = std::remainder(bearing - cand.end.yaw, 2.0 * kPi);
+      cand.heading = 1.0 - std::abs(angle) / kPi;
+      candidates.push_back(cand);
+    }
+  }
+
+  // Normalize over the admissible candidates and pick the best (the first of equals).
+  DwaResult r;
+  r.candidates = static_cast<int>(candidates.size());
+  double max_h = 0.0, max_d = 0.0, max_vel = 0.0;
+  for (const Candidate& k : candidates) {
+    if (!k.admissible) continue;
+    ++r.admissible;
+    max_h = std::max(max_h, k.heading);
+    max_d = std::max(max_d, k.clearance);
+    max_vel = std::max(max_vel, k.v);
+  }
+  int best = -1;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    Candidate& k = candidates[i];
+    if (!k.admissible) continue;
+    k.score = (max_h > 0.0 ? c.alpha * k.heading / max_h : 0.0) +
+              (max_d > 0.0 ? c.beta * k.clearance / max_d : 0.0) +
+              (max_vel > 0.0 ? c.gamma * std::max(0.0, k.v) / max_vel : 0.0);
+    if (best < 0 || k.score > candidates[best].score) best = static_cast<int>(i);
+  }
+  if (best >= 0) {
+    r.found = true;
+    r.best = candidates[best];
+    r.v = r.best.v;
+    r.w = r.best.w;
+  } else {
+    // Nothing admissible: brake at the limits, straight.
+    r.v = v0 > 0.0 ? std::max(0.0, v0 - c.dec_v * c.control_period)
+                   : std::min(0.0, v0 + c.dec_v * c.control_period);
+    r.w = w0 > 0.0 ? std::max(0.0, w0 - c.acc_w * c.control_period)
+                   : std::min(0.0, w0 + c.acc_w * c.control_period);
+    r.stop_reason = "no admissible velocity: every arc of the window meets an obstacle too near "
+                    "to stop before it";
+  }
+  if (all) *all = std::move(candidates);
+  return r;
+}
+
+DwaResult Dwa::compute(const Pose2& pose, double v0, double w0, const Eigen::Vector2d& target,
+                       const DistanceField& field, const std::vector<MovingObstacle>& moving,
+                       std::optional<double> max_v_now, std::vector<Candidate>* all) const {
+  return search(pose, v0, w0, target, FieldDistance{field}, true, moving, max_v_now, all);
+}
+
+DwaResult Dwa::compute_reference(const Pose2& pose, double v0, double w0,
+                                 const Eigen::Vector2d& target, const core::CostmapView& view,
+                                 const std::vector<MovingObstacle>& moving,
+                                 std::optional<double> max_v_now,
+                                 std::vector<Candidate>* all) const {
+  return search(pose, v0, w0, target,
+                BruteForceDistance{view, field_max_distance(view.resolution())}, false,
+                moving, max_v_now, all);
+}
+
+}  // namespace veer::dwa

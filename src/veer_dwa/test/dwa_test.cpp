@@ -1,0 +1,312 @@
+#include "veer_dwa/dwa.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "test_maps.hpp"
+
+namespace veer::dwa {
+namespace {
+
+using testing::TestMap;
+
+const core::Footprint kPaperFootprint =
+    core::Footprint::polygon({{0.25, 0.2}, {-0.25, 0.2}, {-0.25, -0.2}, {0.25, -0.2}});
+
+DwaConfig paper_config() {
+  DwaConfig c;  // The paper's robot and case 1 of Table 1 are the defaults.
+  return c;
+}
+
+TEST(Window, MatchesEquationTwo) {
+  const Dwa dwa(paper_config(), kPaperFootprint);
+  // dt 0.05 s: v moves 0.015 m/s, w 0.05 rad/s.
+  auto w = dwa.window(0.3, 0.2);
+  EXPECT_DOUBLE_EQ(w.v_lo, 0.285);
+  EXPECT_DOUBLE_EQ(w.v_hi, 0.315);
+  EXPECT_DOUBLE_EQ(w.w_lo, 0.15);
+  EXPECT_DOUBLE_EQ(w.w_hi, 0.25);
+  // At the limits the window is cut by V_s.
+  w = dwa.window(0.6, 1.0);
+  EXPECT_DOUBLE_EQ(w.v_hi, 0.6);
+  EXPECT_DOUBLE_EQ(w.w_hi, 1.0);
+  w = dwa.window(0.0, 0.0);
+  EXPECT_DOUBLE_EQ(w.v_lo, 0.0) << "min_v 0: no reversing";
+}
+
+TEST(FootprintDiscs, CoverThePolygon) {
+  const FootprintDiscs d = FootprintDiscs::cover(kPaperFootprint);
+  ASSERT_EQ(d.centres.size(), 3u);
+  // Every point of the rectangle lies in some disc.
+  for (double x = -0.25; x <= 0.25 + 1e-9; x += 0.01) {
+    for (double y = -0.2; y <= 0.2 + 1e-9; y += 0.01) {
+      bool covered = false;
+      for (size_t i = 0; i < d.centres.size(); ++i) {
+        covered |= (Eigen::Vector2d(x, y) - d.centres[i]).norm() <= d.radii[i] + 1e-12;
+      }
+      ASSERT_TRUE(covered) << x << ", " << y;
+    }
+  }
+  // And not much more: the sides bulge by under 10 % of the half width.
+  EXPECT_LT(d.radii[0], 0.22);
+  const FootprintDiscs round = FootprintDiscs::cover(core::Footprint::circle(0.3));
+  ASSERT_EQ(round.centres.size(), 1u);
+  EXPECT_DOUBLE_EQ(round.radii[0], 0.3);
+}
+
+TEST(Dwa, AdmissibilityIsEquationOne) {
+  DwaConfig c = paper_config();
+  c.v_samples = 11;
+  c.w_samples = 1;  // straight only
+  const Dwa dwa(c, kPaperFootprint);
+  TestMap map(200, 100, 0.05, -2.0, -2.5);
+  map.box(1.0, -2.5, 1.2, 2.5);  // a wall across, its near face at about x = 0.975
+  const DistanceField field(map.view(), dwa.field_max_distance(0.05));
+  std::vector<Candidate> all;
+  dwa.compute({0.0, 0.0, 0.0}, 0.6, 0.0, {3.0, 0.0}, field, {}, std::nullopt, &all);
+  ASSERT_EQ(all.size(), 11u);
+  // The first lethal cell centre is at x = 1.025; the front disc touches it (centre to centre,
+  // as the field measures) when its centre is a radius short of it.
+  const auto& discs = dwa.discs();
+  const double expected = 1.025 - discs.radii.back() - discs.centres.back().x();
+  for (const Candidate& k : all) {
+    ASSERT_TRUE(k.collides) << "2 s at 0.585 m/s or more reaches the wall";
+    // The collision distance is the free part of the arc, to a step and a cell.
+    EXPECT_NEAR(k.collision_distance, expected, 0.6 * 0.05 + 0.05);
+    EXPECT_EQ(k.admissible, k.v <= std::sqrt(2.0 * k.collision_distance * c.dec_v));
+  }
+}
+
+TEST(Dwa, TheScoreIsEquationFourNormalized) {
+  DwaConfig c = paper_config();
+  c.v_samples = 7;
+  c.w_samples = 9;
+  const Dwa dwa(c, kPaperFootprint);
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  map.box(1.0, 0.3, 1.5, 0.8);
+  const DistanceField field(map.view(), dwa.field_max_distance(0.05));
+  std::vector<Candidate> all;
+  const DwaResult r = dwa.compute({0.0, 0.0, 0.0}, 0.3, 0.0, {2.0, 1.0}, field, {}, std::nullopt, &all);
+  ASSERT_TRUE(r.found);
+  double max_h = 0, max_d = 0, max_v = 0;
+  for (const auto& k : all) {
+    if (!k.admissible) continue;
+    max_h = std::max(max_h, k.heading);
+    max_d = std::max(max_d, k.clearance);
+    max_v = std::max(max_v, k.v);
+  }
+  const Candidate* best = nullptr;
+  for (const auto& k : all) {
+    if (!k.admissible) continue;
+    const double g = c.alpha * k.heading / max_h + c.beta * k.clearance / max_d + c.gamma * k.v / max_v;
+    EXPECT_NEAR(k.score, g, 1e-12);
+    EXPECT_GE(k.heading, 0.0);
+    EXPECT_LE(k.heading, 1.0);
+    EXPECT_LE(k.clearance, c.clearance_cap);
+    if (!best || k.score > best->score) best = &k;
+  }
+  EXPECT_EQ(r.v, best->v);
+  EXPECT_EQ(r.w, best->w);
+}
+
+TEST(Dwa, HeadingTermPointsAtTheTarget) {
+  DwaConfig c = paper_config();
+  c.alpha = 1.0;
+  c.beta = 0.0;
+  c.gamma = 0.0;
+  const Dwa dwa(c, kPaperFootprint);
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  const DistanceField field(map.view(), dwa.field_max_distance(0.05));
+  // Target to the left: the best arc turns left as hard as the window allows.
+  const DwaResult left = dwa.compute({0.0, 0.0, 0.0}, 0.3, 0.0, {0.0, 2.0}, field);
+  EXPECT_DOUBLE_EQ(left.w, 0.05);
+  const DwaResult ahead = dwa.compute({0.0, 0.0, 0.0}, 0.3, 0.0, {2.0, 0.0}, field);
+  EXPECT_DOUBLE_EQ(ahead.w, 0.0);
+  EXPECT_NEAR(ahead.best.heading, 1.0, 1e-12);
+}
+
+// Drives the robot in closed loop: it follows each command exactly (the command stays in the
+// window), for up to `seconds`; returns the final pose and whether it ever touched lethal.
+struct Drive {
+  Pose2 pose;
+  double v{0}, w{0};
+  bool collided{false};
+  double min_clearance{1e9};
+};
+
+Drive drive(const Dwa& dwa, const TestMap& map, Pose2 start, Eigen::Vector2d target, double seconds) {
+  const DistanceField field(map.view(), dwa.field_max_distance(map.geometry.resolution));
+  Drive d;
+  d.pose = start;
+  const double dt = dwa.config().control_period;
+  for (int i = 0; i < static_cast<int>(seconds / dt); ++i) {
+    const double dist = (target - Eigen::Vector2d(d.pose.x, d.pose.y)).norm();
+    if (dist < 0.25) break;
+    const DwaResult r = dwa.compute(d.pose, d.v, d.w, target, field, {},
+                                    std::sqrt(2.0 * dwa.config().dec_v * dist));
+    const auto w = dwa.window(d.v, d.w);
+    EXPECT_GE(r.v, w.v_lo - 1e-12);
+    EXPECT_LE(r.v, w.v_hi + 1e-12);
+    EXPECT_GE(r.w, w.w_lo - 1e-12);
+    EXPECT_LE(r.w, w.w_hi + 1e-12);
+    d.v = r.v;
+    d.w = r.w;
+    d.pose = dwa.rollout(d.pose, d.v, d.w)[1];  // one sim_dt = control period
+    // The true footprint (the rectangle, not the discs) against the lethal cells.
+    for (int my = 0; my < map.geometry.size_y; ++my) {
+      for (int mx = 0; mx < map.geometry.size_x; ++mx) {
+        if (map.costs[map.geometry.index(mx, my)] != core::kLethalObstacle) continue;
+        const Eigen::Vector2d p = map.geometry.map_to_world(mx, my);
+        const double c = std::cos(d.pose.yaw), s = std::sin(d.pose.yaw);
+        const double lx = c * (p.x() - d.pose.x) + s * (p.y() - d.pose.y);
+        const double ly = -s * (p.x() - d.pose.x) + c * (p.y() - d.pose.y);
+        const double ex = std::max(0.0, std::abs(lx) - 0.25), ey = std::max(0.0, std::abs(ly) - 0.2);
+        const double gap = std::hypot(ex, ey) - map.geometry.resolution / 2;
+        d.min_clearance = std::min(d.min_clearance, gap);
+        if (gap <= 0.0) d.collided = true;
+      }
+    }
+  }
+  return d;
+}
+
+TEST(Dwa, AWallAheadStopsTheRobotBeforeIt) {
+  const Dwa dwa(paper_config(), kPaperFootprint);
+  TestMap map(160, 100, 0.05, -1.0, -2.5);
+  map.box(3.0, -2.5, 3.2, 2.5);  // a wall across the whole map; the target behind it
+  const Drive d = drive(dwa, map, {0.0, 0.0, 0.0}, {5.0, 0.0}, 30.0);
+  EXPECT_FALSE(d.collided) << "clearance " << d.min_clearance;
+  EXPECT_LT(d.pose.x, 3.0 - 0.25);
+  // It creeps ever slower (eq. 1 allows v <= sqrt(2 dist a) as dist shrinks), never touching.
+  EXPECT_LT(d.v, 0.01) << "it has all but stopped before the wall";
+}
+
+class Gap : public ::testing::TestWithParam<std::pair<double, bool>> {};
+
+TEST_P(Gap, IsTakenWhenWiderThanTheFootprint) {
+  const auto [gap, passes] = GetParam();
+  DwaConfig c = paper_config();
+  c.alpha = 0.6;
+  c.beta = 0.3;
+  const Dwa dwa(c, kPaperFootprint);
+  TestMap map(140, 100, 0.025, -0.5, -1.25);
+  // A wall across at x = 1.5 with a gap of `gap` metres centred on y = 0.
+  map.box(1.5, -1.25, 1.6, -gap / 2);
+  map.box(1.5, gap / 2, 1.6, 1.25);
+  const Drive d = drive(dwa, map, {0.0, 0.0, 0.0}, {2.8, 0.0}, 30.0);
+  EXPECT_FALSE(d.collided) << "gap " << gap << " clearance " << d.min_clearance;
+  EXPECT_EQ(d.pose.x > 1.6, passes) << "gap " << gap << " ended at " << d.pose.x;
+}
+
+// The footprint is 0.4 m wide.
+INSTANTIATE_TEST_SUITE_P(Widths, Gap,
+                         ::testing::Values(std::make_pair(0.55, true), std::make_pair(0.35, false)));
+
+TEST(Dwa, NothingAdmissibleBrakesAtTheLimit) {
+  const Dwa dwa(paper_config(), kPaperFootprint);
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  map.box(0.3, -2.5, 0.5, 2.5);  // right against the front, at speed
+  const DistanceField field(map.view(), dwa.field_max_distance(0.05));
+  const DwaResult r = dwa.compute({0.0, 0.0, 0.0}, 0.6, 0.0, {2.0, 0.0}, field);
+  EXPECT_FALSE(r.found);
+  EXPECT_EQ(r.admissible, 0);
+  EXPECT_DOUBLE_EQ(r.v, 0.6 - 0.3 * 0.05);
+  EXPECT_FALSE(r.stop_reason.empty());
+}
+
+TEST(Dwa, CommandsStayInTheWindowAndTheLimits) {
+  DwaConfig c = paper_config();
+  c.min_v = -0.2;
+  const Dwa dwa(c, kPaperFootprint);
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  std::mt19937 rng(5);
+  std::bernoulli_distribution obstacle(0.01);
+  for (auto& cost : map.costs) cost = obstacle(rng) ? core::kLethalObstacle : 0;
+  const DistanceField field(map.view(), dwa.field_max_distance(0.05));
+  std::uniform_real_distribution<double> v(-0.2, 0.6), w(-1.0, 1.0), a(-3.0, 3.0);
+  for (int i = 0; i < 200; ++i) {
+    const double v0 = v(rng), w0 = w(rng);
+    const DwaResult r = dwa.compute({0.0, 0.0, a(rng)}, v0, w0, {a(rng), a(rng)}, field);
+    EXPECT_LE(r.v, std::min(c.max_v, v0 + c.acc_v * c.control_period) + 1e-12);
+    EXPECT_GE(r.v, std::max(c.min_v, v0 - c.dec_v * c.control_period) - 1e-12);
+    EXPECT_LE(std::abs(r.w), c.max_w + 1e-12);
+    EXPECT_LE(std::abs(r.w - w0), c.acc_w * c.control_period + 1e-12);
+  }
+}
+
+TEST(Dwa, TheFieldGivesTheSameResultAsTheStraightforwardSearch) {
+  DwaConfig c = paper_config();
+  c.v_samples = 6;
+  c.w_samples = 11;
+  const Dwa dwa(c, kPaperFootprint);
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 5; ++trial) {
+    TestMap map(100, 100, 0.05, -2.5, -2.5);
+    std::bernoulli_distribution obstacle(0.003 * (trial + 1));
+    for (auto& cost : map.costs) cost = obstacle(rng) ? core::kLethalObstacle : 0;
+    map.costs[map.geometry.index(50, 50)] = 0;
+    const DistanceField field(map.view(), dwa.field_max_distance(0.05));
+    std::vector<Candidate> fast, slow;
+    const DwaResult a = dwa.compute({0.0, 0.0, 0.3 * trial}, 0.4, 0.1, {2.0, 1.0}, field, {},
+                                    std::nullopt, &fast);
+    const DwaResult b = dwa.compute_reference({0.0, 0.0, 0.3 * trial}, 0.4, 0.1, {2.0, 1.0},
+                                              map.view(), {}, std::nullopt, &slow);
+    ASSERT_EQ(fast.size(), slow.size());
+    for (size_t i = 0; i < fast.size(); ++i) {
+      EXPECT_EQ(fast[i].admissible, slow[i].admissible);
+      EXPECT_EQ(fast[i].clearance, slow[i].clearance);
+      EXPECT_EQ(fast[i].score, slow[i].score);
+    }
+    EXPECT_EQ(a.v, b.v);
+    EXPECT_EQ(a.w, b.w);
+    EXPECT_EQ(a.admissible, b.admissible);
+  }
+}
+
+TEST(Dwa, PredictionSeesWhereAMovingObstacleWillBe) {
+  DwaConfig c = paper_config();
+  c.w_samples = 1;
+  c.v_samples = 1;
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  const DistanceField field(map.view(), 2.0);
+  // A disc crossing the robot's path from the left, now 1.5 m to the side of it.
+  const std::vector<MovingObstacle> crossing{{{1.0, 1.5}, {0.0, -1.0}, 0.2}};
+  std::vector<Candidate> plain, predicted;
+  Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.5, 0.0, {3.0, 0.0}, field, crossing, std::nullopt, &plain);
+  c.predict_moving_obstacles = true;
+  Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.5, 0.0, {3.0, 0.0}, field, crossing, std::nullopt,
+                                  &predicted);
+  EXPECT_FALSE(plain[0].collides) << "plain DWA ignores the obstacle's motion";
+  EXPECT_TRUE(predicted[0].collides) << "it reaches the path when the robot does";
+}
+
+TEST(DwaConfig, RejectsBadValuesByName) {
+  auto expect_bad = [](DwaConfig c, const char* field) {
+    try {
+      c.validate();
+      ADD_FAILURE() << "accepted bad " << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  DwaConfig c;
+  c.max_v = 0.0;
+  expect_bad(c, "max_v");
+  c = DwaConfig{};
+  c.v_samples = 0;
+  expect_bad(c, "v_samples");
+  c = DwaConfig{};
+  c.sim_time = 0.01;
+  expect_bad(c, "sim_time");
+  c = DwaConfig{};
+  c.alpha = c.beta = c.gamma = 0.0;
+  expect_bad(c, "alpha");
+  c = DwaConfig{};
+  c.dec_v = std::nan("");
+  expect_bad(c, "dec_v");
+}
+
+}  // namespace
+}  // namespace veer::dwa
