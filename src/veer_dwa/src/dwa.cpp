@@ -37,10 +37,6 @@ std::vector<double> samples(double lo, double hi, int n, bool add_zero) {
 struct FieldDistance {
   const DistanceField& field;
   double operator()(double x, double y) const { return field.at(x, y); }
-  bool on_grid(double x, double y) const {
-    int mx, my;
-    return field.geometry().world_to_map(x, y, mx, my);
-  }
   double resolution() const { return field.geometry().resolution; }
 };
 
@@ -50,7 +46,6 @@ struct BruteForceDistance {
   double operator()(double x, double y) const {
     return distance_brute_force(view, x, y, max_distance);
   }
-  bool on_grid(double, double) const { return false; }  // never used: no shortcut
   double resolution() const { return view.resolution(); }
 };
 
@@ -119,7 +114,9 @@ Dwa::Dwa(DwaConfig config, const core::Footprint& footprint)
 }
 
 double Dwa::field_max_distance(double resolution) const {
-  return config_.clearance_cap + discs_.reach + 2.0 * resolution;
+  // Room for the cap and the footprint, and for skipping a whole horizon at top speed.
+  return config_.clearance_cap + discs_.reach + 2.0 * resolution +
+         std::max(config_.max_v, -config_.min_v) * config_.sim_time;
 }
 
 Dwa::Window Dwa::window(double v0, double w0) const {
@@ -174,10 +171,17 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   const double cap = c.clearance_cap;
   const bool predict = c.predict_moving_obstacles && !moving.empty();
   const size_t n_discs = discs_.centres.size();
-  // Beyond this distance of the centre cell, no disc of the footprint can be nearer than the
-  // cap to an obstacle (cell centres: half a diagonal at each end).
-  const double skip_beyond = cap + discs_.reach + distance.resolution() * std::sqrt(2.0);
-
+  // A disc's distance (measured at its cell's centre) changes by at most its displacement
+  // plus a cell diagonal between two poses, and its centre moves at most
+  // (|v| + |w| |o|) sim_dt a step. So once a disc's clearance s exceeds the clearance found so
+  // far by a margin, the next margin / step-displacement steps of that disc can neither
+  // collide nor lower the minimum: the search skips them, and its result stays exactly that
+  // of the straightforward search.
+  const double cell_slack = distance.resolution() * std::sqrt(2.0);
+  constexpr size_t kMaxDiscs = 8;
+  if (n_discs > kMaxDiscs) throw std::logic_error("too many footprint discs");
+  double disc_norm[kMaxDiscs];
+  for (size_t i = 0; i < n_discs; ++i) disc_norm[i] = discs_.centres[i].norm();
   std::vector<Candidate> candidates;
   candidates.reserve(vs.size() * ws.size());
   for (double v : vs) {
@@ -185,12 +189,21 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       Candidate cand;
       cand.v = v;
       cand.w = w;
+      const bool turning = std::abs(w) > 1e-9;
+      const double radius = turning ? v / w : 0.0;
+      // Steps of skip a disc earns per metre of margin.
+      double steps_per_metre[kMaxDiscs];
+      for (size_t i = 0; i < n_discs; ++i) {
+        const double per_step = (std::abs(v) + std::abs(w) * disc_norm[i]) * c.sim_dt;
+        steps_per_metre[i] = per_step > 0.0 ? 1.0 / per_step : 1e9;
+      }
       const double cos_d = std::cos(w * c.sim_dt), sin_d = std::sin(w * c.sim_dt);
       double ch = std::cos(pose.yaw), sh = std::sin(pose.yaw);
       const double c0 = ch, s0 = sh;
       double x = pose.x, y = pose.y;
       double clearance = cap;
       int free_steps = 0;
+      int skip_until[kMaxDiscs] = {0, 0, 0, 0, 0, 0, 0, 0};
       bool collided = false;
       for (int k = 1; k <= steps_; ++k) {
         // The pose after k steps, exactly on the arc, with the heading rotated incrementally.
@@ -199,22 +212,26 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
         const double ns = sh * cos_d + ch * sin_d;
         ch = nc;
         sh = ns;
-        if (std::abs(w) > 1e-9) {
-          x = pose.x + v / w * (sh - s0);
-          y = pose.y - v / w * (ch - c0);
+        if (turning) {
+          x = pose.x + radius * (sh - s0);
+          y = pose.y - radius * (ch - c0);
         } else {
           x = pose.x + v * t * c0;
           y = pose.y + v * t * s0;
         }
         double step_clear = cap;
-        bool skip = false;
-        if (shortcut && distance.on_grid(x, y)) skip = distance(x, y) >= skip_beyond;
-        if (!skip) {
-          for (size_t i = 0; i < n_discs; ++i) {
-            const Eigen::Vector2d& o = discs_.centres[i];
-            const double dx = x + ch * o.x() - sh * o.y();
-            const double dy = y + sh * o.x() + ch * o.y();
-            step_clear = std::min(step_clear, distance(dx, dy) - discs_.radii[i]);
+        for (size_t i = 0; i < n_discs; ++i) {
+          if (k <= skip_until[i]) continue;
+          const Eigen::Vector2d& o = discs_.centres[i];
+          const double dx = x + ch * o.x() - sh * o.y();
+          const double dy = y + sh * o.x() + ch * o.y();
+          const double s_i = distance(dx, dy) - discs_.radii[i];
+          step_clear = std::min(step_clear, s_i);
+          if (shortcut) {
+            const double margin = s_i - cell_slack - std::min(clearance, step_clear);
+            if (margin > 0.0) {
+              skip_until[i] = k + static_cast<int>(std::min(margin * steps_per_metre[i], 1e6));
+            }
           }
         }
         if (predict) {

@@ -145,8 +145,9 @@ class Dwa {
   /// The poses of the arc (v, w) from `pose`, one per sim_dt, for /local_plan.
   std::vector<Pose2> rollout(const Pose2& pose, double v, double w) const;
 
-  /// The cap of the DistanceField that compute() wants for a costmap of this resolution:
-  /// far enough that a step whose centre cell is beyond it needs no disc checked.
+  /// The cap of the DistanceField that compute() wants for a costmap of this resolution: far
+  /// enough that a step whose centre cell is beyond it needs no disc checked for the rest of
+  /// its horizon.
   double field_max_distance(double resolution) const;
 
  private:
