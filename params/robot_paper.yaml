@@ -41,3 +41,43 @@ go_to_goal:
     max_w: 1.0
     corridor_half_width: 0.3
     stop_distance: 1.0
+
+local_costmap:
+  ros__parameters:
+    rolling_window: true
+    global_frame: odom
+    robot_base_frame: base_link
+    width: 6.0
+    height: 6.0
+    resolution: 0.05
+    footprint: [0.25, 0.2, -0.25, 0.2, -0.25, -0.2, 0.25, -0.2]
+    footprint_padding: 0.01
+    update_on_scan: true
+    update_frequency: 5.0
+    publish_frequency: 2.0
+    obstacle_layer:
+      obstacle_max_range: 2.9
+      raytrace_max_range: 3.5
+    inflation_layer:
+      inflation_radius: 0.55
+      cost_scaling_factor: 10.0
+    static_layer:
+      enabled: false
+
+dwa_controller:
+  ros__parameters:
+    controller_frequency: 20.0
+    max_v: 0.6
+    min_v: 0.0
+    max_w: 1.0
+    acc_v: 0.3
+    dec_v: 0.3
+    acc_w: 1.0
+    v_samples: 21
+    w_samples: 41
+    sim_time: 2.0
+    sim_dt: 0.05
+    clearance_cap: 1.0
+    lookahead: 1.0
+    xy_goal_tolerance: 0.2
+    input_timeout_s: 0.5

@@ -28,6 +28,17 @@ configure_file(cmake/veer_dwaConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/veer_dwaConfig.cmake @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/veer_dwaConfig.cmake DESTINATION share/veer_dwa/cmake)
 
+# The component: topics, parameters, the in-process local costmap.
+find_package(veer_runtime REQUIRED)
+find_package(veer_costmap REQUIRED)
+add_library(veer_dwa_components SHARED component/dwa_controller.cpp)
+target_link_libraries(veer_dwa_components PRIVATE veer_dwa veer_runtime::veer_runtime
+  veer_costmap::veer_costmap)
+set_target_properties(veer_dwa_components PROPERTIES INSTALL_RPATH "$ORIGIN")
+veer_register_component(veer_dwa_components "veer_dwa::DwaController")
+veer_install_component_index()
+install(TARGETS veer_dwa_components LIBRARY DESTINATION lib)
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

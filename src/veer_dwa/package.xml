@@ -8,6 +8,9 @@
   <buildtool_depend>cmake</buildtool_depend>
   <depend>eigen</depend>
   <depend>veer_core</depend>
+  <depend>veer_runtime</depend>
+  <depend>veer_costmap</depend>
+  <depend>veer_interfaces</depend>
   <test_depend>gtest</test_depend>
   <export>
     <build_type>cmake</build_type>

@@ -127,6 +127,10 @@ Simulator::Simulator(const veer::ComponentOptions& options) : veer::Component(op
                                   << sim_->world().goal.x << ", " << sim_->world().goal.y
                                   << "), " << (lockstep_ ? "lockstep" : "real time"));
 
+  if (publish_map_) {
+    map_pub_ = n.create_publisher<nav_msgs::msg::OccupancyGrid>("map", veer::qos::map());
+    publish_map();
+  }
   publish_static_transforms();
   publish_clock();
   publish_due(sim_->poll_due());
@@ -171,6 +175,11 @@ void Simulator::declare_parameters() {
   p.declare<bool>("cmd_vel_stamped", false, "Read cmd_vel as TwistStamped instead of Twist.");
   obstacles_period_s_ = 1.0 / p.declare<double>("obstacles_rate_hz", 2.0,
                                                  "Rate of sim/obstacles markers.", positive(100.0));
+  publish_map_ = p.declare<bool>(
+      "publish_map", false,
+      "Publish the static obstacles and walls on map, as a map server would (no moving ones).");
+  map_resolution_ = p.declare<double>("map_resolution", 0.05, "Cell size of that map (m).",
+                                      FloatingPointRange{0.005, 10.0});
 
   // The robot: footprint and limits (defaults: the paper's robot).
   auto& r = config_.robot;
@@ -412,6 +421,51 @@ void Simulator::publish_obstacles() {
   for (const auto& s : sim_->index().static_shapes()) add_shape(s, "static", 0.5f, 0.5f, 0.5f);
   for (const auto& s : sim_->index().moving_shapes()) add_shape(s, "moving", 0.9f, 0.4f, 0.1f);
   obstacles_pub_->publish(array);
+}
+
+void Simulator::publish_map() {
+  // The world's bounds, or the box of its shapes, start and goal with a margin.
+  const auto& w = sim_->world();
+  veer::sim::Bounds b;
+  if (w.bounds) {
+    b = *w.bounds;
+  } else {
+    b = {std::min(w.start.x, w.goal.x), std::min(w.start.y, w.goal.y),
+         std::max(w.start.x, w.goal.x), std::max(w.start.y, w.goal.y)};
+    for (const auto& s : sim_->index().static_shapes()) {
+      const auto sb = veer::sim::bounding_box(s);
+      b = {std::min(b.xmin, sb.xmin), std::min(b.ymin, sb.ymin), std::max(b.xmax, sb.xmax),
+           std::max(b.ymax, sb.ymax)};
+    }
+    b = {b.xmin - 2.0, b.ymin - 2.0, b.xmax + 2.0, b.ymax + 2.0};
+  }
+  const double res = map_resolution_;
+  const int nx = std::max(1, static_cast<int>(std::ceil((b.xmax - b.xmin) / res)));
+  const int ny = std::max(1, static_cast<int>(std::ceil((b.ymax - b.ymin) / res)));
+  if (static_cast<int64_t>(nx) * ny > 100'000'000) {
+    throw veer::ConfigError(node().fqn() + ": 'map_resolution' " + std::to_string(res) +
+                            " makes a map of " + std::to_string(nx) + " x " + std::to_string(ny) +
+                            " cells; choose a coarser one");
+  }
+  // A cell is occupied when a static shape reaches within half a cell of its centre.
+  const veer::sim::ObstacleIndex statics(sim_->index().static_shapes(), 0.5);
+  std::vector<int8_t> data(static_cast<size_t>(nx) * ny, 0);
+  for (int my = 0; my < ny; ++my) {
+    for (int mx = 0; mx < nx; ++mx) {
+      const Eigen::Vector2d c(b.xmin + (mx + 0.5) * res, b.ymin + (my + 0.5) * res);
+      if (statics.clearance(c) <= 0.5 * res) data[static_cast<size_t>(my) * nx + mx] = 100;
+    }
+  }
+  nav_msgs::msg::OccupancyGrid m;
+  stamp(m.header(), veer::Time{sim_->time_ns()}, map_frame_);
+  m.info().resolution(static_cast<float>(res));
+  m.info().width(static_cast<uint32_t>(nx));
+  m.info().height(static_cast<uint32_t>(ny));
+  m.info().origin().position().x(b.xmin);
+  m.info().origin().position().y(b.ymin);
+  m.info().origin().orientation().w(1.0);
+  m.data(data);
+  map_pub_->publish(m);
 }
 
 void Simulator::publish_status() {

@@ -12,6 +12,8 @@
 //              sim/ground_truth   nav_msgs/Odometry in the map frame, default QoS
 //              sim/obstacles      visualization_msgs/MarkerArray for RViz, default QoS
 //              sim/status         veer_msgs/SimulationStatus, transient local, on change and 1 Hz
+//              map                nav_msgs/OccupancyGrid of the static obstacles and walls (not
+//                                 the moving ones), transient local, once: with publish_map
 //
 // Parameters: see declare_parameters() in simulator.cpp, one line each; params/robot_paper.yaml
 // and params/robot_barn.yaml hold the two robots.
@@ -27,6 +29,7 @@
 
 #include <geometry_msgs/msg/twist.hpp>
 #include <geometry_msgs/msg/twist_stamped.hpp>
+#include <nav_msgs/msg/occupancy_grid.hpp>
 #include <nav_msgs/msg/odometry.hpp>
 #include <rosgraph_msgs/msg/clock.hpp>
 #include <sensor_msgs/msg/laser_scan.hpp>
@@ -70,6 +73,7 @@ class Simulator : public veer::Component {
   void publish_static_transforms();
   void publish_obstacles();
   void publish_status();
+  void publish_map();
   void on_wall_tick();
 
   // Parameters.
@@ -80,6 +84,8 @@ class Simulator : public veer::Component {
   std::string map_frame_, odom_frame_, base_frame_, laser_frame_;
   double laser_z_{0.0};
   double obstacles_period_s_{0.5};
+  bool publish_map_{false};
+  double map_resolution_{0.05};
 
   std::unique_ptr<veer::sim::Simulation> sim_;
   veer::sim::SimulationConfig config_;
@@ -90,6 +96,7 @@ class Simulator : public veer::Component {
   std::shared_ptr<veer::Publisher<sensor_msgs::msg::LaserScan>> scan_pub_;
   std::shared_ptr<veer::Publisher<visualization_msgs::msg::MarkerArray>> obstacles_pub_;
   std::shared_ptr<veer::Publisher<veer_msgs::msg::SimulationStatus>> status_pub_;
+  std::shared_ptr<veer::Publisher<nav_msgs::msg::OccupancyGrid>> map_pub_;
   std::unique_ptr<veer::TransformBroadcaster> tf_;
   std::unique_ptr<veer::StaticTransformBroadcaster> tf_static_;
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::Twist>> cmd_sub_;

@@ -1,0 +1,412 @@
+// veer_dwa::DwaController: the paper's DWA as a component. Each control cycle it reads the
+// robot's velocity from odometry and its pose from tf, takes the look-ahead point on the
+// global plan (or the goal, when no plan came), builds the distance field of the local
+// costmap (in-process, from veer_costmap's registry), runs the DWA search and publishes the
+// best command.
+//
+// Topics:
+//   subscribes odom (nav_msgs/Odometry), scan (sensor_msgs/LaserScan, sensor data QoS, only
+//              for its age), plan (nav_msgs/Path), goal_pose (geometry_msgs/PoseStamped), tf
+//   publishes  cmd_vel (geometry_msgs/Twist, or TwistStamped with cmd_vel_stamped),
+//              local_plan (nav_msgs/Path, the chosen arc), dwa/trajectories
+//              (visualization_msgs/MarkerArray, every trajectories_every_n cycles),
+//              dwa/diagnostics (veer_msgs/DwaDiagnostics, every cycle)
+// Parameters: declared in declare_parameters(), one line each.
+//
+// Safety: no odometry, scan, pose or costmap newer than input_timeout_s means a zero command
+// and a stop_reason that says which; a non-finite odometry value is ignored with a warning.
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include <geometry_msgs/msg/pose_stamped.hpp>
+#include <geometry_msgs/msg/twist.hpp>
+#include <geometry_msgs/msg/twist_stamped.hpp>
+#include <nav_msgs/msg/odometry.hpp>
+#include <nav_msgs/msg/path.hpp>
+#include <sensor_msgs/msg/laser_scan.hpp>
+#include <veer_msgs/msg/dwa_diagnostics.hpp>
+#include <visualization_msgs/msg/marker_array.hpp>
+
+#include "veer_costmap/costmap_registry.hpp"
+#include "veer_dwa/dwa.hpp"
+#include "veer_runtime/component.hpp"
+#include "veer_runtime/error.hpp"
+#include "veer_runtime/tf.hpp"
+
+namespace veer_dwa {
+
+using veer::FloatingPointRange;
+using veer::IntegerRange;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double yaw_of(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d r = t.linear();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+template <class Header>
+void stamp(Header& h, veer::Time t, const std::string& frame) {
+  h.stamp().sec(t.sec());
+  h.stamp().nanosec(t.nanosec());
+  h.frame_id(frame);
+}
+
+geometry_msgs::msg::PoseStamped pose_msg(veer::Time t, const std::string& frame,
+                                         const veer::dwa::Pose2& p) {
+  geometry_msgs::msg::PoseStamped m;
+  stamp(m.header(), t, frame);
+  m.pose().position().x(p.x);
+  m.pose().position().y(p.y);
+  m.pose().orientation().z(std::sin(0.5 * p.yaw));
+  m.pose().orientation().w(std::cos(0.5 * p.yaw));
+  return m;
+}
+
+}  // namespace
+
+class DwaController : public veer::Component {
+ public:
+  explicit DwaController(const veer::ComponentOptions& options) : veer::Component(options) {
+    declare_parameters();
+    auto& n = node();
+    listener_ = std::make_unique<veer::TransformListener>(n, tf_);
+    if (stamped_) {
+      cmd_stamped_pub_ = n.create_publisher<geometry_msgs::msg::TwistStamped>(
+          "cmd_vel", veer::qos::default_profile());
+    } else {
+      cmd_pub_ = n.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", veer::qos::default_profile());
+    }
+    local_plan_pub_ = n.create_publisher<nav_msgs::msg::Path>("local_plan", veer::qos::default_profile());
+    markers_pub_ = n.create_publisher<visualization_msgs::msg::MarkerArray>(
+        "dwa/trajectories", veer::qos::default_profile());
+    diag_pub_ = n.create_publisher<veer_msgs::msg::DwaDiagnostics>("dwa/diagnostics",
+                                                                   veer::qos::default_profile());
+    odom_sub_ = n.create_subscription<nav_msgs::msg::Odometry>(
+        "odom", veer::qos::default_profile(), [this](const nav_msgs::msg::Odometry& m) { on_odom(m); });
+    scan_sub_ = n.create_subscription<sensor_msgs::msg::LaserScan>(
+        "scan", veer::qos::sensor_data(),
+        [this](const sensor_msgs::msg::LaserScan&) { last_scan_ = node().now(); });
+    plan_sub_ = n.create_subscription<nav_msgs::msg::Path>(
+        "plan", veer::qos::default_profile(), [this](const nav_msgs::msg::Path& m) { on_plan(m); });
+    goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
+        "goal_pose", veer::qos::default_profile(),
+        [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
+    timer_ = n.create_timer(veer::Duration::from_seconds(config_.control_period), [this] { cycle(); });
+  }
+
+ private:
+  void declare_parameters() {
+    auto& p = node().parameters();
+    auto& c = config_;
+    const auto pos = [](double hi) { return FloatingPointRange{1e-6, hi}; };
+    const double rate = p.declare<double>("controller_frequency", 20.0, "Control cycles a second (Hz).",
+                                          FloatingPointRange{1.0, 1000.0});
+    c.control_period = 1.0 / rate;
+    c.alpha = p.declare<double>("alpha", 0.85, "Weight of the heading term (eq. 4).", FloatingPointRange{0, 100});
+    c.beta = p.declare<double>("beta", 0.15, "Weight of the clearance term.", FloatingPointRange{0, 100});
+    c.gamma = p.declare<double>("gamma", 0.1, "Weight of the velocity term.", FloatingPointRange{0, 100});
+    c.max_v = p.declare<double>("max_v", 0.6, "Top forward speed (m/s).", pos(100));
+    c.min_v = p.declare<double>("min_v", 0.0, "Top reverse speed as a value <= 0 (m/s).",
+                                FloatingPointRange{-100, 0});
+    c.max_w = p.declare<double>("max_w", 1.0, "Top turn rate (rad/s).", pos(100));
+    c.acc_v = p.declare<double>("acc_v", 0.3, "Acceleration limit (m/s^2).", pos(100));
+    c.dec_v = p.declare<double>("dec_v", 0.3, "Braking limit, also of eq. 1 (m/s^2).", pos(100));
+    c.acc_w = p.declare<double>("acc_w", 1.0, "Angular acceleration limit (rad/s^2).", pos(100));
+    c.v_samples = static_cast<int>(p.declare<int64_t>("v_samples", 21, "Samples of v in the window.",
+                                                      IntegerRange{1, 1000}));
+    c.w_samples = static_cast<int>(p.declare<int64_t>("w_samples", 41, "Samples of w in the window.",
+                                                      IntegerRange{1, 1000}));
+    c.sim_time = p.declare<double>("sim_time", 2.0, "Rollout horizon (s).", pos(60));
+    c.sim_dt = p.declare<double>("sim_dt", 0.05, "Rollout step (s).", pos(10));
+    c.clearance_cap = p.declare<double>("clearance_cap", 1.0, "The clearance term saturates here (m).",
+                                        pos(100));
+    c.predict_moving_obstacles =
+        p.declare<bool>("predict_moving_obstacles", false,
+                        "Score clearance against moving obstacles' predicted positions.");
+    lookahead_ = p.declare<double>("lookahead", 1.0, "Look-ahead distance on the global plan (m).",
+                                   pos(100));
+    xy_tolerance_ = p.declare<double>("xy_goal_tolerance", 0.2, "Stops within this of the goal (m).",
+                                      pos(100));
+    input_timeout_s_ = p.declare<double>("input_timeout_s", 0.5,
+                                         "Inputs older than this stop the robot (s).", pos(60));
+    costmap_name_ = p.declare<std::string>("costmap", "/local_costmap",
+                                           "The local costmap component to read in-process.");
+    base_frame_ = p.declare<std::string>("robot_base_frame", "base_link", "The robot's frame.");
+    markers_every_ = static_cast<int>(p.declare<int64_t>(
+        "trajectories_every_n", 5, "Publish dwa/trajectories every N cycles (0: never).",
+        IntegerRange{0, 100000}));
+    stamped_ = p.declare<bool>("cmd_vel_stamped", false, "Publish TwistStamped on cmd_vel.");
+    try {
+      c.validate();
+    } catch (const std::invalid_argument& e) {
+      throw veer::ConfigError(node().fqn() + ": " + e.what());
+    }
+  }
+
+  void on_odom(const nav_msgs::msg::Odometry& m) {
+    const double v = m.twist().twist().linear().x(), w = m.twist().twist().angular().z();
+    if (!std::isfinite(v) || !std::isfinite(w)) {
+      warn("odom: ignoring a non-finite velocity");
+      return;
+    }
+    odom_v_ = v;
+    odom_w_ = w;
+    last_odom_ = node().now();
+  }
+
+  void on_plan(const nav_msgs::msg::Path& m) {
+    plan_.clear();
+    for (const auto& ps : m.poses()) {
+      const auto& q = ps.pose().position();
+      if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
+        warn("plan: ignoring a plan with a non-finite pose");
+        plan_.clear();
+        return;
+      }
+      plan_.emplace_back(q.x(), q.y());
+    }
+    plan_frame_ = m.header().frame_id();
+    if (!plan_.empty()) {
+      goal_ = plan_.back();
+      goal_frame_ = plan_frame_;
+      reached_ = false;
+    }
+  }
+
+  void on_goal(const geometry_msgs::msg::PoseStamped& m) {
+    const auto& q = m.pose().position();
+    if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
+      warn("goal_pose: ignoring a goal with a non-finite position");
+      return;
+    }
+    goal_ = Eigen::Vector2d(q.x(), q.y());
+    goal_frame_ = m.header().frame_id().empty() ? "map" : m.header().frame_id();
+    plan_.clear();
+    reached_ = false;
+  }
+
+  // The look-ahead point in the plan's frame: the first plan pose at least `lookahead` from
+  // the robot, after the plan pose nearest to it; the plan's end when none is that far.
+  Eigen::Vector2d lookahead_point(const Eigen::Vector2d& robot) const {
+    size_t nearest = 0;
+    double best = 1e300;
+    for (size_t i = 0; i < plan_.size(); ++i) {
+      const double d = (plan_[i] - robot).squaredNorm();
+      if (d < best) {
+        best = d;
+        nearest = i;
+      }
+    }
+    for (size_t i = nearest; i < plan_.size(); ++i) {
+      if ((plan_[i] - robot).norm() >= lookahead_) return plan_[i];
+    }
+    return plan_.back();
+  }
+
+  void stop(const std::string& why) {
+    send(0.0, 0.0);
+    publish_diagnostics(veer::dwa::DwaResult{}, 0.0, why);
+    stopped_for_ = why;
+    warn("stopping: " + why);
+  }
+
+  void cycle() {
+    if (!goal_ || reached_) return;
+    const veer::Time now = node().now();
+    const auto age = [&](const std::optional<veer::Time>& t) {
+      return t ? (now - *t).seconds() : 1e300;
+    };
+    if (age(last_odom_) > input_timeout_s_) return stop("no odometry for " + std::to_string(input_timeout_s_) + " s");
+    if (age(last_scan_) > input_timeout_s_) return stop("no scan for " + std::to_string(input_timeout_s_) + " s");
+    const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
+    if (!view || view->empty()) return stop("no local costmap '" + costmap_name_ + "'");
+    if (!dwa_) {
+      // The footprint is the costmap's (padding included), so both agree on the robot.
+      const auto footprint = veer::costmap::CostmapRegistry::instance().find_footprint(costmap_name_);
+      if (!footprint) return stop("the local costmap '" + costmap_name_ + "' has no footprint");
+      dwa_ = std::make_unique<veer::dwa::Dwa>(config_, *footprint);
+    }
+    if (view.get() != last_view_) {
+      last_view_ = view.get();
+      last_view_change_ = now;
+    }
+    const std::string& frame = view->frame_id();
+    veer::StampedTransform robot, goal_tf;
+    try {
+      robot = tf_.lookup(frame, base_frame_, veer::Time{0});
+      goal_tf = tf_.lookup(frame, goal_frame_, veer::Time{0});
+    } catch (const veer::TransformError& e) {
+      return stop(std::string("no transform: ") + e.what());
+    }
+    if ((now - robot.stamp).seconds() > input_timeout_s_) return stop("the robot's pose is stale");
+    const veer::dwa::Pose2 pose{robot.transform.translation().x(), robot.transform.translation().y(),
+                                yaw_of(robot.transform)};
+    // The goal and the look-ahead point in the costmap's frame.
+    const Eigen::Vector3d goal3 = goal_tf.transform * Eigen::Vector3d(goal_->x(), goal_->y(), 0.0);
+    const Eigen::Vector2d goal(goal3.x(), goal3.y());
+    const double to_goal = (goal - Eigen::Vector2d(pose.x, pose.y)).norm();
+    if (to_goal <= xy_tolerance_) {
+      reached_ = true;
+      send(0.0, 0.0);
+      VEER_INFO(node().logger(), "goal reached (" << to_goal << " m)");
+      return;
+    }
+    Eigen::Vector2d target = goal;
+    if (!plan_.empty()) {
+      try {
+        const auto plan_tf = tf_.lookup(frame, plan_frame_, veer::Time{0});
+        const Eigen::Isometry3d inv = plan_tf.transform.inverse();
+        const Eigen::Vector3d r = inv * Eigen::Vector3d(pose.x, pose.y, 0.0);
+        const Eigen::Vector2d la = lookahead_point({r.x(), r.y()});
+        const Eigen::Vector3d t3 = plan_tf.transform * Eigen::Vector3d(la.x(), la.y(), 0.0);
+        target = {t3.x(), t3.y()};
+      } catch (const veer::TransformError& e) {
+        return stop(std::string("no transform for the plan: ") + e.what());
+      }
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    field_.update(*view, dwa_->field_max_distance(view->resolution()));
+    // Slow down so as to stop at the goal.
+    const double v_goal = std::sqrt(2.0 * config_.dec_v * std::max(0.0, to_goal - 0.5 * xy_tolerance_));
+    const bool want_markers = markers_every_ > 0 && (cycles_ % markers_every_) == 0;
+    std::vector<veer::dwa::Candidate> all;
+    const auto r = dwa_->compute(pose, odom_v_, odom_w_, target, field_, {}, v_goal,
+                                 want_markers ? &all : nullptr);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ++cycles_;
+    send(r.v, r.w);
+    publish_diagnostics(r, ms, r.stop_reason);
+    publish_local_plan(now, frame, pose, r);
+    if (want_markers) publish_markers(now, frame, pose, all);
+  }
+
+  void send(double v, double w) {
+    if (stamped_) {
+      geometry_msgs::msg::TwistStamped m;
+      stamp(m.header(), node().now(), base_frame_);
+      m.twist().linear().x(v);
+      m.twist().angular().z(w);
+      cmd_stamped_pub_->publish(m);
+    } else {
+      geometry_msgs::msg::Twist m;
+      m.linear().x(v);
+      m.angular().z(w);
+      cmd_pub_->publish(m);
+    }
+  }
+
+  void publish_diagnostics(const veer::dwa::DwaResult& r, double ms, const std::string& reason) {
+    veer_msgs::msg::DwaDiagnostics d;
+    stamp(d.header(), node().now(), base_frame_);
+    d.candidates(static_cast<uint32_t>(r.candidates));
+    d.admissible(static_cast<uint32_t>(r.admissible));
+    d.best_score(r.best.score);
+    d.best_heading(r.best.heading);
+    d.best_dist(r.best.clearance);
+    d.best_velocity(r.best.v);
+    d.v_cmd(r.v);
+    d.w_cmd(r.w);
+    d.compute_time_ms(ms);
+    d.stop_reason(reason);
+    diag_pub_->publish(d);
+  }
+
+  void publish_local_plan(veer::Time now, const std::string& frame, const veer::dwa::Pose2& pose,
+                          const veer::dwa::DwaResult& r) {
+    nav_msgs::msg::Path path;
+    stamp(path.header(), now, frame);
+    for (const auto& p : dwa_->rollout(pose, r.v, r.w)) path.poses().push_back(pose_msg(now, frame, p));
+    local_plan_pub_->publish(path);
+  }
+
+  void publish_markers(veer::Time now, const std::string& frame, const veer::dwa::Pose2& pose,
+                       const std::vector<veer::dwa::Candidate>& all) {
+    namespace K = visualization_msgs::msg::Marker_Constants;
+    visualization_msgs::msg::MarkerArray array;
+    double best = 0.0;
+    for (const auto& c : all) best = std::max(best, c.score);
+    // Every candidate as one line list: green for the best scores, red for inadmissible.
+    visualization_msgs::msg::Marker m;
+    stamp(m.header(), now, frame);
+    m.ns("dwa");
+    m.id(0);
+    m.type(K::LINE_LIST);
+    m.action(K::ADD);
+    m.pose().orientation().w(1.0);
+    m.scale().x(0.005);
+    const size_t stride = std::max<size_t>(1, all.size() / 400);  // at most ~400 lines
+    for (size_t i = 0; i < all.size(); i += stride) {
+      const auto& c = all[i];
+      std_msgs::msg::ColorRGBA color;
+      const float s = c.admissible && best > 0.0 ? static_cast<float>(c.score / best) : 0.0f;
+      color.r(c.admissible ? 1.0f - s : 1.0f);
+      color.g(c.admissible ? s : 0.0f);
+      color.a(0.8f);
+      const auto poses = dwa_->rollout(pose, c.v, c.w);
+      for (size_t k = 1; k < poses.size(); ++k) {
+        geometry_msgs::msg::Point a, b;
+        a.x(poses[k - 1].x);
+        a.y(poses[k - 1].y);
+        b.x(poses[k].x);
+        b.y(poses[k].y);
+        m.points().push_back(a);
+        m.points().push_back(b);
+        m.colors().push_back(color);
+        m.colors().push_back(color);
+      }
+    }
+    array.markers().push_back(m);
+    markers_pub_->publish(array);
+  }
+
+  void warn(const std::string& what) {
+    const veer::Time now = veer::Clock::steady_now();
+    if (last_warn_ && (now - *last_warn_).seconds() < 1.0 && what == last_warning_) return;
+    last_warn_ = now;
+    last_warning_ = what;
+    VEER_WARN(node().logger(), what);
+  }
+
+  // Parameters.
+  veer::dwa::DwaConfig config_;
+  double lookahead_{1.0}, xy_tolerance_{0.2}, input_timeout_s_{0.5};
+  std::string costmap_name_, base_frame_;
+  int markers_every_{5};
+  bool stamped_{false};
+
+  // State.
+  std::unique_ptr<veer::dwa::Dwa> dwa_;
+  veer::dwa::DistanceField field_;
+  veer::TransformBuffer tf_;
+  std::unique_ptr<veer::TransformListener> listener_;
+  std::optional<veer::Time> last_odom_, last_scan_, last_warn_;
+  veer::Time last_view_change_{};
+  const void* last_view_{nullptr};
+  std::string last_warning_;
+  std::string stopped_for_;
+  double odom_v_{0.0}, odom_w_{0.0};
+  std::vector<Eigen::Vector2d> plan_;
+  std::string plan_frame_{"map"}, goal_frame_{"map"};
+  std::optional<Eigen::Vector2d> goal_;
+  bool reached_{false};
+  uint64_t cycles_{0};
+
+  std::shared_ptr<veer::Publisher<geometry_msgs::msg::Twist>> cmd_pub_;
+  std::shared_ptr<veer::Publisher<geometry_msgs::msg::TwistStamped>> cmd_stamped_pub_;
+  std::shared_ptr<veer::Publisher<nav_msgs::msg::Path>> local_plan_pub_;
+  std::shared_ptr<veer::Publisher<visualization_msgs::msg::MarkerArray>> markers_pub_;
+  std::shared_ptr<veer::Publisher<veer_msgs::msg::DwaDiagnostics>> diag_pub_;
+  std::shared_ptr<veer::Subscription<nav_msgs::msg::Odometry>> odom_sub_;
+  std::shared_ptr<veer::Subscription<sensor_msgs::msg::LaserScan>> scan_sub_;
+  std::shared_ptr<veer::Subscription<nav_msgs::msg::Path>> plan_sub_;
+  std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
+  std::shared_ptr<veer::Timer> timer_;
+};
+
+}  // namespace veer_dwa
+
+VEER_REGISTER_COMPONENT(veer_dwa::DwaController)
