@@ -77,7 +77,39 @@ dwa_controller:
     w_samples: 41
     sim_time: 2.0
     sim_dt: 0.05
-    clearance_cap: 1.0
+    dist_cap: 3.0
     lookahead: 1.0
     xy_goal_tolerance: 0.2
     input_timeout_s: 0.5
+
+global_costmap:
+  ros__parameters:
+    rolling_window: false
+    global_frame: map
+    robot_base_frame: base_link
+    resolution: 0.05
+    footprint: [0.25, 0.2, -0.25, 0.2, -0.25, -0.2, 0.25, -0.2]
+    footprint_padding: 0.01
+    update_on_scan: false
+    update_frequency: 2.0
+    publish_frequency: 1.0
+    obstacle_layer:
+      obstacle_max_range: 2.9
+      raytrace_max_range: 3.5
+    inflation_layer:
+      inflation_radius: 0.55
+      cost_scaling_factor: 10.0
+    static_layer:
+      enabled: true
+      track_unknown_space: false
+
+planner:
+  ros__parameters:
+    planner: hybrid
+    time_budget_s: 2.0
+    cost_weight: 2.0
+    allow_unknown: true
+    allow_goal_tolerance: true
+    goal_tolerance: 0.5
+    replan_frequency: 1.0
+    replan_lookahead: 3.0

@@ -10,7 +10,10 @@
 //   publishes  cmd_vel (geometry_msgs/Twist, or TwistStamped with cmd_vel_stamped),
 //              local_plan (nav_msgs/Path, the chosen arc), dwa/trajectories
 //              (visualization_msgs/MarkerArray, every trajectories_every_n cycles),
-//              dwa/diagnostics (veer_msgs/DwaDiagnostics, every cycle)
+//              dwa/diagnostics (veer_msgs/DwaDiagnostics, every cycle), dwa/tracks
+//              (veer_msgs/MovingObstacleArray) and dwa/track_markers (MarkerArray): the moving
+//              obstacles tracked from the scans (points on the static map, when one comes on
+//              map, are not tracked)
 // Parameters: declared in declare_parameters(), one line each.
 //
 // Safety: no odometry, scan, pose or costmap newer than input_timeout_s means a zero command
@@ -25,11 +28,14 @@
 #include <nav_msgs/msg/odometry.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <sensor_msgs/msg/laser_scan.hpp>
+#include <nav_msgs/msg/occupancy_grid.hpp>
 #include <veer_msgs/msg/dwa_diagnostics.hpp>
+#include <veer_msgs/msg/moving_obstacle_array.hpp>
 #include <visualization_msgs/msg/marker_array.hpp>
 
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_dwa/dwa.hpp"
+#include "veer_dwa/tracker.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
 #include "veer_runtime/tf.hpp"
@@ -89,7 +95,13 @@ class DwaController : public veer::Component {
         "odom", veer::qos::default_profile(), [this](const nav_msgs::msg::Odometry& m) { on_odom(m); });
     scan_sub_ = n.create_subscription<sensor_msgs::msg::LaserScan>(
         "scan", veer::qos::sensor_data(),
-        [this](const sensor_msgs::msg::LaserScan&) { last_scan_ = node().now(); });
+        [this](const sensor_msgs::msg::LaserScan& m) { on_scan(m); });
+    map_sub_ = n.create_subscription<nav_msgs::msg::OccupancyGrid>(
+        "map", veer::qos::map(), [this](const nav_msgs::msg::OccupancyGrid& m) { on_map(m); });
+    tracks_pub_ = n.create_publisher<veer_msgs::msg::MovingObstacleArray>("dwa/tracks",
+                                                                          veer::qos::default_profile());
+    track_markers_pub_ = n.create_publisher<visualization_msgs::msg::MarkerArray>(
+        "dwa/track_markers", veer::qos::default_profile());
     plan_sub_ = n.create_subscription<nav_msgs::msg::Path>(
         "plan", veer::qos::default_profile(), [this](const nav_msgs::msg::Path& m) { on_plan(m); });
     goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
@@ -107,7 +119,7 @@ class DwaController : public veer::Component {
                                           FloatingPointRange{1.0, 1000.0});
     c.control_period = 1.0 / rate;
     c.alpha = p.declare<double>("alpha", 0.85, "Weight of the heading term (eq. 4).", FloatingPointRange{0, 100});
-    c.beta = p.declare<double>("beta", 0.15, "Weight of the clearance term.", FloatingPointRange{0, 100});
+    c.beta = p.declare<double>("beta", 0.15, "Weight of the dist term.", FloatingPointRange{0, 100});
     c.gamma = p.declare<double>("gamma", 0.1, "Weight of the velocity term.", FloatingPointRange{0, 100});
     c.max_v = p.declare<double>("max_v", 0.6, "Top forward speed (m/s).", pos(100));
     c.min_v = p.declare<double>("min_v", 0.0, "Top reverse speed as a value <= 0 (m/s).",
@@ -122,11 +134,15 @@ class DwaController : public veer::Component {
                                                       IntegerRange{1, 1000}));
     c.sim_time = p.declare<double>("sim_time", 2.0, "Rollout horizon (s).", pos(60));
     c.sim_dt = p.declare<double>("sim_dt", 0.05, "Rollout step (s).", pos(10));
-    c.clearance_cap = p.declare<double>("clearance_cap", 1.0, "The clearance term saturates here (m).",
-                                        pos(100));
+    c.dist_cap = p.declare<double>("dist_cap", 3.0,
+                                   "How far along the curvature dist looks; the term saturates (m).",
+                                   pos(100));
+    c.prediction_time = p.declare<double>("prediction_time", 4.0,
+                                          "How far ahead moving obstacles are predicted (s).",
+                                          FloatingPointRange{0.0, 60.0});
     c.predict_moving_obstacles =
         p.declare<bool>("predict_moving_obstacles", false,
-                        "Score clearance against moving obstacles' predicted positions.");
+                        "Check arcs against moving obstacles' predicted positions.");
     lookahead_ = p.declare<double>("lookahead", 1.0, "Look-ahead distance on the global plan (m).",
                                    pos(100));
     xy_tolerance_ = p.declare<double>("xy_goal_tolerance", 0.2, "Stops within this of the goal (m).",
@@ -140,11 +156,150 @@ class DwaController : public veer::Component {
         "trajectories_every_n", 5, "Publish dwa/trajectories every N cycles (0: never).",
         IntegerRange{0, 100000}));
     stamped_ = p.declare<bool>("cmd_vel_stamped", false, "Publish TwistStamped on cmd_vel.");
+    track_ = p.declare<bool>("track_moving_obstacles", true,
+                             "Track moving obstacles from the scans (needed for prediction).");
+    tracker_config_.cluster_gap = p.declare<double>("tracker.cluster_gap", 0.15,
+                                                    "Gap between beams' points that splits clusters (m).", pos(10));
+    tracker_config_.max_cluster_radius = p.declare<double>(
+        "tracker.max_cluster_radius", 0.6, "Larger clusters are not tracked (m).", pos(100));
+    tracker_config_.gate = p.declare<double>("tracker.gate", 0.6, "Association gate (m).", pos(100));
+    tracker_config_.lifetime = p.declare<double>("tracker.lifetime", 1.0,
+                                                 "A track unseen this long is dropped (s).", pos(100));
+    tracker_config_.moving_speed = p.declare<double>(
+        "tracker.moving_speed", 0.08, "Slower tracks count as standing (m/s).",
+        FloatingPointRange{0.0, 100.0});
+    tracker_config_.confirm_hits = static_cast<int>(p.declare<int64_t>(
+        "tracker.confirm_hits", 3, "Updates before a track counts.", IntegerRange{1, 1000}));
     try {
       c.validate();
+      tracker_ = std::make_unique<veer::dwa::Tracker>(tracker_config_);
     } catch (const std::invalid_argument& e) {
       throw veer::ConfigError(node().fqn() + ": " + e.what());
     }
+    if (c.predict_moving_obstacles && !track_) {
+      throw veer::ConfigError(node().fqn() +
+                              ": 'predict_moving_obstacles' needs 'track_moving_obstacles'");
+    }
+  }
+
+  void on_map(const nav_msgs::msg::OccupancyGrid& m) {
+    const auto& info = m.info();
+    if (!(info.resolution() > 0.0f) ||
+        m.data().size() != static_cast<size_t>(info.width()) * info.height()) {
+      warn("map: ignoring a map with a bad resolution or size");
+      return;
+    }
+    map_ = m;
+  }
+
+  // True when the point (in the map's frame) lies on an occupied cell of the static map, or
+  // next to one.
+  bool on_static_map(const Eigen::Vector2d& p) const {
+    const auto& info = map_->info();
+    const double res = info.resolution();
+    const int mx = static_cast<int>(std::floor((p.x() - info.origin().position().x()) / res));
+    const int my = static_cast<int>(std::floor((p.y() - info.origin().position().y()) / res));
+    const int w = static_cast<int>(info.width()), h = static_cast<int>(info.height());
+    const int r = std::max(1, static_cast<int>(std::ceil(0.1 / res)));
+    for (int y = my - r; y <= my + r; ++y) {
+      for (int x = mx - r; x <= mx + r; ++x) {
+        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        if (map_->data()[static_cast<size_t>(y) * w + x] >= 65) return true;
+      }
+    }
+    return false;
+  }
+
+  void on_scan(const sensor_msgs::msg::LaserScan& m) {
+    last_scan_ = node().now();
+    if (!track_) return;
+    const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
+    if (!view) return;
+    const std::string& frame = view->frame_id();
+    const size_t n = m.ranges().size();
+    const double expected = m.angle_increment() != 0.0f
+                                ? std::round((m.angle_max() - m.angle_min()) / m.angle_increment()) + 1
+                                : 1;
+    if (n == 0 || static_cast<double>(n) != expected) {
+      warn("scan: ignoring a scan whose ranges do not match its angles");
+      return;
+    }
+    veer::StampedTransform laser;
+    std::optional<veer::StampedTransform> to_map;
+    try {
+      laser = tf_.lookup(frame, m.header().frame_id(), veer::Time{0});
+      if (map_) to_map = tf_.lookup(map_->header().frame_id(), frame, veer::Time{0});
+    } catch (const veer::TransformError& e) {
+      warn(std::string("scan: no transform for tracking: ") + e.what());
+      return;
+    }
+    std::vector<Eigen::Vector2d> points;
+    points.reserve(n);
+    for (size_t i = 0; i < n; ++i) {
+      const float r = m.ranges()[i];
+      if (!std::isfinite(r) || r < m.range_min() || r > m.range_max()) continue;
+      const double a = m.angle_min() + static_cast<double>(i) * m.angle_increment();
+      const Eigen::Vector3d q = laser.transform * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
+      points.emplace_back(q.x(), q.y());
+    }
+    const double t = veer::Time::from_msg(m.header().stamp().sec(), m.header().stamp().nanosec()).seconds();
+    std::function<bool(const Eigen::Vector2d&)> is_static;
+    if (to_map) {
+      is_static = [this, &to_map](const Eigen::Vector2d& p) {
+        const Eigen::Vector3d q = to_map->transform * Eigen::Vector3d(p.x(), p.y(), 0.0);
+        return on_static_map({q.x(), q.y()});
+      };
+    }
+    tracker_->update(t, points, is_static);
+    tracks_frame_ = frame;
+    tracks_time_ = t;
+    publish_tracks(m.header().stamp().sec(), m.header().stamp().nanosec());
+  }
+
+  void publish_tracks(int32_t sec, uint32_t nanosec) {
+    veer_msgs::msg::MovingObstacleArray array;
+    array.header().stamp().sec(sec);
+    array.header().stamp().nanosec(nanosec);
+    array.header().frame_id(tracks_frame_);
+    visualization_msgs::msg::MarkerArray markers;
+    namespace K = visualization_msgs::msg::Marker_Constants;
+    {
+      visualization_msgs::msg::Marker clear;
+      clear.action(K::DELETEALL);
+      markers.markers().push_back(clear);
+    }
+    for (const auto& tr : tracker_->moving(tracks_time_)) {
+      veer_msgs::msg::MovingObstacle o;
+      o.id(tr.id);
+      o.position().x(tr.position.x());
+      o.position().y(tr.position.y());
+      o.velocity().x(tr.velocity.x());
+      o.velocity().y(tr.velocity.y());
+      o.radius(tr.radius);
+      o.hits(static_cast<uint32_t>(tr.hits));
+      array.obstacles().push_back(o);
+      visualization_msgs::msg::Marker m;
+      m.header(array.header());
+      m.ns("tracks");
+      m.id(static_cast<int32_t>(tr.id));
+      m.type(K::ARROW);
+      m.action(K::ADD);
+      geometry_msgs::msg::Point a, b;
+      a.x(tr.position.x());
+      a.y(tr.position.y());
+      b.x(tr.position.x() + tr.velocity.x());
+      b.y(tr.position.y() + tr.velocity.y());
+      m.points({a, b});
+      m.scale().x(0.05);
+      m.scale().y(0.1);
+      m.color().r(1.0f);
+      m.color().g(0.5f);
+      m.color().a(1.0f);
+      m.pose().orientation().w(1.0);
+      markers.markers().push_back(m);
+    }
+    tracks_pub_->publish(array);
+    track_markers_pub_->publish(markers);
   }
 
   void on_odom(const nav_msgs::msg::Odometry& m) {
@@ -274,10 +429,21 @@ class DwaController : public veer::Component {
     const double v_goal = std::sqrt(2.0 * config_.dec_v * std::max(0.0, to_goal - 0.5 * xy_tolerance_));
     const bool want_markers = markers_every_ > 0 && (cycles_ % markers_every_) == 0;
     std::vector<veer::dwa::Candidate> all;
-    const auto r = dwa_->compute(pose, odom_v_, odom_w_, target, field_, {}, v_goal,
+    std::vector<veer::dwa::MovingObstacle> moving;
+    if (config_.predict_moving_obstacles && tracks_frame_ == frame) {
+      for (const auto& tr : tracker_->moving(now.seconds())) {
+        moving.push_back({tr.position, tr.velocity, tr.radius});
+      }
+    }
+    const auto r = dwa_->compute(pose, odom_v_, odom_w_, target, field_, moving, v_goal,
                                  want_markers ? &all : nullptr);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ++cycles_;
+    VEER_DEBUG(node().logger(), "cycle " << cycles_ << ": at (" << pose.x << ", " << pose.y
+                                         << ") v0 " << odom_v_ << ", " << moving.size()
+                                         << " moving; -> v " << r.v << " w " << r.w << ", "
+                                         << r.admissible << "/" << r.candidates
+                                         << " admissible, dist " << r.best.dist);
     send(r.v, r.w);
     publish_diagnostics(r, ms, r.stop_reason);
     publish_local_plan(now, frame, pose, r);
@@ -306,7 +472,7 @@ class DwaController : public veer::Component {
     d.admissible(static_cast<uint32_t>(r.admissible));
     d.best_score(r.best.score);
     d.best_heading(r.best.heading);
-    d.best_dist(r.best.clearance);
+    d.best_dist(r.best.dist);
     d.best_velocity(r.best.v);
     d.v_cmd(r.v);
     d.w_cmd(r.w);
@@ -388,6 +554,15 @@ class DwaController : public veer::Component {
   const void* last_view_{nullptr};
   std::string last_warning_;
   std::string stopped_for_;
+  bool track_{true};
+  veer::dwa::TrackerConfig tracker_config_;
+  std::unique_ptr<veer::dwa::Tracker> tracker_;
+  std::string tracks_frame_;
+  double tracks_time_{0.0};
+  std::optional<nav_msgs::msg::OccupancyGrid> map_;
+  std::shared_ptr<veer::Subscription<nav_msgs::msg::OccupancyGrid>> map_sub_;
+  std::shared_ptr<veer::Publisher<veer_msgs::msg::MovingObstacleArray>> tracks_pub_;
+  std::shared_ptr<veer::Publisher<visualization_msgs::msg::MarkerArray>> track_markers_pub_;
   double odom_v_{0.0}, odom_w_{0.0};
   std::vector<Eigen::Vector2d> plan_;
   std::string plan_frame_{"map"}, goal_frame_{"map"};

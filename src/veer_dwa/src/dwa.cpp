@@ -68,7 +68,9 @@ void DwaConfig::validate() const {
   require(std::isfinite(beta) && beta >= 0.0, "beta", "must not be negative");
   require(std::isfinite(gamma) && gamma >= 0.0, "gamma", "must not be negative");
   require(alpha + beta + gamma > 0.0, "alpha", "alpha, beta and gamma must not all be zero");
-  require(finite_positive(clearance_cap), "clearance_cap", "must be positive");
+  require(finite_positive(dist_cap), "dist_cap", "must be positive");
+  require(std::isfinite(prediction_time) && prediction_time >= 0.0, "prediction_time",
+          "must not be negative");
 }
 
 FootprintDiscs FootprintDiscs::cover(const core::Footprint& footprint, int max_discs) {
@@ -114,9 +116,8 @@ Dwa::Dwa(DwaConfig config, const core::Footprint& footprint)
 }
 
 double Dwa::field_max_distance(double resolution) const {
-  // Room for the cap and the footprint, and for skipping a whole horizon at top speed.
-  return config_.clearance_cap + discs_.reach + 2.0 * resolution +
-         std::max(config_.max_v, -config_.min_v) * config_.sim_time;
+  // Room for the footprint and for skipping the whole look-ahead (dist_cap) at once.
+  return config_.dist_cap + discs_.reach + 2.0 * resolution;
 }
 
 Dwa::Window Dwa::window(double v0, double w0) const {
@@ -168,15 +169,14 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   }
   const std::vector<double> vs = samples(win.v_lo, win.v_hi, c.v_samples, false);
   const std::vector<double> ws = samples(win.w_lo, win.w_hi, c.w_samples, true);
-  const double cap = c.clearance_cap;
+  const double cap = c.dist_cap;
   const bool predict = c.predict_moving_obstacles && !moving.empty();
   const size_t n_discs = discs_.centres.size();
   // A disc's distance (measured at its cell's centre) changes by at most its displacement
   // plus a cell diagonal between two poses, and its centre moves at most
-  // (|v| + |w| |o|) sim_dt a step. So once a disc's clearance s exceeds the clearance found so
-  // far by a margin, the next margin / step-displacement steps of that disc can neither
-  // collide nor lower the minimum: the search skips them, and its result stays exactly that
-  // of the straightforward search.
+  // (|v| + |w| |o|) sim_dt a step. So a disc s metres clear of every obstacle cannot touch one
+  // for the next (s - slack) / displacement steps: the search skips those checks (sphere
+  // tracing along the arc), and its result stays exactly that of the straightforward search.
   const double cell_slack = distance.resolution() * std::sqrt(2.0);
   constexpr size_t kMaxDiscs = 8;
   if (n_discs > kMaxDiscs) throw std::logic_error("too many footprint discs");
@@ -191,21 +191,27 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       cand.w = w;
       const bool turning = std::abs(w) > 1e-9;
       const double radius = turning ? v / w : 0.0;
-      // Steps of skip a disc earns per metre of margin.
+      // The arc is followed for sim_time, and further along the same curve (up to three times
+      // as long) until dist_cap metres are covered: dist looks that far ahead, as Fox et al.'s
+      // distance along the curvature does.
+      const double speed = std::abs(v);
+      int horizon = steps_;
+      if (speed * c.sim_dt > 0.0) {
+        horizon = std::clamp(static_cast<int>(std::ceil(cap / (speed * c.sim_dt))), steps_, 3 * steps_);
+      }
       double steps_per_metre[kMaxDiscs];
       for (size_t i = 0; i < n_discs; ++i) {
-        const double per_step = (std::abs(v) + std::abs(w) * disc_norm[i]) * c.sim_dt;
+        const double per_step = (speed + std::abs(w) * disc_norm[i]) * c.sim_dt;
         steps_per_metre[i] = per_step > 0.0 ? 1.0 / per_step : 1e9;
       }
       const double cos_d = std::cos(w * c.sim_dt), sin_d = std::sin(w * c.sim_dt);
       double ch = std::cos(pose.yaw), sh = std::sin(pose.yaw);
       const double c0 = ch, s0 = sh;
       double x = pose.x, y = pose.y;
-      double clearance = cap;
       int free_steps = 0;
       int skip_until[kMaxDiscs] = {0, 0, 0, 0, 0, 0, 0, 0};
       bool collided = false;
-      for (int k = 1; k <= steps_; ++k) {
+      for (int k = 1; k <= horizon; ++k) {
         // The pose after k steps, exactly on the arc, with the heading rotated incrementally.
         const double t = k * c.sim_dt;
         const double nc = ch * cos_d - sh * sin_d;
@@ -219,55 +225,52 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
           x = pose.x + v * t * c0;
           y = pose.y + v * t * s0;
         }
-        double step_clear = cap;
-        for (size_t i = 0; i < n_discs; ++i) {
+        bool hit = false;
+        for (size_t i = 0; i < n_discs && !hit; ++i) {
           if (k <= skip_until[i]) continue;
           const Eigen::Vector2d& o = discs_.centres[i];
           const double dx = x + ch * o.x() - sh * o.y();
           const double dy = y + sh * o.x() + ch * o.y();
           const double s_i = distance(dx, dy) - discs_.radii[i];
-          step_clear = std::min(step_clear, s_i);
-          if (shortcut) {
-            const double margin = s_i - cell_slack - std::min(clearance, step_clear);
-            if (margin > 0.0) {
-              skip_until[i] = k + static_cast<int>(std::min(margin * steps_per_metre[i], 1e6));
-            }
+          if (s_i <= 0.0) {
+            hit = true;
+          } else if (shortcut && s_i > cell_slack) {
+            skip_until[i] = k + static_cast<int>(std::min((s_i - cell_slack) * steps_per_metre[i], 1e6));
           }
         }
-        if (predict) {
+        if (!hit && predict && t <= c.prediction_time) {
           for (const MovingObstacle& m : moving) {
             const Eigen::Vector2d p = m.position + m.velocity * t;
-            for (size_t i = 0; i < n_discs; ++i) {
+            for (size_t i = 0; i < n_discs && !hit; ++i) {
               const Eigen::Vector2d& o = discs_.centres[i];
               const double dx = x + ch * o.x() - sh * o.y() - p.x();
               const double dy = y + sh * o.x() + ch * o.y() - p.y();
-              step_clear =
-                  std::min(step_clear, std::hypot(dx, dy) - discs_.radii[i] - m.radius);
+              hit = std::hypot(dx, dy) <= discs_.radii[i] + m.radius;
             }
+            if (hit) break;
           }
         }
-        if (step_clear <= 0.0) {
+        if (hit) {
           collided = true;
           break;
         }
-        clearance = std::min(clearance, step_clear);
         free_steps = k;
       }
-      // The last free pose.
-      const double t_free = free_steps * c.sim_dt;
-      const double th = pose.yaw + w * t_free;
-      if (std::abs(w) > 1e-9) {
-        cand.end = {pose.x + v / w * (std::sin(th) - s0), pose.y - v / w * (std::cos(th) - c0), th};
+      // The pose the heading is judged at: the end of sim_time, or the last free pose.
+      const double t_end = std::min(free_steps, steps_) * c.sim_dt;
+      const double th = pose.yaw + w * t_end;
+      if (turning) {
+        cand.end = {pose.x + radius * (std::sin(th) - s0), pose.y - radius * (std::cos(th) - c0), th};
       } else {
-        cand.end = {pose.x + v * t_free * c0, pose.y + v * t_free * s0, th};
+        cand.end = {pose.x + v * t_end * c0, pose.y + v * t_end * s0, th};
       }
+      const double t_free = free_steps * c.sim_dt;
       cand.collides = collided;
       cand.collision_distance =
-          collided ? std::abs(v) * t_free + discs_.circumscribed_radius * std::abs(w) * t_free
-                   : kInf;
-      cand.clearance = collided ? 0.0 : std::max(0.0, clearance);
-      cand.admissible = !collided || (std::abs(v) <= std::sqrt(2.0 * cand.collision_distance * c.dec_v) &&
-                                      std::abs(w) <= std::sqrt(2.0 * cand.collision_distance * c.acc_w));
+          collided ? speed * t_free + discs_.circumscribed_radius * std::abs(w) * t_free : kInf;
+      cand.dist = std::min(cap, cand.collision_distance);
+      cand.admissible = speed <= std::sqrt(2.0 * cand.dist * c.dec_v) &&
+                        std::abs(w) <= std::sqrt(2.0 * cand.dist * c.acc_w);
       const double bearing = std::atan2(target.y() - cand.end.y, target.x() - cand.end.x);
       const double angle = std::remainder(bearing - cand.end.yaw, 2.0 * kPi);
       cand.heading = 1.0 - std::abs(angle) / kPi;
@@ -283,7 +286,7 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
     if (!k.admissible) continue;
     ++r.admissible;
     max_h = std::max(max_h, k.heading);
-    max_d = std::max(max_d, k.clearance);
+    max_d = std::max(max_d, k.dist);
     max_vel = std::max(max_vel, k.v);
   }
   int best = -1;
@@ -291,7 +294,7 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
     Candidate& k = candidates[i];
     if (!k.admissible) continue;
     k.score = (max_h > 0.0 ? c.alpha * k.heading / max_h : 0.0) +
-              (max_d > 0.0 ? c.beta * k.clearance / max_d : 0.0) +
+              (max_d > 0.0 ? c.beta * k.dist / max_d : 0.0) +
               (max_vel > 0.0 ? c.gamma * std::max(0.0, k.v) / max_vel : 0.0);
     if (best < 0 || k.score > candidates[best].score) best = static_cast<int>(i);
   }

@@ -72,9 +72,10 @@ TEST(Dwa, AdmissibilityIsEquationOne) {
   const auto& discs = dwa.discs();
   const double expected = 1.025 - discs.radii.back() - discs.centres.back().x();
   for (const Candidate& k : all) {
-    ASSERT_TRUE(k.collides) << "2 s at 0.585 m/s or more reaches the wall";
+    ASSERT_TRUE(k.collides) << "the curve meets the wall within dist_cap";
     // The collision distance is the free part of the arc, to a step and a cell.
     EXPECT_NEAR(k.collision_distance, expected, 0.6 * 0.05 + 0.05);
+    EXPECT_EQ(k.dist, k.collision_distance);
     EXPECT_EQ(k.admissible, k.v <= std::sqrt(2.0 * k.collision_distance * c.dec_v));
   }
 }
@@ -94,17 +95,17 @@ TEST(Dwa, TheScoreIsEquationFourNormalized) {
   for (const auto& k : all) {
     if (!k.admissible) continue;
     max_h = std::max(max_h, k.heading);
-    max_d = std::max(max_d, k.clearance);
+    max_d = std::max(max_d, k.dist);
     max_v = std::max(max_v, k.v);
   }
   const Candidate* best = nullptr;
   for (const auto& k : all) {
     if (!k.admissible) continue;
-    const double g = c.alpha * k.heading / max_h + c.beta * k.clearance / max_d + c.gamma * k.v / max_v;
+    const double g = c.alpha * k.heading / max_h + c.beta * k.dist / max_d + c.gamma * k.v / max_v;
     EXPECT_NEAR(k.score, g, 1e-12);
     EXPECT_GE(k.heading, 0.0);
     EXPECT_LE(k.heading, 1.0);
-    EXPECT_LE(k.clearance, c.clearance_cap);
+    EXPECT_LE(k.dist, c.dist_cap);
     if (!best || k.score > best->score) best = &k;
   }
   EXPECT_EQ(r.v, best->v);
@@ -256,7 +257,8 @@ TEST(Dwa, TheFieldGivesTheSameResultAsTheStraightforwardSearch) {
     ASSERT_EQ(fast.size(), slow.size());
     for (size_t i = 0; i < fast.size(); ++i) {
       EXPECT_EQ(fast[i].admissible, slow[i].admissible);
-      EXPECT_EQ(fast[i].clearance, slow[i].clearance);
+      EXPECT_EQ(fast[i].dist, slow[i].dist);
+      EXPECT_EQ(fast[i].collides, slow[i].collides);
       EXPECT_EQ(fast[i].score, slow[i].score);
     }
     EXPECT_EQ(a.v, b.v);

@@ -10,18 +10,18 @@
 // Each candidate (v, w) is rolled forward as a circular arc over sim_time at sim_dt steps; at
 // every step the footprint (covered by a few discs, see FootprintDiscs) is checked against a
 // DistanceField of the local costmap, and optionally against the predicted positions of
-// moving obstacles at that step's time.
+// moving obstacles at that step's time (prediction_time ahead at most).
 //
-// Definitions (where the paper leaves them open, ours):
-// - dist(v, w) for admissibility is the distance travelled along the arc before the first
-//   pose in collision (the centre's arc length plus the circumscribed radius times the
-//   turned angle, so that turning in place counts); +inf when the whole horizon is free.
-//   Braking uses the deceleration limit a_v (max_dec_v) for v, a_w for w.
-// - heading is 1 - |angle| / pi, with `angle` between the robot's heading at the end of the
-//   arc (the last pose before any collision) and the direction from there to the target
-//   (the look-ahead point on the global plan, or the goal).
-// - dist for the score is the clearance: the smallest distance between the footprint and an
-//   obstacle along the arc, capped at clearance_cap.
+// Definitions (where the paper leaves them open, ours, after Fox et al.):
+// - dist(v, w) is the distance travelled along the curvature before the footprint first
+//   touches an obstacle (the centre's arc length plus the circumscribed radius times the
+//   turned angle, so that turning in place counts), capped at dist_cap. The curve is followed
+//   for sim_time and then on, up to three times as long, until dist_cap is covered, so that
+//   dist looks as far ahead as Fox's "distance to the closest obstacle on the curvature".
+//   The same dist enters eq. 1 (braking at dec_v for v, acc_w for w) and eq. 4.
+// - heading is 1 - |angle| / pi, with `angle` between the robot's heading at the end of
+//   sim_time (or the last pose before a collision) and the direction from there to the
+//   target (the look-ahead point on the global plan, or the goal).
 // - velocity is v.
 // - normalization divides each term by its largest value over the admissible candidates (a
 //   term that is zero for all of them contributes zero).
@@ -57,7 +57,8 @@ struct DwaConfig {
   double alpha{0.85};
   double beta{0.15};
   double gamma{0.1};
-  double clearance_cap{1.0};  ///< m, the dist term saturates here
+  double dist_cap{3.0};       ///< m, how far along the curvature dist looks; the term saturates
+  double prediction_time{4.0};  ///< s, how far ahead moving obstacles are predicted
   // Moving obstacles: their predicted positions enter dist in space-time.
   bool predict_moving_obstacles{false};
 
@@ -95,7 +96,7 @@ struct Candidate {
   bool admissible{false};
   bool collides{false};          ///< Some pose of the horizon is in collision.
   double collision_distance{0.0};  ///< dist(v, w) of eq. 1 (+inf when free)
-  double clearance{0.0};          ///< capped
+  double dist{0.0};               ///< the dist term of eq. 1 and 4, capped
   double heading{0.0};            ///< in [0, 1]
   double score{0.0};              ///< G, normalized; 0 when inadmissible
   Pose2 end;                      ///< the last pose before any collision

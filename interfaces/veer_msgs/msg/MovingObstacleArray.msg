@@ -1,0 +1,3 @@
+# The moving obstacles the DWA controller tracks, at the header's time and in its frame.
+std_msgs/Header header
+MovingObstacle[] obstacles

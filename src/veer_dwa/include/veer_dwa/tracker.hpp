@@ -1,0 +1,80 @@
+// Moving obstacles from the laser: the scan's points that the static map does not explain,
+// cut into clusters, each cluster followed by a constant-velocity Kalman filter. What the DWA
+// predicts when predict_moving_obstacles is on.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace veer::dwa {
+
+struct TrackerConfig {
+  double cluster_gap{0.15};        ///< m: neighbouring beams' points farther apart start a new cluster
+  int min_cluster_points{3};       ///< fewer points are noise
+  double max_cluster_radius{0.6};  ///< m: larger clusters are walls or structure, not movers
+  double gate{0.6};                ///< m: the farthest a cluster may lie from a track's prediction
+  double process_noise{0.5};       ///< m/s^2: the white acceleration of the constant-velocity model
+  double measurement_noise{0.05};  ///< m: the centroid's standard deviation
+  double lifetime{1.0};            ///< s: a track unseen this long is dropped
+  int confirm_hits{3};             ///< updates before a track counts
+  double moving_speed{0.08};       ///< m/s: slower confirmed tracks are treated as standing
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+
+/// A cluster of scan points: its centroid and the radius of the disc about it that holds them.
+struct Cluster {
+  Eigen::Vector2d centroid{0.0, 0.0};
+  double radius{0.0};
+  int points{0};
+};
+
+/// Cuts points (in scan order, NaN-free) into clusters at gaps wider than `gap`, keeps those
+/// of at least `min_points` and radius at most `max_radius`.
+std::vector<Cluster> cluster_points(const std::vector<Eigen::Vector2d>& points, double gap,
+                                    int min_points, double max_radius);
+
+struct Track {
+  uint32_t id{0};
+  Eigen::Vector2d position{0.0, 0.0};
+  Eigen::Vector2d velocity{0.0, 0.0};
+  double radius{0.0};
+  int hits{0};
+  double last_seen{0.0};
+  bool confirmed{false};
+  /// The covariance of [x, y, vx, vy].
+  Eigen::Matrix4d covariance{Eigen::Matrix4d::Identity()};
+};
+
+class Tracker {
+ public:
+  /// Throws std::invalid_argument on a bad config.
+  explicit Tracker(TrackerConfig config);
+
+  /// One scan's points at time `t` (seconds, increasing), all in one fixed frame (odom).
+  /// `is_static`, when given, says whether a point lies on the static map; clusters whose
+  /// points mostly do are not tracked.
+  void update(double t, const std::vector<Eigen::Vector2d>& points,
+              const std::function<bool(const Eigen::Vector2d&)>& is_static = {});
+
+  /// Every live track.
+  const std::vector<Track>& tracks() const { return tracks_; }
+  /// The confirmed tracks moving faster than moving_speed, predicted to time `t`.
+  std::vector<Track> moving(double t) const;
+
+  void reset() { tracks_.clear(); }
+  const TrackerConfig& config() const { return config_; }
+
+ private:
+  TrackerConfig config_;
+  std::vector<Track> tracks_;
+  uint32_t next_id_{1};
+  double last_t_{0.0};
+  bool started_{false};
+};
+
+}  // namespace veer::dwa

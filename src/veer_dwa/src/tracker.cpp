@@ -1,0 +1,169 @@
+#include "veer_dwa/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Dense>
+
+namespace veer::dwa {
+namespace {
+
+void require(bool ok, const char* field, const char* reason) {
+  if (!ok) throw std::invalid_argument(std::string("TrackerConfig.") + field + ": " + reason);
+}
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+}  // namespace
+
+void TrackerConfig::validate() const {
+  require(positive(cluster_gap), "cluster_gap", "must be positive");
+  require(min_cluster_points >= 1, "min_cluster_points", "must be at least 1");
+  require(positive(max_cluster_radius), "max_cluster_radius", "must be positive");
+  require(positive(gate), "gate", "must be positive");
+  require(positive(process_noise), "process_noise", "must be positive");
+  require(positive(measurement_noise), "measurement_noise", "must be positive");
+  require(positive(lifetime), "lifetime", "must be positive");
+  require(confirm_hits >= 1, "confirm_hits", "must be at least 1");
+  require(std::isfinite(moving_speed) && moving_speed >= 0.0, "moving_speed", "must not be negative");
+}
+
+std::vector<Cluster> cluster_points(const std::vector<Eigen::Vector2d>& points, double gap,
+                                    int min_points, double max_radius) {
+  std::vector<Cluster> out;
+  size_t begin = 0;
+  auto close = [&](size_t end) {  // points [begin, end)
+    const int n = static_cast<int>(end - begin);
+    if (n < min_points) return;
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (size_t i = begin; i < end; ++i) c += points[i];
+    c /= n;
+    double r = 0.0;
+    for (size_t i = begin; i < end; ++i) r = std::max(r, (points[i] - c).norm());
+    if (r > max_radius) return;
+    out.push_back({c, r, n});
+  };
+  for (size_t i = 1; i <= points.size(); ++i) {
+    if (i == points.size() || (points[i] - points[i - 1]).norm() > gap) {
+      close(i);
+      begin = i;
+    }
+  }
+  return out;
+}
+
+Tracker::Tracker(TrackerConfig config) : config_((config.validate(), config)) {}
+
+void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
+                     const std::function<bool(const Eigen::Vector2d&)>& is_static) {
+  const double dt = started_ ? std::max(0.0, t - last_t_) : 0.0;
+  started_ = true;
+  last_t_ = t;
+  // Predict every track to t.
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F(0, 2) = F(1, 3) = dt;
+  const double q = config_.process_noise * config_.process_noise;
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  const double dt2 = dt * dt, dt3 = dt2 * dt / 2.0, dt4 = dt2 * dt2 / 4.0;
+  Q(0, 0) = Q(1, 1) = dt4 * q;
+  Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = dt3 * q;
+  Q(2, 2) = Q(3, 3) = dt2 * q;
+  for (Track& tr : tracks_) {
+    tr.position += tr.velocity * dt;
+    tr.covariance = F * tr.covariance * F.transpose() + Q;
+  }
+
+  // The clusters the static map does not explain.
+  std::vector<Cluster> clusters =
+      cluster_points(points, config_.cluster_gap, config_.min_cluster_points,
+                     config_.max_cluster_radius);
+  if (is_static) {
+    // A cluster is static when most of its points' neighbourhood is on the map; checking the
+    // centroid and its radius' worth of ring is enough for the compact clusters kept here.
+    clusters.erase(std::remove_if(clusters.begin(), clusters.end(),
+                                  [&](const Cluster& c) {
+                                    int on_map = 0;
+                                    const int samples = 8;
+                                    for (int k = 0; k < samples; ++k) {
+                                      const double a = 2.0 * M_PI * k / samples;
+                                      const Eigen::Vector2d p =
+                                          c.centroid + c.radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+                                      on_map += is_static(p);
+                                    }
+                                    return on_map * 2 > samples || is_static(c.centroid);
+                                  }),
+                   clusters.end());
+  }
+
+  // Greedy nearest-neighbour association within the gate, closest pairs first.
+  struct Pair {
+    double d;
+    size_t track, cluster;
+  };
+  std::vector<Pair> pairs;
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    for (size_t j = 0; j < clusters.size(); ++j) {
+      const double d = (tracks_[i].position - clusters[j].centroid).norm();
+      if (d <= config_.gate) pairs.push_back({d, i, j});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    return a.d < b.d || (a.d == b.d && (a.track < b.track || (a.track == b.track && a.cluster < b.cluster)));
+  });
+  std::vector<bool> track_used(tracks_.size(), false), cluster_used(clusters.size(), false);
+  const double r = config_.measurement_noise * config_.measurement_noise;
+  Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
+  H(0, 0) = H(1, 1) = 1.0;
+  for (const Pair& p : pairs) {
+    if (track_used[p.track] || cluster_used[p.cluster]) continue;
+    track_used[p.track] = cluster_used[p.cluster] = true;
+    Track& tr = tracks_[p.track];
+    const Cluster& c = clusters[p.cluster];
+    Eigen::Vector4d x(tr.position.x(), tr.position.y(), tr.velocity.x(), tr.velocity.y());
+    const Eigen::Matrix2d S = H * tr.covariance * H.transpose() + r * Eigen::Matrix2d::Identity();
+    const Eigen::Matrix<double, 4, 2> K = tr.covariance * H.transpose() * S.inverse();
+    x += K * (c.centroid - H * x);
+    tr.covariance = (Eigen::Matrix4d::Identity() - K * H) * tr.covariance;
+    tr.position = x.head<2>();
+    tr.velocity = x.tail<2>();
+    tr.radius = 0.7 * tr.radius + 0.3 * c.radius;
+    ++tr.hits;
+    tr.last_seen = t;
+    tr.confirmed = tr.confirmed || tr.hits >= config_.confirm_hits;
+  }
+  // New tracks for the clusters nobody claimed, at rest with a wide velocity prior.
+  for (size_t j = 0; j < clusters.size(); ++j) {
+    if (cluster_used[j]) continue;
+    Track tr;
+    tr.id = next_id_++;
+    tr.position = clusters[j].centroid;
+    tr.radius = clusters[j].radius;
+    tr.hits = 1;
+    tr.last_seen = t;
+    tr.confirmed = config_.confirm_hits <= 1;
+    tr.covariance = Eigen::Matrix4d::Identity();
+    tr.covariance(0, 0) = tr.covariance(1, 1) = r;
+    tr.covariance(2, 2) = tr.covariance(3, 3) = 1.0;
+    tracks_.push_back(tr);
+  }
+  // Forget tracks unseen for too long.
+  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
+                               [&](const Track& tr) { return t - tr.last_seen > config_.lifetime; }),
+                tracks_.end());
+}
+
+std::vector<Track> Tracker::moving(double t) const {
+  std::vector<Track> out;
+  for (const Track& tr : tracks_) {
+    if (!tr.confirmed || tr.velocity.norm() < config_.moving_speed) continue;
+    Track p = tr;
+    p.position += tr.velocity * std::max(0.0, t - last_t_);
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace veer::dwa

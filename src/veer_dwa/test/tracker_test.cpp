@@ -1,0 +1,94 @@
+#include "veer_dwa/tracker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace veer::dwa {
+namespace {
+
+// The points a 0.25 m disc at `c` shows a laser at the origin: its near half, every ~0.02 m.
+std::vector<Eigen::Vector2d> disc_points(const Eigen::Vector2d& c, double r, std::mt19937& rng,
+                                         double noise = 0.01) {
+  std::normal_distribution<double> n(0.0, noise);
+  std::vector<Eigen::Vector2d> pts;
+  const double facing = std::atan2(-c.y(), -c.x());
+  for (double a = facing - M_PI / 2; a <= facing + M_PI / 2; a += 0.08) {
+    pts.push_back(c + r * Eigen::Vector2d(std::cos(a), std::sin(a)) + Eigen::Vector2d(n(rng), n(rng)));
+  }
+  return pts;
+}
+
+TEST(Clusters, SplitAtGapsAndDropLargeOnes) {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 5; ++i) pts.emplace_back(1.0 + 0.02 * i, 0.0);   // a small one
+  for (int i = 0; i < 5; ++i) pts.emplace_back(2.0 + 0.02 * i, 0.0);   // another, 0.9 m on
+  for (int i = 0; i < 100; ++i) pts.emplace_back(4.0, -1.0 + 0.02 * i);  // a wall, 2 m long
+  pts.emplace_back(6.0, 0.0);                                           // a lone point
+  const auto c = cluster_points(pts, 0.15, 3, 0.6);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_NEAR(c[0].centroid.x(), 1.04, 1e-12);
+  EXPECT_NEAR(c[1].centroid.x(), 2.04, 1e-12);
+  EXPECT_EQ(c[0].points, 5);
+}
+
+TEST(Tracker, FindsTheVelocityOfAMovingClusterWithinASecond) {
+  Tracker tracker(TrackerConfig{});
+  std::mt19937 rng(4);
+  const Eigen::Vector2d v(-0.3, 0.2);
+  for (int k = 0; k <= 25; ++k) {  // 1 s of scans at 25 Hz
+    const double t = k * 0.04;
+    tracker.update(t, disc_points(Eigen::Vector2d(3.0, -1.0) + v * t, 0.25, rng));
+  }
+  const auto moving = tracker.moving(1.0);
+  ASSERT_EQ(moving.size(), 1u);
+  EXPECT_LT((moving[0].velocity - v).norm(), 0.1) << moving[0].velocity.transpose();
+  EXPECT_NEAR(moving[0].radius, 0.25, 0.1);
+}
+
+TEST(Tracker, AStandingClusterIsNotMovingAndTheStaticMapHidesItsCells) {
+  Tracker tracker(TrackerConfig{});
+  std::mt19937 rng(5);
+  for (int k = 0; k <= 25; ++k) tracker.update(k * 0.04, disc_points({2.0, 1.0}, 0.2, rng));
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_TRUE(tracker.moving(1.0).empty());
+  Tracker mapped(TrackerConfig{});
+  const auto on_map = [](const Eigen::Vector2d& p) { return (p - Eigen::Vector2d(2.0, 1.0)).norm() < 0.4; };
+  for (int k = 0; k <= 25; ++k) mapped.update(k * 0.04, disc_points({2.0, 1.0}, 0.2, rng), on_map);
+  EXPECT_TRUE(mapped.tracks().empty());
+}
+
+TEST(Tracker, TwoCrossingMoversKeepTheirTracksAndLostOnesExpire) {
+  Tracker tracker(TrackerConfig{});
+  std::mt19937 rng(6);
+  for (int k = 0; k <= 50; ++k) {
+    const double t = k * 0.04;
+    auto a = disc_points(Eigen::Vector2d(2.0, -1.5) + Eigen::Vector2d(0.0, 0.4) * t, 0.2, rng);
+    const auto b = disc_points(Eigen::Vector2d(4.0, 1.5) + Eigen::Vector2d(0.0, -0.3) * t, 0.2, rng);
+    a.insert(a.end(), b.begin(), b.end());
+    tracker.update(t, a);
+  }
+  auto moving = tracker.moving(2.0);
+  ASSERT_EQ(moving.size(), 2u);
+  std::sort(moving.begin(), moving.end(),
+            [](const Track& x, const Track& y) { return x.position.x() < y.position.x(); });
+  EXPECT_NEAR(moving[0].velocity.y(), 0.4, 0.1);
+  EXPECT_NEAR(moving[1].velocity.y(), -0.3, 0.1);
+  // Both vanish from view: after the lifetime nothing is left.
+  tracker.update(2.5, {});
+  tracker.update(3.1, {});
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(TrackerConfig, RejectsBadValues) {
+  TrackerConfig c;
+  c.gate = 0.0;
+  EXPECT_THROW(Tracker{c}, std::invalid_argument);
+  c = TrackerConfig{};
+  c.confirm_hits = 0;
+  EXPECT_THROW(Tracker{c}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace veer::dwa
