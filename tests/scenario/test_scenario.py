@@ -14,6 +14,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 WORLDS = os.path.join(HERE, "worlds")
 BARN = os.path.join(REPO, "..", "shared", "data", "barn", "barn_000.yaml")
 
+# The runner's own tests drive the robot with the simple go-to-goal controller, whose
+# behaviour is plain; the navigation stack has its tests below and in tests/navigation.
+GO_TO_GOAL = os.path.join(REPO, "launch-scripts", "scenario_go_to_goal.launch.yaml")
+NAV = os.path.join(REPO, "launch-scripts", "scenario_nav.launch.yaml")
+PAPER = os.path.join(REPO, "..", "shared", "data", "scenarios")
+
 RESULT_KEYS = ["outcome", "time_to_goal_s", "path_length_m", "min_clearance_m", "collisions",
                "mean_speed_mps", "max_speed_mps", "barn_score", "seed"]
 TRAJECTORY_COLUMNS = ["t", "x", "y", "yaw", "x_est", "y_est", "yaw_est", "v_cmd", "w_cmd", "v",
@@ -24,7 +30,7 @@ def world(name):
     return os.path.join(WORLDS, name + ".yaml")
 
 
-class ScenarioTest(unittest.TestCase):
+class ScenarioBase(unittest.TestCase):
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory(prefix="veer-scenario-")
         self.env = dict(os.environ)
@@ -37,6 +43,8 @@ class ScenarioTest(unittest.TestCase):
     def run_world(self, path, *args, out=None, report=False, env=None, timeout=120):
         out = out or os.path.join(self.tmp.name, os.path.basename(path).split(".")[0])
         cmd = ["scenario", "run", path, "--out", out] + list(args)
+        if "--stack" not in args:
+            cmd += ["--stack", GO_TO_GOAL]
         if not report:
             cmd.append("--no-report")
         proc = veer(cmd, env or self.env, timeout=timeout)
@@ -50,6 +58,8 @@ class ScenarioTest(unittest.TestCase):
         with open(os.path.join(out, "trajectory.csv")) as f:
             return list(csv.DictReader(f))
 
+
+class ScenarioTest(ScenarioBase):
     def test_a_trivially_reachable_goal_succeeds(self):
         proc, r, out = self.run_world(world("reachable"), report=True)
         self.assertEqual(proc.returncode, 0, proc.stderr)
@@ -193,8 +203,8 @@ class ScenarioTest(unittest.TestCase):
     def test_a_suite_writes_the_summary(self):
         out = os.path.join(self.tmp.name, "suite")
         pattern = os.path.join(WORLDS, "[fhru]*.yaml")  # far_goal, head_on, reachable, unreachable
-        proc = veer(["scenario", "suite", pattern, "--jobs", "2", "--out", out], self.env,
-                    timeout=300)
+        proc = veer(["scenario", "suite", pattern, "--jobs", "2", "--out", out, "--stack",
+                     GO_TO_GOAL], self.env, timeout=300)
         self.assertEqual(proc.returncode, 0, proc.stderr)
         with open(os.path.join(out, "summary.json")) as f:
             s = json.load(f)
@@ -217,6 +227,57 @@ class ScenarioTest(unittest.TestCase):
                     self.env)
         self.assertEqual(proc.returncode, 1)
         self.assertIn("no world files", proc.stderr)
+
+
+class NavigationStackTest(ScenarioBase):
+    """The whole stack (costmaps, planner, DWA) on the paper's worlds, in lockstep."""
+
+    def paper_case(self, case):
+        world_file = os.path.join(PAPER, "paper_case%d.yaml" % case)
+        if not os.path.exists(world_file):
+            self.skipTest("no shared scenarios at " + PAPER)
+        params = [os.path.join(REPO, "params", "robot_paper.yaml"),
+                  os.path.join(REPO, "params", "paper_case%d.yaml" % case)]
+        return self.run_world(world_file, "--stack", NAV, "--params", *params, timeout=300)
+
+    def test_paper_case_1_static_obstacles_succeeds(self):
+        proc, r, out = self.paper_case(1)
+        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
+        self.assertEqual(r["collisions"], 0)
+        rows = self.read_trajectory(out)
+        # It goes round the obstacles: off the straight line by more than half a metre.
+        self.assertGreater(max(abs(float(row["y"]) - 3.0) for row in rows), 0.5)
+        self.assertLessEqual(r["max_speed_mps"], 0.6 + 1e-9)
+
+    def test_paper_case_3_static_and_moving_obstacles_succeeds(self):
+        proc, r, _ = self.paper_case(3)
+        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
+        self.assertEqual(r["collisions"], 0)
+
+    def test_the_whole_stack_is_deterministic_under_load(self):
+        world_file = os.path.join(PAPER, "paper_case3.yaml")
+        if not os.path.exists(world_file):
+            self.skipTest("no shared scenarios at " + PAPER)
+        args = ["--stack", NAV, "--seed", "7"]
+        _, idle, idle_out = self.run_world(world_file, *args, out=os.path.join(self.tmp.name, "a"))
+        burners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(3)]
+        try:
+            _, loaded, loaded_out = self.run_world(world_file, *args, timeout=600,
+                                                   out=os.path.join(self.tmp.name, "b"))
+        finally:
+            for b in burners:
+                b.kill()
+                b.wait()
+        with open(os.path.join(idle_out, "trajectory.csv")) as f, \
+                open(os.path.join(loaded_out, "trajectory.csv")) as g:
+            self.assertEqual(f.read(), g.read())
+        self.assertEqual(idle["outcome"], loaded["outcome"])
+
+    def test_an_unreachable_goal_is_aborted_by_the_planner(self):
+        proc, r, _ = self.run_world(world("unreachable"), "--stack", NAV)
+        self.assertEqual(proc.returncode, 3, proc.stderr[-2000:])
+        self.assertEqual(r["outcome"], "aborted")
+        self.assertIn("no plan", r["reason"])
 
 
 if __name__ == "__main__":

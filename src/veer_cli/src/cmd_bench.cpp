@@ -73,6 +73,8 @@ void add_bench_commands(CLI::App& root, int& rc) {
                   "incremental vs full inflation, a full local update (Google Benchmark)."},
       {"dwa", "DWA: one control cycle with the distance field vs the straightforward search "
               "(Google Benchmark)."},
+      {"planner", "Planner on MovingAI maps: MAP.map SCEN.scen [--planner NAME|all] "
+                  "[--time-limit S] [--queries N] --out FILE.json."},
   };
   for (const auto& [name, help] : programs) {
     auto* sub = bench->add_subcommand(name, help + " Extra arguments go to the program.");

@@ -26,7 +26,7 @@ void add_scenario_commands(CLI::App& root, int& rc) {
   auto* seed_opt = run->add_option("--seed", seed, "Seed of the simulated noise.");
   run->add_option("--stack", o.stack,
                   "Stack launch file (components only; it declares the arg 'world'). Default: "
-                  "launch-scripts/scenario_go_to_goal.launch.yaml.");
+                  "launch-scripts/scenario_nav.launch.yaml (the whole stack).");
   auto* dds_flag = run->add_flag("--dds", dds, "Carry the topics over Fast DDS too.");
   run->add_flag("--no-dds", no_dds, "Keep the topics in the process.")->excludes(dds_flag);
   run->add_flag("--no-report", no_report, "Do not draw report.png/svg.");

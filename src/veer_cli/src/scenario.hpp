@@ -25,7 +25,7 @@ struct ScenarioOptions {
   std::string out_dir;
   bool realtime{false};
   std::optional<int64_t> seed;
-  /// The stack launch file; default: share/veer/launch-scripts/scenario_go_to_goal.launch.yaml.
+  /// The stack launch file; default: share/veer/launch-scripts/scenario_nav.launch.yaml.
   std::string stack;
   /// Carry the topics over Fast DDS too (default: only with --realtime).
   std::optional<bool> dds;

@@ -28,7 +28,7 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 using sim::Outcome;
 
-constexpr const char* kDefaultStack = "scenario_go_to_goal.launch.yaml";
+constexpr const char* kDefaultStack = "scenario_nav.launch.yaml";
 constexpr const char* kSimulatorClass = "veer_sim::Simulator";
 
 // One row of trajectory.csv.

@@ -1,0 +1,242 @@
+// veer_planner::Planner: the global planner as a component. On a goal it plans from the
+// robot's pose on the global costmap (in-process, from veer_costmap's registry) and publishes
+// the path; it replans at replan_frequency and as soon as the costmap blocks the path within
+// replan_lookahead metres ahead of the robot. A failure is published on navigation/status
+// (ABORTED with the planner's reason) when standalone (no navigator in the stack).
+//
+// Topics:
+//   subscribes goal_pose (geometry_msgs/PoseStamped), tf
+//   publishes  plan (nav_msgs/Path, default QoS), navigation/status (veer_msgs/NavigationStatus,
+//              standalone only)
+// Parameters: declared in the constructor, one line each.
+#include <cmath>
+#include <optional>
+
+#include <geometry_msgs/msg/pose_stamped.hpp>
+#include <nav_msgs/msg/path.hpp>
+#include <veer_msgs/msg/navigation_status.hpp>
+
+#include "veer_costmap/costmap_registry.hpp"
+#include "veer_planner/global_planner.hpp"
+#include "veer_planner/path_check.hpp"
+#include "veer_runtime/component.hpp"
+#include "veer_runtime/error.hpp"
+#include "veer_runtime/tf.hpp"
+
+namespace veer_planner {
+
+using veer::FloatingPointRange;
+
+namespace {
+
+double yaw_of(const Eigen::Isometry3d& t) {
+  const Eigen::Matrix3d r = t.linear();
+  return std::atan2(r(1, 0), r(0, 0));
+}
+
+template <class Header>
+void stamp(Header& h, veer::Time t, const std::string& frame) {
+  h.stamp().sec(t.sec());
+  h.stamp().nanosec(t.nanosec());
+  h.frame_id(frame);
+}
+
+}  // namespace
+
+class Planner : public veer::Component {
+ public:
+  explicit Planner(const veer::ComponentOptions& options) : veer::Component(options) {
+    auto& p = node().parameters();
+    veer::planner::PlannerConfig& c = config_;
+    c.planner = p.declare<std::string>("planner", "hybrid",
+                                       "hybrid, astar, rrtstar, informed_rrtstar, prmstar, bitstar, ...");
+    c.time_budget_s = p.declare<double>("time_budget_s", 0.5, "Longest planning time (s).",
+                                        FloatingPointRange{1e-3, 60.0});
+    c.cost_weight = p.declare<double>("cost_weight", 2.0, "Weight of the costmap cost against length.",
+                                      FloatingPointRange{0.0, 1000.0});
+    c.allow_unknown = p.declare<bool>("allow_unknown", true, "Plan through unknown cells.");
+    c.allow_goal_tolerance = p.declare<bool>(
+        "allow_goal_tolerance", true, "Move a blocked goal to the nearest free cell within tolerance.");
+    c.goal_tolerance_m = p.declare<double>("goal_tolerance", 0.5, "That tolerance (m).",
+                                           FloatingPointRange{0.0, 100.0});
+    costmap_name_ = p.declare<std::string>("costmap", "/global_costmap",
+                                           "The global costmap component to read in-process.");
+    base_frame_ = p.declare<std::string>("robot_base_frame", "base_link", "The robot's frame.");
+    const double rate = p.declare<double>("replan_frequency", 1.0, "Replans a second (Hz); 0: never.",
+                                          FloatingPointRange{0.0, 100.0});
+    lookahead_ = p.declare<double>("replan_lookahead", 3.0,
+                                   "Replan when the costmap blocks the path this far ahead (m).",
+                                   FloatingPointRange{0.0, 1000.0});
+    goal_reached_ = p.declare<double>("goal_reached_distance", 0.25,
+                                      "Stop replanning this close to the goal (m).",
+                                      FloatingPointRange{0.0, 100.0});
+    standalone_ = p.declare<bool>("standalone", true,
+                                  "Report failures on navigation/status (no navigator).");
+    const int64_t seed = p.declare<int64_t>("seed", 1, "Seed of OMPL's sampling.",
+                                            veer::IntegerRange{0, 4294967295LL});
+    if (const std::string bad = c.validate(); !bad.empty()) {
+      throw veer::ConfigError(node().fqn() + ": " + bad);
+    }
+    veer::planner::set_random_seed(static_cast<uint32_t>(seed));
+
+    auto& n = node();
+    listener_ = std::make_unique<veer::TransformListener>(n, tf_);
+    plan_pub_ = n.create_publisher<nav_msgs::msg::Path>("plan", veer::qos::default_profile());
+    status_pub_ = n.create_publisher<veer_msgs::msg::NavigationStatus>(
+        "navigation/status", veer::qos::default_profile());
+    goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
+        "goal_pose", veer::qos::default_profile(),
+        [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
+    // Blocked checks at 5 Hz; full replans at replan_frequency.
+    check_timer_ = n.create_timer(veer::Duration::from_seconds(0.2), [this] { check(); });
+    replan_period_s_ = rate > 0.0 ? 1.0 / rate : 0.0;
+  }
+
+ private:
+  void on_goal(const geometry_msgs::msg::PoseStamped& m) {
+    const auto& q = m.pose().position();
+    if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
+      fail("goal_pose: the goal has a non-finite position");
+      return;
+    }
+    goal_msg_ = m;
+    if (goal_msg_->header().frame_id().empty()) goal_msg_->header().frame_id("map");
+    path_.clear();
+    failed_ = false;
+    plan_now("new goal");
+  }
+
+  std::optional<veer::planner::Pose2D> lookup(const std::string& frame, std::string& why) {
+    try {
+      const auto t = tf_.lookup(frame, base_frame_, veer::Time{0});
+      return veer::planner::Pose2D{t.transform.translation().x(), t.transform.translation().y(),
+                                   yaw_of(t.transform)};
+    } catch (const veer::TransformError& e) {
+      why = e.what();
+      return std::nullopt;
+    }
+  }
+
+  void plan_now(const std::string& why_now) {
+    const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
+    if (!view || view->empty()) return pending("no global costmap '" + costmap_name_ + "' yet");
+    if (!footprint_) {
+      footprint_ = veer::costmap::CostmapRegistry::instance().find_footprint(costmap_name_);
+      if (footprint_) {
+        config_.footprint = *footprint_;
+        planner_ = std::make_unique<veer::planner::GlobalPlanner>(config_);
+      }
+    }
+    if (!planner_) return pending("the global costmap has no footprint yet");
+    std::string why;
+    const auto start = lookup(view->frame_id(), why);
+    if (!start) return pending("no robot pose in '" + view->frame_id() + "': " + why);
+    veer::planner::Pose2D goal;
+    try {
+      const auto t = tf_.lookup(view->frame_id(), goal_msg_->header().frame_id(), veer::Time{0});
+      const auto& q = goal_msg_->pose().position();
+      const auto& o = goal_msg_->pose().orientation();
+      const Eigen::Vector3d g = t.transform * Eigen::Vector3d(q.x(), q.y(), 0.0);
+      const double gyaw = 2.0 * std::atan2(o.z(), o.w()) + yaw_of(t.transform);
+      goal = {g.x(), g.y(), gyaw};
+    } catch (const veer::TransformError& e) {
+      return fail(std::string("the goal's frame '") + goal_msg_->header().frame_id() +
+                  "' has no transform to '" + view->frame_id() + "': " + e.what());
+    }
+    if (std::hypot(goal.x - start->x, goal.y - start->y) <= goal_reached_) {
+      done_ = true;
+      return;
+    }
+    const auto r = planner_->plan(*view, *start, goal);
+    last_plan_ = node().now();
+    if (!r.ok) return fail("no plan (" + why_now + "): " + r.error);
+    path_ = r.poses;
+    frame_ = view->frame_id();
+    done_ = false;
+    nav_msgs::msg::Path msg;
+    const veer::Time now = node().now();
+    stamp(msg.header(), now, frame_);
+    for (const auto& p : path_) {
+      geometry_msgs::msg::PoseStamped ps;
+      stamp(ps.header(), now, frame_);
+      ps.pose().position().x(p.x);
+      ps.pose().position().y(p.y);
+      ps.pose().orientation().z(std::sin(0.5 * p.yaw));
+      ps.pose().orientation().w(std::cos(0.5 * p.yaw));
+      msg.poses().push_back(ps);
+    }
+    plan_pub_->publish(msg);
+    VEER_DEBUG(node().logger(), "plan (" << why_now << "): " << r.length << " m, " << path_.size()
+                                          << " poses in " << r.planning_time << " s");
+  }
+
+  void check() {
+    if (!goal_msg_ || failed_ || done_) return;
+    if (path_.empty()) return plan_now("retry");
+    const veer::Time now = node().now();
+    if (replan_period_s_ > 0.0 && (now - last_plan_).seconds() >= replan_period_s_) {
+      return plan_now("periodic");
+    }
+    const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
+    std::string why;
+    const auto robot = view ? lookup(view->frame_id(), why) : std::nullopt;
+    if (!view || !robot || !footprint_) return;
+    size_t nearest = 0;
+    double best = 1e300;
+    for (size_t i = 0; i < path_.size(); ++i) {
+      const double d = std::hypot(path_[i].x - robot->x, path_[i].y - robot->y);
+      if (d < best) {
+        best = d;
+        nearest = i;
+      }
+    }
+    if (veer::planner::path_blocked(path_, *view, *footprint_, nearest, lookahead_,
+                                    config_.allow_unknown)) {
+      plan_now("the costmap blocks the path ahead");
+    }
+  }
+
+  // Waiting for inputs that come later (costmap, tf): say so once a second, retry on check().
+  void pending(const std::string& why) {
+    path_.clear();
+    const veer::Time now = veer::Clock::steady_now();
+    if (last_warn_ && (now - *last_warn_).seconds() < 1.0) return;
+    last_warn_ = now;
+    VEER_WARN(node().logger(), "waiting to plan: " << why);
+  }
+
+  void fail(const std::string& why) {
+    VEER_WARN(node().logger(), why);
+    failed_ = true;
+    path_.clear();
+    if (!standalone_) return;
+    veer_msgs::msg::NavigationStatus m;
+    stamp(m.header(), node().now(), "map");
+    m.state(veer_msgs::msg::NavigationStatus_Constants::ABORTED);
+    m.reason(why);
+    if (goal_msg_) m.goal(*goal_msg_);
+    status_pub_->publish(m);
+  }
+
+  veer::planner::PlannerConfig config_;
+  std::string costmap_name_, base_frame_, frame_;
+  double lookahead_{3.0}, goal_reached_{0.25}, replan_period_s_{1.0};
+  bool standalone_{true};
+  std::unique_ptr<veer::planner::GlobalPlanner> planner_;
+  std::shared_ptr<const veer::core::Footprint> footprint_;
+  veer::TransformBuffer tf_;
+  std::unique_ptr<veer::TransformListener> listener_;
+  std::optional<geometry_msgs::msg::PoseStamped> goal_msg_;
+  std::vector<veer::planner::Pose2D> path_;
+  veer::Time last_plan_{};
+  std::optional<veer::Time> last_warn_;
+  bool failed_{false}, done_{false};
+  std::shared_ptr<veer::Publisher<nav_msgs::msg::Path>> plan_pub_;
+  std::shared_ptr<veer::Publisher<veer_msgs::msg::NavigationStatus>> status_pub_;
+  std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
+  std::shared_ptr<veer::Timer> check_timer_;
+};
+
+}  // namespace veer_planner
+
+VEER_REGISTER_COMPONENT(veer_planner::Planner)
