@@ -28,7 +28,8 @@
 
 namespace {
 
-using nlohmann::json;
+// Keys in the order they are written, the planners in the order they ran.
+using json = nlohmann::ordered_json;
 using veer::planner::GlobalPlanner;
 using veer::planner::MovingAiQuery;
 using veer::planner::PlannerConfig;

@@ -3,11 +3,19 @@
 
     planner_table.py RESULT.json [RESULT.json ...]
 
-One row per map and planner, in the order the planners ran.
+One row per map and planner: hybrid, astar, then OMPL's planners.
 """
 import json
 import os
 import sys
+
+
+ORDER = ["hybrid", "astar", "rrtconnect", "rrtstar", "informed_rrtstar", "prmstar",
+         "lazyprmstar", "bitstar", "abitstar"]
+
+
+def rank(planner):
+    return ORDER.index(planner) if planner in ORDER else len(ORDER)
 
 
 def fmt(value, spec):
@@ -22,7 +30,8 @@ def main(paths):
         with open(path) as f:
             run = json.load(f)
         name = os.path.basename(run["map"])
-        for planner, s in run["planners"].items():
+        for planner in sorted(run["planners"], key=rank):
+            s = run["planners"][planner]
             ms = lambda v: None if v is None else 1000.0 * v
             print(f"| {name} | {planner} | {s['queries']} | {100.0 * s['success_rate']:.1f} % "
                   f"| {fmt(s['median_ratio'], '.4f')} | {fmt(s['p95_ratio'], '.4f')} "

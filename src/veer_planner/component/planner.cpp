@@ -72,6 +72,10 @@ class Planner : public veer::Component {
                                       FloatingPointRange{0.0, 100.0});
     standalone_ = p.declare<bool>("standalone", true,
                                   "Report failures on navigation/status (no navigator).");
+    give_up_after_s_ = p.declare<double>(
+        "give_up_after_s", 5.0,
+        "Keep the last plan and retry for this long after planning starts failing (s).",
+        FloatingPointRange{0.0, 3600.0});
     const int64_t seed = p.declare<int64_t>("seed", 1, "Seed of OMPL's sampling.",
                                             veer::IntegerRange{0, 4294967295LL});
     if (const std::string bad = c.validate(); !bad.empty()) {
@@ -103,6 +107,8 @@ class Planner : public veer::Component {
     if (goal_msg_->header().frame_id().empty()) goal_msg_->header().frame_id("map");
     path_.clear();
     failed_ = false;
+    retry_ = false;
+    failing_since_.reset();
     plan_now("new goal");
   }
 
@@ -125,6 +131,11 @@ class Planner : public veer::Component {
       if (footprint_) {
         config_.footprint = *footprint_;
         planner_ = std::make_unique<veer::planner::GlobalPlanner>(config_);
+        // For a start that touches an obstacle (the robot squeezed past one): the robot's
+        // centre alone, on the same inflated costs, until it is clear again.
+        veer::planner::PlannerConfig centre = config_;
+        centre.footprint = veer::core::Footprint::circle(0.0);
+        centre_planner_ = std::make_unique<veer::planner::GlobalPlanner>(centre);
       }
     }
     if (!planner_) return pending("the global costmap has no footprint yet");
@@ -147,9 +158,31 @@ class Planner : public veer::Component {
       done_ = true;
       return;
     }
-    const auto r = planner_->plan(*view, *start, goal);
-    last_plan_ = node().now();
-    if (!r.ok) return fail("no plan (" + why_now + "): " + r.error);
+    auto r = planner_->plan(*view, *start, goal);
+    if (!r.ok && r.error.find("start") != std::string::npos &&
+        r.error.find("collision") != std::string::npos) {
+      r = centre_planner_->plan(*view, *start, goal);
+    }
+    const veer::Time now_t = node().now();
+    last_plan_ = now_t;
+    if (!r.ok) {
+      // The costmap may be wrong for a moment (noise, a passer-by in a narrow gap): keep the
+      // last plan and retry until failures have lasted give_up_after_s.
+      if (!failing_since_) failing_since_ = now_t;
+      const double failing = (now_t - *failing_since_).seconds();
+      if (failing >= give_up_after_s_) {
+        return fail("no plan for " + std::to_string(failing) + " s (" + why_now + "): " + r.error);
+      }
+      retry_ = true;
+      const veer::Time wall = veer::Clock::steady_now();
+      if (!last_warn_ || (wall - *last_warn_).seconds() >= 1.0) {
+        last_warn_ = wall;
+        VEER_WARN(node().logger(), "planning failed (" << why_now << "), retrying: " << r.error);
+      }
+      return;
+    }
+    failing_since_.reset();
+    retry_ = false;
     path_ = r.poses;
     frame_ = view->frame_id();
     done_ = false;
@@ -172,7 +205,7 @@ class Planner : public veer::Component {
 
   void check() {
     if (!goal_msg_ || failed_ || done_) return;
-    if (path_.empty()) return plan_now("retry");
+    if (path_.empty() || retry_) return plan_now("retry");
     const veer::Time now = node().now();
     if (replan_period_s_ > 0.0 && (now - last_plan_).seconds() >= replan_period_s_) {
       return plan_now("periodic");
@@ -222,7 +255,7 @@ class Planner : public veer::Component {
   std::string costmap_name_, base_frame_, frame_;
   double lookahead_{3.0}, goal_reached_{0.25}, replan_period_s_{1.0};
   bool standalone_{true};
-  std::unique_ptr<veer::planner::GlobalPlanner> planner_;
+  std::unique_ptr<veer::planner::GlobalPlanner> planner_, centre_planner_;
   std::shared_ptr<const veer::core::Footprint> footprint_;
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;
@@ -230,7 +263,9 @@ class Planner : public veer::Component {
   std::vector<veer::planner::Pose2D> path_;
   veer::Time last_plan_{};
   std::optional<veer::Time> last_warn_;
-  bool failed_{false}, done_{false};
+  bool failed_{false}, done_{false}, retry_{false};
+  double give_up_after_s_{5.0};
+  std::optional<veer::Time> failing_since_;
   std::shared_ptr<veer::Publisher<nav_msgs::msg::Path>> plan_pub_;
   std::shared_ptr<veer::Publisher<veer_msgs::msg::NavigationStatus>> status_pub_;
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;

@@ -195,9 +195,6 @@ OmplOutcome plan_with_ompl(const std::string& name, const CostmapSpace& space,
   set_point(from.get(), start);
   set_point(to.get(), goal);
   problem->setStartAndGoalStates(from, to);
-  // A path as cheap as the straight line is optimal: the optimizing planners may stop there
-  // rather than spend the rest of the budget on a degenerate informed set.
-  setting.objective->setCostThreshold(ob::Cost((goal - start).norm() * (1.0 + 1e-6)));
   problem->setOptimizationObjective(setting.objective);
   ob::PlannerPtr planner = it->second(setting.si);
   planner->setProblemDefinition(problem);
