@@ -45,7 +45,9 @@ if(BUILD_TESTING)
   include(GoogleTest)
   file(GLOB VEER_DWA_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
   add_executable(veer_dwa_tests ${VEER_DWA_TESTS})
-  target_link_libraries(veer_dwa_tests PRIVATE veer_dwa GTest::gtest GTest::gtest_main)
+  # Linking the component library registers veer_dwa::DwaController, as loading it would.
+  target_link_libraries(veer_dwa_tests PRIVATE veer_dwa veer_dwa_components
+    veer_runtime::veer_runtime veer_costmap::veer_costmap GTest::gtest GTest::gtest_main)
   gtest_discover_tests(veer_dwa_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 120)
 endif()

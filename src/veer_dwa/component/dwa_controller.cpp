@@ -140,6 +140,10 @@ class DwaController : public veer::Component {
     c.prediction_time = p.declare<double>("prediction_time", 4.0,
                                           "How far ahead moving obstacles are predicted (s).",
                                           FloatingPointRange{0.0, 60.0});
+    c.moving_safety_time = p.declare<double>(
+        "moving_safety_time", 1.5,
+        "Arcs meeting a predicted mover sooner than this are inadmissible (s).",
+        FloatingPointRange{0.0, 60.0});
     c.predict_moving_obstacles =
         p.declare<bool>("predict_moving_obstacles", false,
                         "Check arcs against moving obstacles' predicted positions.");

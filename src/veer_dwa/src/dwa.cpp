@@ -71,6 +71,8 @@ void DwaConfig::validate() const {
   require(finite_positive(dist_cap), "dist_cap", "must be positive");
   require(std::isfinite(prediction_time) && prediction_time >= 0.0, "prediction_time",
           "must not be negative");
+  require(std::isfinite(moving_safety_time) && moving_safety_time >= 0.0, "moving_safety_time",
+          "must not be negative");
 }
 
 FootprintDiscs FootprintDiscs::cover(const core::Footprint& footprint, int max_discs) {
@@ -239,15 +241,20 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
           }
         }
         if (!hit && predict && t <= c.prediction_time) {
+          bool hit_mover = false;
           for (const MovingObstacle& m : moving) {
             const Eigen::Vector2d p = m.position + m.velocity * t;
             for (size_t i = 0; i < n_discs && !hit; ++i) {
               const Eigen::Vector2d& o = discs_.centres[i];
               const double dx = x + ch * o.x() - sh * o.y() - p.x();
               const double dy = y + sh * o.x() + ch * o.y() - p.y();
-              hit = std::hypot(dx, dy) <= discs_.radii[i] + m.radius;
+              hit_mover = std::hypot(dx, dy) <= discs_.radii[i] + m.radius;
             }
-            if (hit) break;
+            if (hit_mover) break;
+          }
+          if (hit_mover) {
+            hit = true;
+            cand.mover_collision_time = t;
           }
         }
         if (hit) {
@@ -271,6 +278,9 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       cand.dist = std::min(cap, cand.collision_distance);
       cand.admissible = speed <= std::sqrt(2.0 * cand.dist * c.dec_v) &&
                         std::abs(w) <= std::sqrt(2.0 * cand.dist * c.acc_w);
+      // Braking does not save the robot from something that comes at it: an arc that meets a
+      // moving obstacle's predicted position sooner than moving_safety_time is out.
+      if (cand.mover_collision_time < c.moving_safety_time) cand.admissible = false;
       const double bearing = std::atan2(target.y() - cand.end.y, target.x() - cand.end.x);
       const double angle = std::remainder(bearing - cand.end.yaw, 2.0 * kPi);
       cand.heading = 1.0 - std::abs(angle) / kPi;
@@ -304,13 +314,34 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
     r.v = r.best.v;
     r.w = r.best.w;
   } else {
-    // Nothing admissible: brake at the limits, straight.
-    r.v = v0 > 0.0 ? std::max(0.0, v0 - c.dec_v * c.control_period)
-                   : std::min(0.0, v0 + c.dec_v * c.control_period);
-    r.w = w0 > 0.0 ? std::max(0.0, w0 - c.acc_w * c.control_period)
-                   : std::min(0.0, w0 + c.acc_w * c.control_period);
-    r.stop_reason = "no admissible velocity: every arc of the window meets an obstacle too near "
-                    "to stop before it";
+    // Nothing admissible. When what makes the arcs inadmissible is a moving obstacle, get out
+    // of its way: the arc whose first collision is with the mover, as late as possible.
+    int evade = -1;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      const Candidate& k = candidates[i];
+      if (!std::isfinite(k.mover_collision_time)) continue;
+      if (evade < 0 || k.mover_collision_time > candidates[evade].mover_collision_time ||
+          (k.mover_collision_time == candidates[evade].mover_collision_time &&
+           k.heading > candidates[evade].heading)) {
+        evade = static_cast<int>(i);
+      }
+    }
+    if (evade >= 0) {
+      r.best = candidates[evade];
+      r.v = r.best.v;
+      r.w = r.best.w;
+      r.evading = true;
+      r.stop_reason = "evading a moving obstacle predicted to meet every arc within " +
+                      std::to_string(c.moving_safety_time) + " s";
+    } else {
+      // Brake at the limits, straight.
+      r.v = v0 > 0.0 ? std::max(0.0, v0 - c.dec_v * c.control_period)
+                     : std::min(0.0, v0 + c.dec_v * c.control_period);
+      r.w = w0 > 0.0 ? std::max(0.0, w0 - c.acc_w * c.control_period)
+                     : std::min(0.0, w0 + c.acc_w * c.control_period);
+      r.stop_reason = "no admissible velocity: every arc of the window meets an obstacle too near "
+                      "to stop before it";
+    }
   }
   if (all) *all = std::move(candidates);
   return r;

@@ -284,6 +284,29 @@ TEST(Dwa, PredictionSeesWhereAMovingObstacleWillBe) {
   EXPECT_TRUE(predicted[0].collides) << "it reaches the path when the robot does";
 }
 
+TEST(Dwa, ItGetsOutOfTheWayOfAMoverThatEveryArcMeets) {
+  DwaConfig c = paper_config();
+  c.predict_moving_obstacles = true;
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  const DistanceField field(map.view(), 4.0);
+  // A disc rushing at the robot head-on: whatever it does in this window, they meet within
+  // moving_safety_time.
+  const std::vector<MovingObstacle> rushing{{{1.2, 0.0}, {-1.5, 0.0}, 0.3}};
+  std::vector<Candidate> all;
+  const DwaResult r = Dwa(c, kPaperFootprint)
+                          .compute({0, 0, 0}, 0.3, 0.0, {3.0, 0.0}, field, rushing, std::nullopt, &all);
+  EXPECT_FALSE(r.found);
+  ASSERT_TRUE(r.evading) << r.stop_reason;
+  for (const auto& k : all) {
+    EXPECT_FALSE(k.admissible);
+    EXPECT_LE(k.mover_collision_time, r.best.mover_collision_time);
+  }
+  EXPECT_NE(r.stop_reason.find("evading"), std::string::npos);
+  // Without prediction the same window has admissible arcs (the mover is not in the costmap).
+  c.predict_moving_obstacles = false;
+  EXPECT_TRUE(Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.3, 0.0, {3.0, 0.0}, field, rushing).found);
+}
+
 TEST(DwaConfig, RejectsBadValuesByName) {
   auto expect_bad = [](DwaConfig c, const char* field) {
     try {

@@ -28,6 +28,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,10 @@ struct DwaConfig {
   double gamma{0.1};
   double dist_cap{3.0};       ///< m, how far along the curvature dist looks; the term saturates
   double prediction_time{4.0};  ///< s, how far ahead moving obstacles are predicted
+  /// s: an arc that meets a moving obstacle's predicted position sooner than this is
+  /// inadmissible (braking does not help against something that comes at the robot); when
+  /// that leaves nothing, the robot evades: the arc that meets the mover latest.
+  double moving_safety_time{1.5};
   // Moving obstacles: their predicted positions enter dist in space-time.
   bool predict_moving_obstacles{false};
 
@@ -98,6 +103,8 @@ struct Candidate {
   double collision_distance{0.0};  ///< dist(v, w) of eq. 1 (+inf when free)
   double dist{0.0};               ///< the dist term of eq. 1 and 4, capped
   double heading{0.0};            ///< in [0, 1]
+  /// When the first collision of the arc is with a moving obstacle's prediction: its time.
+  double mover_collision_time{std::numeric_limits<double>::infinity()};
   double score{0.0};              ///< G, normalized; 0 when inadmissible
   Pose2 end;                      ///< the last pose before any collision
 };
@@ -108,7 +115,8 @@ struct DwaResult {
   int candidates{0};
   int admissible{0};
   Candidate best{};
-  std::string stop_reason;  ///< Why it brakes, when it does.
+  std::string stop_reason;  ///< Why it brakes or evades, when it does.
+  bool evading{false};      ///< Nothing admissible; the command gets out of a mover's way.
 };
 
 class Dwa {
