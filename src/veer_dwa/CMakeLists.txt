@@ -48,6 +48,7 @@ if(BUILD_TESTING)
   # Linking the component library registers veer_dwa::DwaController, as loading it would.
   target_link_libraries(veer_dwa_tests PRIVATE veer_dwa veer_dwa_components
     veer_runtime::veer_runtime veer_costmap::veer_costmap GTest::gtest GTest::gtest_main)
+  target_link_options(veer_dwa_tests PRIVATE "LINKER:--no-as-needed")
   gtest_discover_tests(veer_dwa_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 120)
 endif()
