@@ -8,6 +8,8 @@ launch:
   - arg: {name: world, description: "World file to simulate (world-format.md)."}
   - arg: {name: robot_params, default: "$(dirname)/../params/robot_paper.yaml",
           description: "Robot set for `veer launch` (the runner passes its own)."}
+  - arg: {name: weights, default: "$(dirname)/../params/paper_case1.yaml",
+          description: "The DWA's alpha, beta, gamma (the runner's --params come after it)."}
   - node_container:
       pkg: veer_runtime
       exec: component_container
@@ -51,5 +53,6 @@ launch:
           name: dwa_controller
           param:
             - from: $(var robot_params)
+            - from: $(var weights)
             - name: use_sim_time
               value: true
