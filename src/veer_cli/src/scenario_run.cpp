@@ -114,11 +114,6 @@ std::string robot_params_for(const std::string& profile) {
   return p.string();
 }
 
-double yaw_of(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d r = t.linear();
-  return std::atan2(r(1, 0), r(0, 0));
-}
-
 // Renders report.png and report.svg with the matplotlib script; a failure is a warning.
 void render_report(const fs::path& out_dir, bool quiet) {
   const char* env_python = std::getenv("VEER_PYTHON");
@@ -244,7 +239,7 @@ int run_scenario(const ScenarioOptions& o) {
       const auto t = tf_buffer.lookup(simulator->map_frame(), simulator->base_frame(), Time{0});
       r.x_est = t.transform.translation().x();
       r.y_est = t.transform.translation().y();
-      r.yaw_est = yaw_of(t.transform);
+      r.yaw_est = veer::yaw_of(t.transform);
       estimate_from_tf = true;
     } else {
       const sim::Pose2D& odo = s.odometry().pose();

@@ -49,22 +49,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double yaw_of(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d r = t.linear();
-  return std::atan2(r(1, 0), r(0, 0));
-}
-
-template <class Header>
-void stamp(Header& h, veer::Time t, const std::string& frame) {
-  h.stamp().sec(t.sec());
-  h.stamp().nanosec(t.nanosec());
-  h.frame_id(frame);
-}
-
 geometry_msgs::msg::PoseStamped pose_msg(veer::Time t, const std::string& frame,
                                          const veer::dwa::Pose2& p) {
   geometry_msgs::msg::PoseStamped m;
-  stamp(m.header(), t, frame);
+  veer::set_header(m.header(), t, frame);
   m.pose().position().x(p.x);
   m.pose().position().y(p.y);
   m.pose().orientation().z(std::sin(0.5 * p.yaw));
@@ -403,7 +391,7 @@ class DwaController : public veer::Component {
     }
     if ((now - robot.stamp).seconds() > input_timeout_s_) return stop("the robot's pose is stale");
     const veer::dwa::Pose2 pose{robot.transform.translation().x(), robot.transform.translation().y(),
-                                yaw_of(robot.transform)};
+                                veer::yaw_of(robot.transform)};
     // The goal and the look-ahead point in the costmap's frame.
     const Eigen::Vector3d goal3 = goal_tf.transform * Eigen::Vector3d(goal_->x(), goal_->y(), 0.0);
     const Eigen::Vector2d goal(goal3.x(), goal3.y());
@@ -457,7 +445,7 @@ class DwaController : public veer::Component {
   void send(double v, double w) {
     if (stamped_) {
       geometry_msgs::msg::TwistStamped m;
-      stamp(m.header(), node().now(), base_frame_);
+      veer::set_header(m.header(), node().now(), base_frame_);
       m.twist().linear().x(v);
       m.twist().angular().z(w);
       cmd_stamped_pub_->publish(m);
@@ -471,7 +459,7 @@ class DwaController : public veer::Component {
 
   void publish_diagnostics(const veer::dwa::DwaResult& r, double ms, const std::string& reason) {
     veer_msgs::msg::DwaDiagnostics d;
-    stamp(d.header(), node().now(), base_frame_);
+    veer::set_header(d.header(), node().now(), base_frame_);
     d.candidates(static_cast<uint32_t>(r.candidates));
     d.admissible(static_cast<uint32_t>(r.admissible));
     d.best_score(r.best.score);
@@ -488,7 +476,7 @@ class DwaController : public veer::Component {
   void publish_local_plan(veer::Time now, const std::string& frame, const veer::dwa::Pose2& pose,
                           const veer::dwa::DwaResult& r) {
     nav_msgs::msg::Path path;
-    stamp(path.header(), now, frame);
+    veer::set_header(path.header(), now, frame);
     for (const auto& p : dwa_->rollout(pose, r.v, r.w)) path.poses().push_back(pose_msg(now, frame, p));
     local_plan_pub_->publish(path);
   }
@@ -501,7 +489,7 @@ class DwaController : public veer::Component {
     for (const auto& c : all) best = std::max(best, c.score);
     // Every candidate as one line list: green for the best scores, red for inadmissible.
     visualization_msgs::msg::Marker m;
-    stamp(m.header(), now, frame);
+    veer::set_header(m.header(), now, frame);
     m.ns("dwa");
     m.id(0);
     m.type(K::LINE_LIST);

@@ -29,18 +29,6 @@ using veer::FloatingPointRange;
 
 namespace {
 
-double yaw_of(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d r = t.linear();
-  return std::atan2(r(1, 0), r(0, 0));
-}
-
-template <class Header>
-void stamp(Header& h, veer::Time t, const std::string& frame) {
-  h.stamp().sec(t.sec());
-  h.stamp().nanosec(t.nanosec());
-  h.frame_id(frame);
-}
-
 }  // namespace
 
 class Planner : public veer::Component {
@@ -116,7 +104,7 @@ class Planner : public veer::Component {
     try {
       const auto t = tf_.lookup(frame, base_frame_, veer::Time{0});
       return veer::planner::Pose2D{t.transform.translation().x(), t.transform.translation().y(),
-                                   yaw_of(t.transform)};
+                                   veer::yaw_of(t.transform)};
     } catch (const veer::TransformError& e) {
       why = e.what();
       return std::nullopt;
@@ -148,7 +136,7 @@ class Planner : public veer::Component {
       const auto& q = goal_msg_->pose().position();
       const auto& o = goal_msg_->pose().orientation();
       const Eigen::Vector3d g = t.transform * Eigen::Vector3d(q.x(), q.y(), 0.0);
-      const double gyaw = 2.0 * std::atan2(o.z(), o.w()) + yaw_of(t.transform);
+      const double gyaw = 2.0 * std::atan2(o.z(), o.w()) + veer::yaw_of(t.transform);
       goal = {g.x(), g.y(), gyaw};
     } catch (const veer::TransformError& e) {
       return fail(std::string("the goal's frame '") + goal_msg_->header().frame_id() +
@@ -188,10 +176,10 @@ class Planner : public veer::Component {
     done_ = false;
     nav_msgs::msg::Path msg;
     const veer::Time now = node().now();
-    stamp(msg.header(), now, frame_);
+    veer::set_header(msg.header(), now, frame_);
     for (const auto& p : path_) {
       geometry_msgs::msg::PoseStamped ps;
-      stamp(ps.header(), now, frame_);
+      veer::set_header(ps.header(), now, frame_);
       ps.pose().position().x(p.x);
       ps.pose().position().y(p.y);
       ps.pose().orientation().z(std::sin(0.5 * p.yaw));
@@ -244,7 +232,7 @@ class Planner : public veer::Component {
     path_.clear();
     if (!standalone_) return;
     veer_msgs::msg::NavigationStatus m;
-    stamp(m.header(), node().now(), "map");
+    veer::set_header(m.header(), node().now(), "map");
     m.state(veer_msgs::msg::NavigationStatus_Constants::ABORTED);
     m.reason(why);
     if (goal_msg_) m.goal(*goal_msg_);

@@ -18,13 +18,6 @@ using veer::sim::Pose2D;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kBig = 1e6;
 
-template <class Header>
-void stamp(Header& header, veer::Time t, const std::string& frame) {
-  header.stamp().sec(t.sec());
-  header.stamp().nanosec(t.nanosec());
-  header.frame_id(frame);
-}
-
 void set_yaw(geometry_msgs::msg::Quaternion& q, double yaw) {
   q.x(0.0);
   q.y(0.0);
@@ -45,7 +38,7 @@ veer::StampedTransform planar_transform(veer::Time t, const std::string& parent,
 
 void fill_odometry(nav_msgs::msg::Odometry& m, veer::Time t, const std::string& frame,
                    const std::string& child, const Pose2D& pose, double v, double w) {
-  stamp(m.header(), t, frame);
+  veer::set_header(m.header(), t, frame);
   m.child_frame_id(child);
   m.pose().pose().position().x(pose.x);
   m.pose().pose().position().y(pose.y);
@@ -357,7 +350,7 @@ void Simulator::publish_scan() {
   const auto scan = sim_->scan();
   const auto& c = config_.laser;
   sensor_msgs::msg::LaserScan m;
-  stamp(m.header(), t, laser_frame_);
+  veer::set_header(m.header(), t, laser_frame_);
   m.angle_min(static_cast<float>(scan.angle_min));
   m.angle_max(static_cast<float>(scan.angle_min + scan.angle_increment * (c.beams - 1)));
   m.angle_increment(static_cast<float>(scan.angle_increment));
@@ -386,7 +379,7 @@ void Simulator::publish_obstacles() {
   auto add_shape = [&](const veer::sim::Shape& shape, const std::string& ns, float r, float g,
                        float b) {
     Marker m;
-    stamp(m.header(), t, map_frame_);
+    veer::set_header(m.header(), t, map_frame_);
     m.ns(ns);
     m.id(id++);
     m.action(K::ADD);
@@ -457,7 +450,7 @@ void Simulator::publish_map() {
     }
   }
   nav_msgs::msg::OccupancyGrid m;
-  stamp(m.header(), veer::Time{sim_->time_ns()}, map_frame_);
+  veer::set_header(m.header(), veer::Time{sim_->time_ns()}, map_frame_);
   m.info().resolution(static_cast<float>(res));
   m.info().width(static_cast<uint32_t>(nx));
   m.info().height(static_cast<uint32_t>(ny));
@@ -483,7 +476,7 @@ void Simulator::publish_status() {
     last_outcome_ = sim_->outcome();
   }
   veer_msgs::msg::SimulationStatus m;
-  stamp(m.header(), veer::Time{sim_->time_ns()}, map_frame_);
+  veer::set_header(m.header(), veer::Time{sim_->time_ns()}, map_frame_);
   m.world(sim_->world().name);
   m.outcome(status_code(sim_->outcome()));
   m.reason(sim_->outcome_reason());

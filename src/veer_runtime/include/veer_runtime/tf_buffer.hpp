@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -41,6 +42,12 @@ class TransformError : public Error {
 /// TransformError of kind InvalidArgument.
 Eigen::Isometry3d make_transform(const Eigen::Vector3d& translation,
                                  const Eigen::Quaterniond& rotation);
+
+/// The heading (rotation about z) of a transform, in (-pi, pi]: the yaw of a planar pose.
+inline double yaw_of(const Eigen::Isometry3d& transform) {
+  const Eigen::Matrix3d r = transform.linear();
+  return std::atan2(r(1, 0), r(0, 0));
+}
 
 class TransformTimeCache;
 

@@ -62,4 +62,12 @@ struct Time {
   constexpr bool operator!=(Time o) const { return ns != o.ns; }
 };
 
+/// Sets a std_msgs/Header (or any type with stamp() and frame_id()) to time `t` in `frame`.
+template <class Header>
+void set_header(Header& header, Time t, const std::string& frame) {
+  header.stamp().sec(t.sec());
+  header.stamp().nanosec(t.nanosec());
+  header.frame_id(frame);
+}
+
 }  // namespace veer
