@@ -119,6 +119,23 @@ class VeerCliTest(unittest.TestCase):
             stop(launch)
         self.assertEqual(launch.returncode, 0)
 
+    def test_costmap_clear_calls_the_running_costmaps_service(self):
+        costmap = start(["run", "veer_costmap", "veer_costmap::Costmap", "--name",
+                         "local_costmap", "-p", "rolling_window:=false"], self.env)
+        try:
+            # The service appears once the costmap is up; clearing answers with its name.
+            self.assertTrue(wait_for(lambda: veer(["costmap", "clear", "/local_costmap",
+                                                   "--timeout", "2"], self.env)
+                                     .returncode == 0, timeout=60))
+            result = veer(["costmap", "clear", "local_costmap"], self.env)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("cleared /local_costmap", result.stdout)
+            # A costmap that is not there is an error naming its service.
+            missing = veer(["costmap", "clear", "/nowhere", "--timeout", "1"], self.env)
+            self.assert_clear_error(missing, "/nowhere/clear_entirely_nowhere")
+        finally:
+            stop(costmap)
+
     def test_bad_inputs_give_one_clear_line(self):
         r = veer(["topic", "echo", "/x", "nope_msgs/msg/Nothing", "--timeout", "1"], self.env)
         self.assert_clear_error(r, "nope_msgs/msg/Nothing")
