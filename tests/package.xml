@@ -8,6 +8,10 @@
   <buildtool_depend>cmake</buildtool_depend>
   <test_depend>veer_cli</test_depend>
   <test_depend>veer_runtime</test_depend>
+  <test_depend>veer_sim</test_depend>
+  <test_depend>veer_costmap</test_depend>
+  <test_depend>veer_planner</test_depend>
+  <test_depend>veer_dwa</test_depend>
   <export>
     <build_type>cmake</build_type>
   </export>

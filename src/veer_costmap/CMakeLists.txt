@@ -26,6 +26,10 @@ target_link_libraries(veer_costmap PUBLIC veer_core::veer_core octomap Eigen3::E
 # The component: topics, parameters, timers.
 add_library(veer_costmap_component SHARED component/costmap.cpp)
 target_link_libraries(veer_costmap_component PRIVATE veer_costmap veer_runtime::veer_runtime)
+# Loaded with dlopen: it finds libveer_costmap.so beside it, and its other libraries where
+# they were linked from, whatever the environment.
+set_target_properties(veer_costmap_component PROPERTIES INSTALL_RPATH "$ORIGIN"
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
 veer_register_component(veer_costmap_component "veer_costmap::Costmap")
 
 install(DIRECTORY include/ DESTINATION include)

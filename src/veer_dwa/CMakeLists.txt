@@ -34,7 +34,8 @@ find_package(veer_costmap REQUIRED)
 add_library(veer_dwa_components SHARED component/dwa_controller.cpp)
 target_link_libraries(veer_dwa_components PRIVATE veer_dwa veer_runtime::veer_runtime
   veer_costmap::veer_costmap)
-set_target_properties(veer_dwa_components PROPERTIES INSTALL_RPATH "$ORIGIN")
+set_target_properties(veer_dwa_components PROPERTIES INSTALL_RPATH "$ORIGIN"
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
 veer_register_component(veer_dwa_components "veer_dwa::DwaController")
 veer_install_component_index()
 install(TARGETS veer_dwa_components LIBRARY DESTINATION lib)

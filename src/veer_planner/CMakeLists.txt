@@ -63,7 +63,8 @@ find_package(veer_costmap REQUIRED)
 add_library(veer_planner_components SHARED component/planner.cpp)
 target_link_libraries(veer_planner_components PRIVATE veer_planner veer_runtime::veer_runtime
   veer_costmap::veer_costmap)
-set_target_properties(veer_planner_components PROPERTIES INSTALL_RPATH "$ORIGIN")
+set_target_properties(veer_planner_components PROPERTIES INSTALL_RPATH "$ORIGIN"
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
 veer_register_component(veer_planner_components "veer_planner::Planner")
 veer_install_component_index()
 install(TARGETS veer_planner_components LIBRARY DESTINATION lib)

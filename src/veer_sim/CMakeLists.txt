@@ -26,7 +26,8 @@ target_include_directories(veer_sim_components PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/component>
   $<INSTALL_INTERFACE:include/veer_sim_components>)
 target_link_libraries(veer_sim_components PUBLIC veer_sim veer_runtime::veer_runtime)
-set_target_properties(veer_sim_components PROPERTIES INSTALL_RPATH "$ORIGIN")
+set_target_properties(veer_sim_components PROPERTIES INSTALL_RPATH "$ORIGIN"
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
 veer_register_component(veer_sim_components "veer_sim::Simulator")
 veer_register_component(veer_sim_components "veer_sim::GoToGoal")
 veer_install_component_index()
