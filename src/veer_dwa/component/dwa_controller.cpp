@@ -357,7 +357,6 @@ class DwaController : public veer::Component {
   void stop(const std::string& why) {
     send(0.0, 0.0);
     publish_diagnostics(veer::dwa::DwaResult{}, 0.0, why);
-    stopped_for_ = why;
     warn("stopping: " + why);
   }
 
@@ -376,10 +375,6 @@ class DwaController : public veer::Component {
       const auto footprint = veer::costmap::CostmapRegistry::instance().find_footprint(costmap_name_);
       if (!footprint) return stop("the local costmap '" + costmap_name_ + "' has no footprint");
       dwa_ = std::make_unique<veer::dwa::Dwa>(config_, *footprint);
-    }
-    if (view.get() != last_view_) {
-      last_view_ = view.get();
-      last_view_change_ = now;
     }
     const std::string& frame = view->frame_id();
     veer::StampedTransform robot, goal_tf;
@@ -542,10 +537,7 @@ class DwaController : public veer::Component {
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;
   std::optional<veer::Time> last_odom_, last_scan_, last_warn_;
-  veer::Time last_view_change_{};
-  const void* last_view_{nullptr};
   std::string last_warning_;
-  std::string stopped_for_;
   bool track_{true};
   veer::dwa::TrackerConfig tracker_config_;
   std::unique_ptr<veer::dwa::Tracker> tracker_;

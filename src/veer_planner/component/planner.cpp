@@ -162,11 +162,7 @@ class Planner : public veer::Component {
         return fail("no plan for " + std::to_string(failing) + " s (" + why_now + "): " + r.error);
       }
       retry_ = true;
-      const veer::Time wall = veer::Clock::steady_now();
-      if (!last_warn_ || (wall - *last_warn_).seconds() >= 1.0) {
-        last_warn_ = wall;
-        VEER_WARN(node().logger(), "planning failed (" << why_now << "), retrying: " << r.error);
-      }
+      warn_throttled("planning failed (" + why_now + "), retrying: " + r.error);
       return;
     }
     failing_since_.reset();
@@ -220,10 +216,15 @@ class Planner : public veer::Component {
   // Waiting for inputs that come later (costmap, tf): say so once a second, retry on check().
   void pending(const std::string& why) {
     path_.clear();
+    warn_throttled("waiting to plan: " + why);
+  }
+
+  // At most one warning a second, on the steady clock.
+  void warn_throttled(const std::string& what) {
     const veer::Time now = veer::Clock::steady_now();
     if (last_warn_ && (now - *last_warn_).seconds() < 1.0) return;
     last_warn_ = now;
-    VEER_WARN(node().logger(), "waiting to plan: " << why);
+    VEER_WARN(node().logger(), what);
   }
 
   void fail(const std::string& why) {
