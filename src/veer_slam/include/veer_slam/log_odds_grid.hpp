@@ -1,0 +1,69 @@
+// One level of the SLAM map: a fixed-size log-odds occupancy grid with bilinear interpolation
+// of occupancy probability and its gradient (what the scan matcher follows), and the scan
+// update (free along each beam, occupied at its end).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace veer::slam {
+
+/// Log-odds increments of one scan update and their clamp.
+struct GridUpdateConfig {
+  float free_log_odds{-0.405f};     ///< log(0.4/0.6): a cell a beam passes through.
+  float occupied_log_odds{2.197f};  ///< log(0.9/0.1) as Hector: the cell a beam ends in.
+  float min_log_odds{-4.0f};        ///< Clamp, so that the map can change again.
+  float max_log_odds{4.0f};
+};
+
+class LogOddsGrid {
+ public:
+  /// A `width` x `height` grid of `resolution` metre cells whose corner (0, 0) is at `origin`
+  /// (map frame), every cell unknown (log-odds 0).
+  LogOddsGrid(double resolution, int width, int height, const Eigen::Vector2d& origin);
+
+  double resolution() const { return resolution_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const Eigen::Vector2d& origin() const { return origin_; }
+  bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+
+  float log_odds(int x, int y) const { return cells_[index(x, y)]; }
+  /// Occupancy probability of cell (`x`, `y`); 0.5 when unknown.
+  double probability(int x, int y) const;
+  /// True once a scan has updated the cell.
+  bool known(int x, int y) const { return touched_[index(x, y)] != 0; }
+
+  /// The cell holding map point `p` (may be outside the grid).
+  Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const;
+
+  /// Bilinear interpolation of occupancy probability at map point `p` between the four
+  /// nearest cell centres; `gradient` (if not null) gets d/dx, d/dy in 1/m. Outside the grid:
+  /// 0 and a zero gradient.
+  double interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradient = nullptr) const;
+
+  /// Integrates one scan: the laser at map point `sensor`, beam ends `hits` (map frame). Each
+  /// cell changes at most once a scan; a cell a beam ends in is not also cleared by another.
+  void update(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& hits,
+              const GridUpdateConfig& config);
+
+  /// Cells a scan has touched: [min, max] corners, or min > max when none.
+  Eigen::Vector2i known_min() const { return known_min_; }
+  Eigen::Vector2i known_max() const { return known_max_; }
+
+ private:
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width_ + x; }
+  double cell_probability(int x, int y) const;
+
+  double resolution_;
+  int width_, height_;
+  Eigen::Vector2d origin_;
+  std::vector<float> cells_;
+  std::vector<uint8_t> touched_;
+  std::vector<uint32_t> stamp_;  // last update in which a cell changed
+  uint32_t update_{0};
+  Eigen::Vector2i known_min_{1, 1}, known_max_{0, 0};
+};
+
+}  // namespace veer::slam

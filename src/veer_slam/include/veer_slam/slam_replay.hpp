@@ -1,0 +1,42 @@
+// Feeds a CARMEN log through HectorSlam scan by scan (lockstep, no clock) and compares the
+// trajectory with the log's corrected poses.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "veer_localization/carmen_log.hpp"
+#include "veer_localization/trajectory_error.hpp"
+#include "veer_slam/hector_slam.hpp"
+
+namespace veer::slam {
+
+/// A CARMEN FLASER scan as a LaserScan2D: n beams from -90 to +90 degrees inclusive.
+LaserScan2D carmen_scan(const veer::localization::CarmenScan& scan, double max_range = 81.9);
+
+struct SlamReplayOptions {
+  bool use_odometry{true};
+  std::size_t max_scans{0};  ///< 0: all.
+  /// Map with the log's reference poses (relative to the first), no matching: a check of the
+  /// log and of the scan conventions, not SLAM.
+  bool reference_poses{false};
+  /// Called with each step's warning and the log line of its scan.
+  std::function<void(std::size_t line, const std::string& warning)> on_warning;
+};
+
+struct SlamReplayResult {
+  std::vector<Pose2D> estimate;   ///< Laser poses, one a scan, in the SLAM map frame.
+  std::vector<Pose2D> reference;  ///< The log's corrected poses of the same scans.
+  std::vector<Pose2D> odometry;
+  std::vector<double> timestamps;
+  veer::localization::TrajectoryError error;
+  std::size_t scans{0}, matched{0}, map_updates{0}, warnings{0};
+};
+
+/// Runs `slam` (fresh) over `log`'s scans. The SLAM map frame starts at the first scan's pose.
+SlamReplayResult replay_slam(const veer::localization::CarmenLog& log, HectorSlam& slam,
+                             const SlamReplayOptions& options = {});
+
+}  // namespace veer::slam

@@ -1,0 +1,108 @@
+#include "veer_slam/log_odds_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace veer::slam {
+
+LogOddsGrid::LogOddsGrid(double resolution, int width, int height, const Eigen::Vector2d& origin)
+    : resolution_(resolution), width_(width), height_(height), origin_(origin) {
+  if (!(resolution > 0.0) || width <= 0 || height <= 0) {
+    throw std::invalid_argument("LogOddsGrid: resolution and size must be positive");
+  }
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  cells_.assign(n, 0.0f);
+  touched_.assign(n, 0);
+  stamp_.assign(n, 0);
+}
+
+double LogOddsGrid::probability(int x, int y) const { return cell_probability(x, y); }
+
+double LogOddsGrid::cell_probability(int x, int y) const {
+  const float l = cells_[index(x, y)];
+  return 1.0 - 1.0 / (1.0 + std::exp(static_cast<double>(l)));
+}
+
+Eigen::Vector2i LogOddsGrid::cell_of(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d c = (p - origin_) / resolution_;
+  return {static_cast<int>(std::floor(c.x())), static_cast<int>(std::floor(c.y()))};
+}
+
+double LogOddsGrid::interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradient) const {
+  // Continuous coordinates in which cell centres are integers.
+  const Eigen::Vector2d c = (p - origin_) / resolution_ - Eigen::Vector2d(0.5, 0.5);
+  const int x0 = static_cast<int>(std::floor(c.x())), y0 = static_cast<int>(std::floor(c.y()));
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= width_ || y0 + 1 >= height_) {
+    if (gradient != nullptr) gradient->setZero();
+    return 0.0;
+  }
+  const double fx = c.x() - x0, fy = c.y() - y0;
+  const double m00 = cell_probability(x0, y0), m10 = cell_probability(x0 + 1, y0);
+  const double m01 = cell_probability(x0, y0 + 1), m11 = cell_probability(x0 + 1, y0 + 1);
+  if (gradient != nullptr) {
+    gradient->x() = ((1.0 - fy) * (m10 - m00) + fy * (m11 - m01)) / resolution_;
+    gradient->y() = ((1.0 - fx) * (m01 - m00) + fx * (m11 - m10)) / resolution_;
+  }
+  return (1.0 - fy) * ((1.0 - fx) * m00 + fx * m10) + fy * ((1.0 - fx) * m01 + fx * m11);
+}
+
+void LogOddsGrid::update(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& hits,
+                         const GridUpdateConfig& config) {
+  // Stamps 2u (occupied this scan) and 2u + 1 (cleared this scan); wrap before overflow.
+  if (++update_ >= 0x7fffffffu) {
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    update_ = 1;
+  }
+  // Occupied first, so that free updates of this scan skip the cells its beams end in.
+  auto touch = [this](int x, int y, float delta, float lo, float hi) {
+    const std::size_t i = index(x, y);
+    cells_[i] = std::clamp(cells_[i] + delta, lo, hi);
+    if (!touched_[i]) {
+      touched_[i] = 1;
+      if (known_min_.x() > known_max_.x()) {
+        known_min_ = known_max_ = {x, y};
+      } else {
+        known_min_ = known_min_.cwiseMin(Eigen::Vector2i(x, y));
+        known_max_ = known_max_.cwiseMax(Eigen::Vector2i(x, y));
+      }
+    }
+  };
+  std::vector<Eigen::Vector2i> ends;
+  ends.reserve(hits.size());
+  for (const auto& h : hits) {
+    const Eigen::Vector2i e = cell_of(h);
+    ends.push_back(e);
+    if (!inside(e.x(), e.y()) || stamp_[index(e.x(), e.y())] == 2 * update_) continue;
+    stamp_[index(e.x(), e.y())] = 2 * update_;
+    touch(e.x(), e.y(), config.occupied_log_odds, config.min_log_odds, config.max_log_odds);
+  }
+  const Eigen::Vector2i s = cell_of(sensor);
+  for (const auto& e : ends) {
+    // Bresenham from the sensor's cell to (not including) the end cell.
+    int x = s.x(), y = s.y();
+    const int dx = std::abs(e.x() - x), dy = -std::abs(e.y() - y);
+    const int sx = x < e.x() ? 1 : -1, sy = y < e.y() ? 1 : -1;
+    int err = dx + dy;
+    while (x != e.x() || y != e.y()) {
+      if (inside(x, y)) {
+        uint32_t& st = stamp_[index(x, y)];
+        if (st != 2 * update_ && st != 2 * update_ + 1) {
+          st = 2 * update_ + 1;
+          touch(x, y, config.free_log_odds, config.min_log_odds, config.max_log_odds);
+        }
+      }
+      const int e2 = 2 * err;
+      if (e2 >= dy) {
+        err += dy;
+        x += sx;
+      }
+      if (e2 <= dx) {
+        err += dx;
+        y += sy;
+      }
+    }
+  }
+}
+
+}  // namespace veer::slam

@@ -1,0 +1,53 @@
+#include "veer_slam/slam_replay.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace veer::slam {
+
+LaserScan2D carmen_scan(const veer::localization::CarmenScan& scan, double max_range) {
+  LaserScan2D s;
+  s.ranges = scan.ranges;
+  s.angle_min = -M_PI / 2.0;
+  s.angle_increment = scan.ranges.size() > 1 ? M_PI / static_cast<double>(scan.ranges.size() - 1)
+                                             : 0.0;
+  s.range_min = 0.0;
+  s.range_max = max_range;
+  return s;
+}
+
+SlamReplayResult replay_slam(const veer::localization::CarmenLog& log, HectorSlam& slam,
+                             const SlamReplayOptions& options) {
+  SlamReplayResult r;
+  const std::size_t n = options.max_scans > 0 ? std::min(options.max_scans, log.scans.size())
+                                              : log.scans.size();
+  if (n < 2) throw std::invalid_argument("the log has fewer than 2 scans");
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& s = log.scans[i];
+    std::optional<Pose2D> odom;
+    if (options.use_odometry && s.has_odometry) odom = s.odometry;
+    SlamStep step;
+    if (options.reference_poses) {
+      step.pose = log.scans.front().reference.between(s.reference);
+      slam.integrate_at(carmen_scan(s), step.pose);
+      step.matched = true;
+    } else {
+      step = slam.process(carmen_scan(s), odom);
+    }
+    if (!step.warning.empty()) {
+      ++r.warnings;
+      if (options.on_warning) options.on_warning(s.line, step.warning);
+    }
+    if (step.matched) ++r.matched;
+    r.estimate.push_back(step.pose);
+    r.reference.push_back(s.reference);
+    r.odometry.push_back(s.odometry);
+    r.timestamps.push_back(s.timestamp);
+  }
+  r.scans = n;
+  r.map_updates = slam.map_updates();
+  r.error = veer::localization::trajectory_error(r.estimate, r.reference);
+  return r;
+}
+
+}  // namespace veer::slam
