@@ -1,6 +1,7 @@
 # The whole stack on a simulated world: the simulator (with its map of the static obstacles, as
 # a map server would give it, and fake localization), the global and local costmaps, the
-# global planner and the DWA controller, in one container. The default stack of
+# global planner, the DWA controller and the navigator that runs them (goal checks,
+# progress, recoveries), in one container. The default stack of
 # `veer scenario run`; to watch it live:
 #   veer launch launch-scripts/scenario_nav.launch.yaml world:=WORLD.yaml \
 #     robot_params:=params/robot_paper.yaml weights:=params/paper_case1.yaml
@@ -48,11 +49,22 @@ launch:
             - from: $(var robot_params)
             - name: use_sim_time
               value: true
+            - name: use_navigator
+              value: true
         - pkg: veer_dwa
           plugin: veer_dwa::DwaController
           name: dwa_controller
           param:
             - from: $(var robot_params)
             - from: $(var weights)
+            - name: use_sim_time
+              value: true
+            - name: use_navigator
+              value: true
+        - pkg: veer_navigator
+          plugin: veer_navigator::Navigator
+          name: navigator
+          param:
+            - from: $(var robot_params)
             - name: use_sim_time
               value: true

@@ -112,3 +112,18 @@ planner:
     goal_tolerance: 0.5
     replan_frequency: 1.0
     replan_lookahead: 3.0
+
+navigator:
+  ros__parameters:
+    global_frame: map
+    robot_base_frame: base_link
+    xy_goal_tolerance: 0.25
+    yaw_goal_tolerance: 0.25
+    progress_radius: 0.5
+    progress_time: 10.0
+    controller_patience: 3.0
+    recoveries: [clear_local_costmap, rotate, back_up, replan]
+    rotate_angle: 1.57
+    rotate_speed: 1.0
+    back_up_distance: 0.3
+    back_up_speed: 0.2

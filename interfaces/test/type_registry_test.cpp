@@ -32,8 +32,8 @@ TEST(TypeRegistry, FindsTypesByEveryName) {
 
 TEST(TypeRegistry, ListsEveryTypeSorted) {
   const auto& types = veer::introspection::all_types();
-  // 52 messages and the request and response of 7 services.
-  EXPECT_EQ(types.size(), 52u + 14u);
+  // 53 messages and the request and response of 7 services.
+  EXPECT_EQ(types.size(), 53u + 14u);
   for (size_t i = 1; i < types.size(); ++i) {
     EXPECT_LT(types[i - 1]->ros_name, types[i]->ros_name);
   }

@@ -15,6 +15,8 @@ uint8 SUCCEEDED=4
 uint8 ABORTED=5
 # The goal was cancelled or an emergency stop was requested.
 uint8 STOPPED=6
+# A new goal was refused (reason says why); a goal already running goes on.
+uint8 REJECTED=7
 
 # Time of this status and the frame of the goal.
 std_msgs/Header header

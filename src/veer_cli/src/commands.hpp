@@ -13,5 +13,6 @@ void add_launch_commands(CLI::App& root, int& rc);
 void add_bench_commands(CLI::App& root, int& rc);
 void add_scenario_commands(CLI::App& root, int& rc);
 void add_costmap_commands(CLI::App& root, int& rc);
+void add_nav_commands(CLI::App& root, int& rc);
 
 }  // namespace veer::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   veer::cli::add_param_commands(app, rc);
   veer::cli::add_scenario_commands(app, rc);
   veer::cli::add_costmap_commands(app, rc);
+  veer::cli::add_nav_commands(app, rc);
   veer::cli::add_bench_commands(app, rc);
   try {
     app.parse(argc, argv);

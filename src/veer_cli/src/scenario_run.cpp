@@ -6,12 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <nlohmann/json.hpp>
+#include <veer_msgs/msg/navigation_status.hpp>
 #include <veer_sim_components/simulator.hpp>
 
 #include "cli_common.hpp"
@@ -212,6 +214,11 @@ int run_scenario(const ScenarioOptions& o) {
   TransformListener tf_listener(node, tf_buffer);
   auto goal_pub = node.create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose",
                                                                          qos::default_profile());
+  // The navigator's last word, when the stack has one.
+  std::optional<veer_msgs::msg::NavigationStatus> nav_status;
+  auto nav_sub = node.create_subscription<veer_msgs::msg::NavigationStatus>(
+      "/navigation/status", qos::default_profile(),
+      [&nav_status](const veer_msgs::msg::NavigationStatus& m) { nav_status = m; });
   Executor& executor = context->executor();
   executor.spin_until_idle();
   {
@@ -219,9 +226,11 @@ int run_scenario(const ScenarioOptions& o) {
     goal.header().frame_id(simulator->map_frame());
     goal.pose().position().x(world.goal.x);
     goal.pose().position().y(world.goal.y);
-    const double gyaw = world.goal.yaw.value_or(0.0);
-    goal.pose().orientation().z(std::sin(0.5 * gyaw));
-    goal.pose().orientation().w(std::cos(0.5 * gyaw));
+    // A heading only when the world checks one; all zeros means any heading will do.
+    if (world.goal.yaw && world.goal.yaw_tolerance) {
+      goal.pose().orientation().z(std::sin(0.5 * *world.goal.yaw));
+      goal.pose().orientation().w(std::cos(0.5 * *world.goal.yaw));
+    }
     goal_pub->publish(goal);
   }
   executor.spin_until_idle();
@@ -308,6 +317,17 @@ int run_scenario(const ScenarioOptions& o) {
   result["mode"] = o.realtime ? "realtime" : "lockstep";
   result["sim_time_s"] = s.time();
   result["wall_time_s"] = wall_s;
+  if (nav_status) {
+    static const char* const kStates[] = {"idle",      "planning", "controlling", "recovering",
+                                          "succeeded", "aborted",  "stopped",     "rejected"};
+    const uint8_t st = nav_status->state();
+    result["navigation"] = {{"state", st < 8 ? kStates[st] : "unknown"},
+                            {"reason", nav_status->reason()},
+                            {"recoveries", nav_status->recoveries()},
+                            {"distance_remaining_m", nav_status->distance_remaining()}};
+  } else {
+    result["navigation"] = nullptr;
+  }
   result["estimated_pose"] = estimate_from_tf ? "tf map -> base_link" : "odometry from the start";
   write_text(out_dir / "result.json", result.dump(2) + "\n");
   write_text(out_dir / "trajectory.csv", csv(rows));

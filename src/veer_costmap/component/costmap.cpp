@@ -80,6 +80,10 @@ Costmap::Costmap(const veer::ComponentOptions& options) : veer::Component(option
       "~/clear_entirely_" + node().name(),
       [this](const nav2_msgs::srv::ClearEntireCostmap_Request&,
              nav2_msgs::srv::ClearEntireCostmap_Response&) { clear_entirely(); });
+  // The same on a topic, for the navigator's clear recovery: topics, unlike services, run
+  // in lockstep and without DDS.
+  clear_sub_ = node().create_subscription<std_msgs::msg::Empty>(
+      "~/clear", veer::qos::default_profile(), [this](const std_msgs::msg::Empty&) { clear_entirely(); });
   update_timer_ = node().create_timer(veer::Duration::from_seconds(1.0 / update_hz_),
                                       [this] { on_update_timer(); });
   publish_timer_ = node().create_timer(veer::Duration::from_seconds(1.0 / publish_hz_),

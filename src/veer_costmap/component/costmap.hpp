@@ -5,6 +5,8 @@
 //   subscribes scan_topic     (/scan)      sensor_msgs/LaserScan, sensor data QoS
 //              map_topic      (/map)       nav_msgs/OccupancyGrid, reliable transient local depth 1
 //              /tf, /tf_static             through a veer::TransformListener
+//              ~/clear        std_msgs/Empty: clears the obstacles, as the service below
+//                                          does (the navigator's recovery uses it)
 //   publishes  costmap_topic  (~/costmap)  nav_msgs/OccupancyGrid, reliable transient local
 //                                          depth 1, costs scaled to 0..100 and -1 as Nav2 does
 // Services:    ~/clear_entirely_<node name>  nav2_msgs/ClearEntireCostmap: forget every
@@ -34,6 +36,7 @@
 #include <nav2_msgs/srv/clear_entire_costmap.hpp>
 #include <nav_msgs/msg/occupancy_grid.hpp>
 #include <sensor_msgs/msg/laser_scan.hpp>
+#include <std_msgs/msg/empty.hpp>
 
 #include "veer_core/footprint.hpp"
 #include "veer_costmap/costmap_config.hpp"
@@ -85,6 +88,7 @@ class Costmap : public veer::Component {
   std::shared_ptr<veer::Subscription<nav_msgs::msg::OccupancyGrid>> map_sub_;
   std::shared_ptr<veer::Publisher<nav_msgs::msg::OccupancyGrid>> costmap_pub_;
   std::shared_ptr<veer::Service<nav2_msgs::srv::ClearEntireCostmap>> clear_service_;
+  std::shared_ptr<veer::Subscription<std_msgs::msg::Empty>> clear_sub_;
   std::shared_ptr<veer::Timer> update_timer_;
   std::shared_ptr<veer::Timer> publish_timer_;
 

@@ -4,9 +4,15 @@
 // costmap (in-process, from veer_costmap's registry), runs the DWA search and publishes the
 // best command.
 //
+// Within xy_goal_tolerance of a goal that has a heading it turns in place to that heading.
+// With use_navigator it takes its goal from the navigator's status and drives only while the
+// state is CONTROLLING (a zero command when it leaves it, and when the status goes stale).
+//
 // Topics:
 //   subscribes odom (nav_msgs/Odometry), scan (sensor_msgs/LaserScan, sensor data QoS, only
-//              for its age), plan (nav_msgs/Path), goal_pose (geometry_msgs/PoseStamped), tf
+//              for its age), plan (nav_msgs/Path), goal_pose (geometry_msgs/PoseStamped;
+//              without use_navigator), navigation/status (veer_msgs/NavigationStatus; with
+//              use_navigator), tf
 //   publishes  cmd_vel (geometry_msgs/Twist, or TwistStamped with cmd_vel_stamped),
 //              local_plan (nav_msgs/Path, the chosen arc), dwa/trajectories
 //              (visualization_msgs/MarkerArray, every trajectories_every_n cycles),
@@ -18,6 +24,7 @@
 //
 // Safety: no odometry, scan, pose or costmap newer than input_timeout_s means a zero command
 // and a stop_reason that says which; a non-finite odometry value is ignored with a warning.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -31,8 +38,10 @@
 #include <nav_msgs/msg/occupancy_grid.hpp>
 #include <veer_msgs/msg/dwa_diagnostics.hpp>
 #include <veer_msgs/msg/moving_obstacle_array.hpp>
+#include <veer_msgs/msg/navigation_status.hpp>
 #include <visualization_msgs/msg/marker_array.hpp>
 
+#include "veer_core/footprint_checker.hpp"
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_dwa/dwa.hpp"
 #include "veer_dwa/tracker.hpp"
@@ -92,9 +101,15 @@ class DwaController : public veer::Component {
         "dwa/track_markers", veer::qos::default_profile());
     plan_sub_ = n.create_subscription<nav_msgs::msg::Path>(
         "plan", veer::qos::default_profile(), [this](const nav_msgs::msg::Path& m) { on_plan(m); });
-    goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
-        "goal_pose", veer::qos::default_profile(),
-        [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
+    if (use_navigator_) {
+      nav_sub_ = n.create_subscription<veer_msgs::msg::NavigationStatus>(
+          "navigation/status", veer::qos::default_profile(),
+          [this](const veer_msgs::msg::NavigationStatus& m) { on_navigation_status(m); });
+    } else {
+      goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
+          "goal_pose", veer::qos::default_profile(),
+          [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
+    }
     timer_ = n.create_timer(veer::Duration::from_seconds(config_.control_period), [this] { cycle(); });
   }
 
@@ -139,6 +154,15 @@ class DwaController : public veer::Component {
                                    pos(100));
     xy_tolerance_ = p.declare<double>("xy_goal_tolerance", 0.2, "Stops within this of the goal (m).",
                                       pos(100));
+    yaw_tolerance_ = p.declare<double>(
+        "yaw_goal_tolerance", 0.15,
+        "Then turns to the goal's heading, when it has one, within this (rad).", pos(7));
+    use_navigator_ = p.declare<bool>(
+        "use_navigator", false,
+        "Take the goal from navigation/status and drive only while it says CONTROLLING.");
+    navigator_timeout_s_ = p.declare<double>(
+        "navigator_timeout_s", 1.0, "With use_navigator: a status older than this stops the robot (s).",
+        pos(60));
     input_timeout_s_ = p.declare<double>("input_timeout_s", 0.5,
                                          "Inputs older than this stop the robot (s).", pos(60));
     costmap_name_ = p.declare<std::string>("costmap", "/local_costmap",
@@ -330,10 +354,48 @@ class DwaController : public veer::Component {
       warn("goal_pose: ignoring a goal with a non-finite position");
       return;
     }
+    set_goal(m);
+    plan_.clear();
+  }
+
+  void set_goal(const geometry_msgs::msg::PoseStamped& m) {
+    const auto& q = m.pose().position();
+    const auto& o = m.pose().orientation();
     goal_ = Eigen::Vector2d(q.x(), q.y());
     goal_frame_ = m.header().frame_id().empty() ? "map" : m.header().frame_id();
-    plan_.clear();
+    goal_yaw_.reset();
+    // All zeros: any heading will do.
+    if (o.x() != 0.0 || o.y() != 0.0 || o.z() != 0.0 || o.w() != 0.0) {
+      goal_yaw_ = std::atan2(2.0 * (o.w() * o.z() + o.x() * o.y()),
+                             1.0 - 2.0 * (o.y() * o.y() + o.z() * o.z()));
+    }
     reached_ = false;
+    turning_ = false;
+  }
+
+  // The navigator's orders. REJECTED concerns a refused new goal and changes nothing.
+  void on_navigation_status(const veer_msgs::msg::NavigationStatus& m) {
+    namespace C = veer_msgs::msg::NavigationStatus_Constants;
+    if (m.state() == C::REJECTED) return;
+    last_nav_ = node().now();
+    const bool drive = m.state() == C::CONTROLLING;
+    if (drive) {
+      const auto& g = m.goal().pose().position();
+      if (!nav_goal_ || nav_goal_->pose().position().x() != g.x() ||
+          nav_goal_->pose().position().y() != g.y() ||
+          nav_goal_->header().frame_id() != m.goal().header().frame_id() ||
+          nav_goal_->header().stamp().sec() != m.goal().header().stamp().sec() ||
+          nav_goal_->header().stamp().nanosec() != m.goal().header().stamp().nanosec()) {
+        nav_goal_ = m.goal();
+        set_goal(m.goal());
+      }
+    } else if (driving_) {
+      send(0.0, 0.0);  // the navigator took over (recovery) or the goal is over
+      goal_.reset();
+      nav_goal_.reset();
+      plan_.clear();
+    }
+    driving_ = drive;
   }
 
   // The look-ahead point in the plan's frame: the first plan pose at least `lookahead` from
@@ -361,11 +423,15 @@ class DwaController : public veer::Component {
   }
 
   void cycle() {
+    if (use_navigator_ && !driving_) return;
     if (!goal_ || reached_) return;
     const veer::Time now = node().now();
     const auto age = [&](const std::optional<veer::Time>& t) {
       return t ? (now - *t).seconds() : 1e300;
     };
+    if (use_navigator_ && age(last_nav_) > navigator_timeout_s_) {
+      return stop("no navigation status for " + std::to_string(navigator_timeout_s_) + " s");
+    }
     if (age(last_odom_) > input_timeout_s_) return stop("no odometry for " + std::to_string(input_timeout_s_) + " s");
     if (age(last_scan_) > input_timeout_s_) return stop("no scan for " + std::to_string(input_timeout_s_) + " s");
     const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
@@ -375,6 +441,7 @@ class DwaController : public veer::Component {
       const auto footprint = veer::costmap::CostmapRegistry::instance().find_footprint(costmap_name_);
       if (!footprint) return stop("the local costmap '" + costmap_name_ + "' has no footprint");
       dwa_ = std::make_unique<veer::dwa::Dwa>(config_, *footprint);
+      footprint_ = footprint;
     }
     const std::string& frame = view->frame_id();
     veer::StampedTransform robot, goal_tf;
@@ -391,7 +458,9 @@ class DwaController : public veer::Component {
     const Eigen::Vector3d goal3 = goal_tf.transform * Eigen::Vector3d(goal_->x(), goal_->y(), 0.0);
     const Eigen::Vector2d goal(goal3.x(), goal3.y());
     const double to_goal = (goal - Eigen::Vector2d(pose.x, pose.y)).norm();
-    if (to_goal <= xy_tolerance_) {
+    if (to_goal <= xy_tolerance_ || turning_) {
+      const double goal_yaw = goal_yaw_ ? *goal_yaw_ + veer::yaw_of(goal_tf.transform) : 0.0;
+      if (goal_yaw_ && turn_to(*view, pose, goal_yaw)) return;
       reached_ = true;
       send(0.0, 0.0);
       VEER_INFO(node().logger(), "goal reached (" << to_goal << " m)");
@@ -435,6 +504,35 @@ class DwaController : public veer::Component {
     publish_diagnostics(r, ms, r.stop_reason);
     publish_local_plan(now, frame, pose, r);
     if (want_markers) publish_markers(now, frame, pose, all);
+  }
+
+  // Turns in place towards `yaw` within the window (braking any forward speed first); false
+  // once the heading is within yaw_goal_tolerance. A turn that would touch an obstacle stops.
+  bool turn_to(const veer::core::CostmapView& view, const veer::dwa::Pose2& pose, double yaw) {
+    double err = std::remainder(yaw - pose.yaw, 2.0 * kPi);
+    if (std::abs(err) <= yaw_tolerance_) {
+      turning_ = false;
+      return false;
+    }
+    turning_ = true;
+    const double dt = config_.control_period;
+    const double v = std::max(0.0, odom_v_ - config_.dec_v * dt);
+    // Fast enough to get there, slow enough to stop there: w^2 <= 2 a_w |err|.
+    const double w_stop = std::sqrt(2.0 * config_.acc_w * std::abs(err));
+    double w = std::copysign(std::min({config_.max_w, w_stop, 2.0 * std::abs(err)}), err);
+    w = std::clamp(w, odom_w_ - config_.acc_w * dt, odom_w_ + config_.acc_w * dt);
+    const veer::core::FootprintChecker checker(view, *footprint_);
+    if (checker.collides(pose.x, pose.y, pose.yaw + w * 5.0 * dt) &&
+        !checker.collides(pose.x, pose.y, pose.yaw)) {
+      stop("turning to the goal's heading would touch an obstacle");
+      return true;
+    }
+    send(v, w);
+    veer::dwa::DwaResult r;
+    r.v = v;
+    r.w = w;
+    publish_diagnostics(r, 0.0, "");
+    return true;
   }
 
   void send(double v, double w) {
@@ -526,13 +624,16 @@ class DwaController : public veer::Component {
 
   // Parameters.
   veer::dwa::DwaConfig config_;
-  double lookahead_{1.0}, xy_tolerance_{0.2}, input_timeout_s_{0.5};
+  double lookahead_{1.0}, xy_tolerance_{0.2}, yaw_tolerance_{0.15}, input_timeout_s_{0.5};
+  bool use_navigator_{false};
+  double navigator_timeout_s_{1.0};
   std::string costmap_name_, base_frame_;
   int markers_every_{5};
   bool stamped_{false};
 
   // State.
   std::unique_ptr<veer::dwa::Dwa> dwa_;
+  std::shared_ptr<const veer::core::Footprint> footprint_;
   veer::dwa::DistanceField field_;
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;
@@ -551,7 +652,11 @@ class DwaController : public veer::Component {
   std::vector<Eigen::Vector2d> plan_;
   std::string plan_frame_{"map"}, goal_frame_{"map"};
   std::optional<Eigen::Vector2d> goal_;
-  bool reached_{false};
+  std::optional<double> goal_yaw_;  // in goal_frame_
+  bool reached_{false}, turning_{false}, driving_{false};
+  std::optional<veer::Time> last_nav_;
+  std::optional<geometry_msgs::msg::PoseStamped> nav_goal_;
+  std::shared_ptr<veer::Subscription<veer_msgs::msg::NavigationStatus>> nav_sub_;
   uint64_t cycles_{0};
 
   std::shared_ptr<veer::Publisher<geometry_msgs::msg::Twist>> cmd_pub_;

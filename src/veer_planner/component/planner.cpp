@@ -1,13 +1,18 @@
 // veer_planner::Planner: the global planner as a component. On a goal it plans from the
 // robot's pose on the global costmap (in-process, from veer_costmap's registry) and publishes
 // the path; it replans at replan_frequency and as soon as the costmap blocks the path within
-// replan_lookahead metres ahead of the robot. A failure is published on navigation/status
-// (ABORTED with the planner's reason) when standalone (no navigator in the stack).
+// replan_lookahead metres ahead of the robot. Every outcome goes out on planner/status.
+//
+// Goals come from goal_pose, or with use_navigator from the navigator's status: it plans for
+// the status's goal when the state turns to PLANNING, keeps replanning while CONTROLLING,
+// pauses while RECOVERING and drops the goal in any other state. Without a navigator it
+// publishes its own failures on navigation/status (ABORTED with the reason).
 //
 // Topics:
-//   subscribes goal_pose (geometry_msgs/PoseStamped), tf
-//   publishes  plan (nav_msgs/Path, default QoS), navigation/status (veer_msgs/NavigationStatus,
-//              standalone only)
+//   subscribes goal_pose (geometry_msgs/PoseStamped; without use_navigator),
+//              navigation/status (veer_msgs/NavigationStatus; with use_navigator), tf
+//   publishes  plan (nav_msgs/Path, default QoS), planner/status (veer_msgs/PlannerStatus),
+//              navigation/status (veer_msgs/NavigationStatus, failures, without use_navigator)
 // Parameters: declared in the constructor, one line each.
 #include <cmath>
 #include <optional>
@@ -15,6 +20,7 @@
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <veer_msgs/msg/navigation_status.hpp>
+#include <veer_msgs/msg/planner_status.hpp>
 
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_planner/global_planner.hpp"
@@ -27,9 +33,8 @@ namespace veer_planner {
 
 using veer::FloatingPointRange;
 
-namespace {
-
-}  // namespace
+namespace S = veer_msgs::msg;
+namespace Status = veer_msgs::msg::NavigationStatus_Constants;
 
 class Planner : public veer::Component {
  public:
@@ -58,8 +63,9 @@ class Planner : public veer::Component {
     goal_reached_ = p.declare<double>("goal_reached_distance", 0.25,
                                       "Stop replanning this close to the goal (m).",
                                       FloatingPointRange{0.0, 100.0});
-    standalone_ = p.declare<bool>("standalone", true,
-                                  "Report failures on navigation/status (no navigator).");
+    use_navigator_ = p.declare<bool>(
+        "use_navigator", false,
+        "Take goals from navigation/status (the navigator) instead of goal_pose.");
     give_up_after_s_ = p.declare<double>(
         "give_up_after_s", 5.0,
         "Keep the last plan and retry for this long after planning starts failing (s).",
@@ -74,17 +80,54 @@ class Planner : public veer::Component {
     auto& n = node();
     listener_ = std::make_unique<veer::TransformListener>(n, tf_);
     plan_pub_ = n.create_publisher<nav_msgs::msg::Path>("plan", veer::qos::default_profile());
-    status_pub_ = n.create_publisher<veer_msgs::msg::NavigationStatus>(
-        "navigation/status", veer::qos::default_profile());
-    goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
-        "goal_pose", veer::qos::default_profile(),
-        [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
+    planner_status_pub_ =
+        n.create_publisher<S::PlannerStatus>("planner/status", veer::qos::default_profile());
+    if (use_navigator_) {
+      nav_sub_ = n.create_subscription<S::NavigationStatus>(
+          "navigation/status", veer::qos::default_profile(),
+          [this](const S::NavigationStatus& m) { on_navigation_status(m); });
+    } else {
+      status_pub_ = n.create_publisher<S::NavigationStatus>("navigation/status",
+                                                            veer::qos::default_profile());
+      goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
+          "goal_pose", veer::qos::default_profile(),
+          [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
+    }
     // Blocked checks at 5 Hz; full replans at replan_frequency.
     check_timer_ = n.create_timer(veer::Duration::from_seconds(0.2), [this] { check(); });
     replan_period_s_ = rate > 0.0 ? 1.0 / rate : 0.0;
   }
 
  private:
+  // The navigator's orders: plan when it turns to PLANNING (or its goal changes), pause while
+  // it recovers, forget the goal when it is done. A REJECTED status concerns a refused new
+  // goal only and changes nothing.
+  void on_navigation_status(const S::NavigationStatus& m) {
+    const uint8_t state = m.state();
+    if (state == Status::REJECTED) return;
+    const bool was_planning = nav_state_ == Status::PLANNING;
+    nav_state_ = state;
+    paused_ = state == Status::RECOVERING;
+    if (state != Status::PLANNING && state != Status::CONTROLLING && state != Status::RECOVERING) {
+      goal_msg_.reset();
+      path_.clear();
+      return;
+    }
+    const bool new_goal = !goal_msg_ || !same_goal(*goal_msg_, m.goal());
+    if ((state == Status::PLANNING && !was_planning) || (state != Status::RECOVERING && new_goal)) {
+      on_goal(m.goal());
+    }
+  }
+
+  static bool same_goal(const geometry_msgs::msg::PoseStamped& a,
+                        const geometry_msgs::msg::PoseStamped& b) {
+    return a.header().frame_id() == b.header().frame_id() &&
+           a.header().stamp().sec() == b.header().stamp().sec() &&
+           a.header().stamp().nanosec() == b.header().stamp().nanosec() &&
+           a.pose().position().x() == b.pose().position().x() &&
+           a.pose().position().y() == b.pose().position().y();
+  }
+
   void on_goal(const geometry_msgs::msg::PoseStamped& m) {
     const auto& q = m.pose().position();
     if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
@@ -143,7 +186,11 @@ class Planner : public veer::Component {
                   "' has no transform to '" + view->frame_id() + "': " + e.what());
     }
     if (std::hypot(goal.x - start->x, goal.y - start->y) <= goal_reached_) {
+      // Close enough for the controller alone: the straight line, and no more replanning.
       done_ = true;
+      path_ = {*start, goal};
+      frame_ = view->frame_id();
+      publish_plan(std::hypot(goal.x - start->x, goal.y - start->y), 0.0);
       return;
     }
     auto r = planner_->plan(*view, *start, goal);
@@ -170,6 +217,12 @@ class Planner : public veer::Component {
     path_ = r.poses;
     frame_ = view->frame_id();
     done_ = false;
+    publish_plan(r.length, r.planning_time);
+    VEER_DEBUG(node().logger(), "plan (" << why_now << "): " << r.length << " m, " << path_.size()
+                                          << " poses in " << r.planning_time << " s");
+  }
+
+  void publish_plan(double length, double planning_time) {
     nav_msgs::msg::Path msg;
     const veer::Time now = node().now();
     veer::set_header(msg.header(), now, frame_);
@@ -183,12 +236,17 @@ class Planner : public veer::Component {
       msg.poses().push_back(ps);
     }
     plan_pub_->publish(msg);
-    VEER_DEBUG(node().logger(), "plan (" << why_now << "): " << r.length << " m, " << path_.size()
-                                          << " poses in " << r.planning_time << " s");
+    S::PlannerStatus st;
+    st.header(msg.header());
+    st.goal(*goal_msg_);
+    st.succeeded(true);
+    st.length(length);
+    st.planning_time(planning_time);
+    planner_status_pub_->publish(st);
   }
 
   void check() {
-    if (!goal_msg_ || failed_ || done_) return;
+    if (!goal_msg_ || failed_ || done_ || paused_) return;
     if (path_.empty() || retry_) return plan_now("retry");
     const veer::Time now = node().now();
     if (replan_period_s_ > 0.0 && (now - last_plan_).seconds() >= replan_period_s_) {
@@ -231,10 +289,16 @@ class Planner : public veer::Component {
     VEER_WARN(node().logger(), why);
     failed_ = true;
     path_.clear();
-    if (!standalone_) return;
-    veer_msgs::msg::NavigationStatus m;
+    S::PlannerStatus st;
+    veer::set_header(st.header(), node().now(), frame_.empty() ? "map" : frame_);
+    if (goal_msg_) st.goal(*goal_msg_);
+    st.succeeded(false);
+    st.reason(why);
+    planner_status_pub_->publish(st);
+    if (use_navigator_) return;
+    S::NavigationStatus m;
     veer::set_header(m.header(), node().now(), "map");
-    m.state(veer_msgs::msg::NavigationStatus_Constants::ABORTED);
+    m.state(Status::ABORTED);
     m.reason(why);
     if (goal_msg_) m.goal(*goal_msg_);
     status_pub_->publish(m);
@@ -243,7 +307,8 @@ class Planner : public veer::Component {
   veer::planner::PlannerConfig config_;
   std::string costmap_name_, base_frame_, frame_;
   double lookahead_{3.0}, goal_reached_{0.25}, replan_period_s_{1.0};
-  bool standalone_{true};
+  bool use_navigator_{false}, paused_{false};
+  uint8_t nav_state_{Status::IDLE};
   std::unique_ptr<veer::planner::GlobalPlanner> planner_, centre_planner_;
   std::shared_ptr<const veer::core::Footprint> footprint_;
   veer::TransformBuffer tf_;
@@ -256,7 +321,9 @@ class Planner : public veer::Component {
   double give_up_after_s_{5.0};
   std::optional<veer::Time> failing_since_;
   std::shared_ptr<veer::Publisher<nav_msgs::msg::Path>> plan_pub_;
-  std::shared_ptr<veer::Publisher<veer_msgs::msg::NavigationStatus>> status_pub_;
+  std::shared_ptr<veer::Publisher<S::NavigationStatus>> status_pub_;
+  std::shared_ptr<veer::Publisher<S::PlannerStatus>> planner_status_pub_;
+  std::shared_ptr<veer::Subscription<S::NavigationStatus>> nav_sub_;
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::shared_ptr<veer::Timer> check_timer_;
 };

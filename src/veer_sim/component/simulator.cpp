@@ -108,7 +108,17 @@ Simulator::Simulator(const veer::ComponentOptions& options) : veer::Component(op
   nav_status_sub_ = n.create_subscription<veer_msgs::msg::NavigationStatus>(
       "navigation/status", veer::qos::default_profile(),
       [this](const veer_msgs::msg::NavigationStatus& m) {
-        if (m.state() != veer_msgs::msg::NavigationStatus_Constants::ABORTED) return;
+        namespace C = veer_msgs::msg::NavigationStatus_Constants;
+        if (m.state() == C::REJECTED) {
+          // A refused goal ends the run only when it is the world's own goal.
+          const auto& g = sim_->world().goal;
+          const auto& q = m.goal().pose().position();
+          if (!(std::hypot(q.x() - g.x, q.y() - g.y) <= g.xy_tolerance)) return;
+          sim_->abort("the navigator refused the world's goal: " + m.reason());
+          publish_status();
+          return;
+        }
+        if (m.state() != C::ABORTED) return;
         sim_->abort(m.reason().empty() ? "the navigator aborted" : "the navigator aborted: " +
                                                                         m.reason());
         publish_status();

@@ -36,6 +36,7 @@
 #include <Eigen/Core>
 
 #include "veer_core/footprint.hpp"
+#include "veer_core/pose2d.hpp"
 #include "veer_dwa/distance_field.hpp"
 
 namespace veer::dwa {
@@ -72,9 +73,7 @@ struct DwaConfig {
 };
 
 /// A planar pose in the costmap's frame.
-struct Pose2 {
-  double x{0.0}, y{0.0}, yaw{0.0};
-};
+using Pose2 = veer::core::Pose2D;
 
 /// A moving obstacle as the tracker sees it, in the costmap's frame: a disc moving at
 /// constant velocity from `position` at the cycle's time.

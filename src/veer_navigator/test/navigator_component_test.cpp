@@ -1,0 +1,301 @@
+// The Navigator component on sim time, in one process, against a probe that plays planner,
+// controller and robot: every rejected goal says why, an accepted goal goes planning ->
+// controlling -> succeeded, a new goal preempts, a stuck robot gets the recoveries in order
+// (a clear on local_costmap/clear, then cmd_vel from the rotate), a planner failure aborts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include <geometry_msgs/msg/pose_stamped.hpp>
+#include <geometry_msgs/msg/twist.hpp>
+#include <nav_msgs/msg/path.hpp>
+#include <std_msgs/msg/empty.hpp>
+#include <veer_msgs/msg/navigation_status.hpp>
+#include <veer_msgs/msg/planner_status.hpp>
+
+#include "veer_core/cost_values.hpp"
+#include "veer_costmap/costmap_registry.hpp"
+#include "veer_costmap/costmap_snapshot.hpp"
+#include "veer_runtime/component_loader.hpp"
+#include "veer_runtime/container.hpp"
+#include "veer_runtime/tf.hpp"
+#include "veer_runtime/testing.hpp"
+
+namespace {
+
+namespace C = veer_msgs::msg::NavigationStatus_Constants;
+using Status = veer_msgs::msg::NavigationStatus;
+
+struct Rig {
+  explicit Rig(std::vector<std::string> extra = {}) {
+    veer::ContextOptions o;
+    o.dds_enabled = false;
+    context = veer::Context::create(o);
+    context->time_source()->set_active(true);
+    context->time_source()->set_sim_time(veer::Time::from_seconds(1.0));
+    container = std::make_unique<veer::Container>(context);
+    veer::ComponentSpec spec;
+    spec.package = "";  // linked into the test: the class is registered already
+    spec.plugin = "veer_navigator::Navigator";
+    spec.name = "navigator";
+    std::vector<std::string> args{"use_sim_time:=true", "global_costmap:=/test_global",
+                                  "local_costmap:=/test_local", "goal_wait_s:=0.5",
+                                  "progress_time:=2.0", "plan_timeout:=3.0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    spec.parameters = veer::parse_command_line_overrides(args);
+    container->load(spec);
+    node = std::make_unique<veer::Node>(context, veer::testing::node_options("probe"));
+    status_sub = node->create_subscription<Status>(
+        "/navigation/status", veer::qos::default_profile(),
+        [this](const Status& m) { statuses.push_back(m); });
+    cmd_sub = node->create_subscription<geometry_msgs::msg::Twist>(
+        "/cmd_vel", veer::qos::default_profile(), [this](const geometry_msgs::msg::Twist& m) {
+          commands.push_back(m);
+          pose.yaw += m.angular().z() * 0.01;  // applied until the next command, roughly
+        });
+    clear_sub = node->create_subscription<std_msgs::msg::Empty>(
+        "/local_costmap/clear", veer::qos::default_profile(),
+        [this](const std_msgs::msg::Empty&) { ++clears; });
+    goal_pub = node->create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose",
+                                                                       veer::qos::default_profile());
+    plan_pub = node->create_publisher<nav_msgs::msg::Path>("/plan", veer::qos::default_profile());
+    planner_pub = node->create_publisher<veer_msgs::msg::PlannerStatus>("/planner/status",
+                                                                        veer::qos::default_profile());
+    tf = std::make_unique<veer::TransformBroadcaster>(*node);
+  }
+  ~Rig() {
+    veer::costmap::CostmapRegistry::instance().remove("/test_global");
+    veer::costmap::CostmapRegistry::instance().remove("/test_local");
+  }
+
+  // A 10 m x 10 m map around the origin, an obstacle at x 2..3, unknown at x -3..-2.
+  void offer_costmaps() {
+    veer::core::GridGeometry g;
+    g.size_x = g.size_y = 100;
+    g.resolution = 0.1;
+    g.origin = {-5.0, -5.0};
+    std::vector<uint8_t> costs(100 * 100, veer::core::kFreeSpace);
+    for (int y = 0; y < 100; ++y) {
+      for (int x = 70; x < 80; ++x) costs[g.index(x, y)] = veer::core::kLethalObstacle;
+      for (int x = 20; x < 30; ++x) costs[g.index(x, y)] = veer::core::kNoInformation;
+    }
+    auto& registry = veer::costmap::CostmapRegistry::instance();
+    const auto footprint = std::make_shared<const veer::core::Footprint>(veer::core::Footprint::circle(0.2));
+    registry.publish("/test_global",
+                     veer::costmap::share_view(std::make_shared<const veer::costmap::CostmapSnapshot>(
+                         g, "map", costs, std::nullopt, 1)),
+                     footprint);
+    registry.publish("/test_local",
+                     veer::costmap::share_view(std::make_shared<const veer::costmap::CostmapSnapshot>(
+                         g, "map", std::vector<uint8_t>(100 * 100, 0), std::nullopt, 1)),
+                     footprint);
+  }
+
+  void advance(double seconds) {
+    const int steps = static_cast<int>(std::lround(seconds / 0.01));
+    for (int i = 0; i < steps; ++i) {
+      const veer::Time t = context->time_source()->sim_now() + veer::Duration::from_seconds(0.01);
+      context->time_source()->set_sim_time(t);
+      Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+      m.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0);
+      m.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      tf->send({veer::StampedTransform{t, "map", "base_link", m}});
+      context->executor().spin_until_idle();
+    }
+  }
+
+  void send_goal(double x, double y, const std::string& frame = "map", double qw = 1.0) {
+    geometry_msgs::msg::PoseStamped g;
+    g.header().frame_id(frame);
+    g.pose().position().x(x);
+    g.pose().position().y(y);
+    g.pose().orientation().w(qw);
+    goal_pub->publish(g);
+  }
+
+  void send_plan(double x, double y) {
+    nav_msgs::msg::Path p;
+    const veer::Time now = node->now();
+    veer::set_header(p.header(), now, "map");
+    for (int i = 0; i <= 10; ++i) {
+      geometry_msgs::msg::PoseStamped ps;
+      ps.pose().position().x(pose.x + (x - pose.x) * i / 10.0);
+      ps.pose().position().y(pose.y + (y - pose.y) * i / 10.0);
+      p.poses().push_back(ps);
+    }
+    plan_pub->publish(p);
+  }
+
+  const Status& last() const { return statuses.back(); }
+  bool saw(uint8_t state) const {
+    for (const auto& s : statuses) {
+      if (s.state() == state) return true;
+    }
+    return false;
+  }
+
+  std::shared_ptr<veer::Context> context;
+  std::unique_ptr<veer::Container> container;
+  std::unique_ptr<veer::Node> node;
+  std::shared_ptr<veer::Subscription<Status>> status_sub;
+  std::shared_ptr<veer::Subscription<geometry_msgs::msg::Twist>> cmd_sub;
+  std::shared_ptr<veer::Subscription<std_msgs::msg::Empty>> clear_sub;
+  std::shared_ptr<veer::Publisher<geometry_msgs::msg::PoseStamped>> goal_pub;
+  std::shared_ptr<veer::Publisher<nav_msgs::msg::Path>> plan_pub;
+  std::shared_ptr<veer::Publisher<veer_msgs::msg::PlannerStatus>> planner_pub;
+  std::unique_ptr<veer::TransformBroadcaster> tf;
+  std::vector<Status> statuses;
+  std::vector<geometry_msgs::msg::Twist> commands;
+  int clears{0};
+  struct {
+    double x{0.0}, y{0.0}, yaw{0.0};
+  } pose;
+};
+
+// Sends a goal and returns the REJECTED reason (empty when it was not rejected).
+std::string rejection(Rig& rig, double x, double y, const std::string& frame = "map",
+                      double qw = 1.0) {
+  rig.statuses.clear();
+  rig.send_goal(x, y, frame, qw);
+  rig.advance(0.8);  // past goal_wait_s
+  for (const auto& s : rig.statuses) {
+    if (s.state() == C::REJECTED) return s.reason();
+  }
+  return {};
+}
+
+TEST(NavigatorComponent, RejectsEveryBadGoalAndSaysWhy) {
+  Rig rig;
+  // No global costmap at all: after goal_wait_s the goal is refused.
+  EXPECT_NE(rejection(rig, 1.0, 0.0).find("no global costmap '/test_global'"), std::string::npos);
+  rig.offer_costmaps();
+  EXPECT_NE(rejection(rig, std::nan(""), 0.0).find("position is not finite"), std::string::npos);
+  EXPECT_NE(rejection(rig, 1.0, 0.0, "map", std::nan("")).find("orientation is not finite"),
+            std::string::npos);
+  EXPECT_NE(rejection(rig, 1.0, 0.0, "map", 0.5).find("not a unit quaternion"), std::string::npos);
+  const std::string frame = rejection(rig, 1.0, 0.0, "no_such_frame");
+  EXPECT_NE(frame.find("frame 'no_such_frame' has no transform to 'map'"), std::string::npos) << frame;
+  EXPECT_NE(rejection(rig, 9.0, 0.0).find("outside the global costmap"), std::string::npos);
+  EXPECT_NE(rejection(rig, 2.5, 0.0).find("is in an obstacle"), std::string::npos);
+  EXPECT_NE(rejection(rig, -2.5, 0.0).find("in unknown space"), std::string::npos);
+  // None of them started anything.
+  EXPECT_FALSE(rig.saw(C::PLANNING));
+  // A good one does; the base_link frame works too (the goal 1 m ahead of the robot).
+  EXPECT_EQ(rejection(rig, 1.0, 0.0, "base_link"), "");
+  EXPECT_EQ(rig.last().state(), C::PLANNING);
+  EXPECT_DOUBLE_EQ(rig.last().goal().pose().position().x(), 1.0);
+  EXPECT_EQ(rig.last().goal().header().frame_id(), "map");
+}
+
+TEST(NavigatorComponent, PlanningControllingSucceeded) {
+  Rig rig;
+  rig.offer_costmaps();
+  rig.send_goal(1.5, 0.0, "map", 0.0);  // all zeros: any heading
+  rig.advance(0.2);
+  ASSERT_FALSE(rig.statuses.empty());
+  EXPECT_EQ(rig.last().state(), C::PLANNING);
+  rig.send_plan(1.5, 0.0);
+  rig.advance(0.2);
+  EXPECT_EQ(rig.last().state(), C::CONTROLLING);
+  EXPECT_NEAR(rig.last().distance_remaining(), 1.5, 1e-6);
+  // The robot drives there (the controller's job, played by the probe).
+  for (int i = 0; i < 14; ++i) {
+    rig.pose.x += 0.1;
+    rig.advance(0.1);
+  }
+  EXPECT_EQ(rig.last().state(), C::SUCCEEDED) << rig.last().reason();
+  EXPECT_GT(rig.last().time_elapsed(), 1.0);
+  EXPECT_EQ(rig.last().recoveries(), 0);
+  EXPECT_TRUE(rig.commands.empty()) << "the navigator drove nothing itself";
+}
+
+TEST(NavigatorComponent, ANewGoalPreemptsAndABadOneLeavesTheOldRunning) {
+  Rig rig;
+  rig.offer_costmaps();
+  rig.send_goal(3.5, 1.0);
+  rig.advance(0.2);
+  rig.send_plan(3.5, 1.0);
+  rig.advance(0.2);
+  ASSERT_EQ(rig.last().state(), C::CONTROLLING);
+  // A bad goal: refused, and the running one goes on.
+  rig.send_goal(2.5, 0.0);
+  rig.advance(0.3);
+  EXPECT_TRUE(rig.saw(C::REJECTED));
+  EXPECT_EQ(rig.last().state(), C::CONTROLLING);
+  EXPECT_DOUBLE_EQ(rig.last().goal().pose().position().x(), 3.5);
+  // A good one replaces it.
+  rig.send_goal(-1.0, 1.0);
+  rig.advance(0.2);
+  EXPECT_EQ(rig.last().state(), C::PLANNING);
+  EXPECT_DOUBLE_EQ(rig.last().goal().pose().position().x(), -1.0);
+  // A late plan for the old goal does not count.
+  rig.send_plan(3.5, 1.0);
+  rig.advance(0.2);
+  EXPECT_EQ(rig.last().state(), C::PLANNING);
+  rig.send_plan(-1.0, 1.0);
+  rig.advance(0.2);
+  EXPECT_EQ(rig.last().state(), C::CONTROLLING);
+}
+
+TEST(NavigatorComponent, AStuckRobotGetsTheRecoveriesInOrder) {
+  Rig rig;
+  rig.offer_costmaps();
+  rig.send_goal(1.5, 1.5, "map", 0.0);
+  rig.advance(0.1);
+  rig.send_plan(1.5, 1.5);
+  rig.advance(0.1);
+  ASSERT_EQ(rig.last().state(), C::CONTROLLING);
+  // The robot does not move: after progress_time (2 s) the first recovery clears the local
+  // costmap and the navigator asks for a plan again.
+  rig.advance(2.5);
+  EXPECT_EQ(rig.clears, 1);
+  EXPECT_TRUE(rig.saw(C::RECOVERING));
+  EXPECT_EQ(rig.last().state(), C::PLANNING);
+  EXPECT_EQ(rig.last().recoveries(), 1);
+  rig.send_plan(1.5, 1.5);
+  rig.advance(2.5);
+  // Second: the rotate recovery drives cmd_vel itself, towards the goal (left).
+  EXPECT_EQ(rig.last().state(), C::RECOVERING);
+  EXPECT_NE(rig.last().reason().find("rotate"), std::string::npos) << rig.last().reason();
+  ASSERT_FALSE(rig.commands.empty());
+  EXPECT_GT(rig.commands.back().angular().z(), 0.0);
+  EXPECT_EQ(rig.commands.back().linear().x(), 0.0);
+}
+
+TEST(NavigatorComponent, APlannerFailureAbortsWithItsReason) {
+  Rig rig;
+  rig.offer_costmaps();
+  rig.send_goal(1.5, 1.5);
+  rig.advance(0.1);
+  veer_msgs::msg::PlannerStatus f;
+  f.succeeded(false);
+  f.reason("no path between start and goal");
+  rig.planner_pub->publish(f);
+  rig.advance(0.1);
+  EXPECT_EQ(rig.last().state(), C::ABORTED);
+  EXPECT_EQ(rig.last().reason(), "the planner gave up: no path between start and goal");
+}
+
+TEST(NavigatorComponent, NoPlannerAbortsAfterPlanTimeout) {
+  Rig rig;
+  rig.offer_costmaps();
+  rig.send_goal(1.5, 1.5);
+  rig.advance(3.5);
+  EXPECT_EQ(rig.last().state(), C::ABORTED);
+  EXPECT_NE(rig.last().reason().find("no plan from the planner within 3 s"), std::string::npos)
+      << rig.last().reason();
+}
+
+TEST(NavigatorComponent, UnknownRecoveryNamesAreAConfigError) {
+  try {
+    Rig rig({"recoveries:=[clear_local_costmap, dance]"});
+    FAIL() << "loaded";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'recoveries'"), std::string::npos) << what;
+    EXPECT_NE(what.find("'dance'"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
