@@ -216,8 +216,7 @@ void save_map(const OccupancyMap& map, const std::string& base, double occupied_
   img.width = map.width;
   img.height = map.height;
   img.pixels.resize(map.data.size());
-  const int occ = static_cast<int>(std::lround(occupied_thresh * 100));
-  const int fre = static_cast<int>(std::lround(free_thresh * 100));
+  const double occ = occupied_thresh * 100.0, fre = free_thresh * 100.0;
   for (int my = 0; my < map.height; ++my) {
     const int row = map.height - 1 - my;
     for (int mx = 0; mx < map.width; ++mx) {

@@ -36,11 +36,12 @@ MapMetadata load_map_metadata(const std::string& yaml_path);
 /// (missing image, unreadable or truncated PGM, a PGM that is not what the YAML says).
 OccupancyMap load_map(const std::string& yaml_path);
 
-/// Writes `base`.pgm and `base`.yaml (trinary, as nav2 map_saver: occupied >= occupied_thresh
-/// * 100 is black, free <= free_thresh * 100 white, others 205 grey). The YAML names the image
-/// relative to itself. Throws MapError when a file cannot be written or the map is empty.
+/// Writes `base`.pgm and `base`.yaml (trinary, as map_saver: occupied >= occupied_thresh * 100
+/// is black 0, free <= free_thresh * 100 white 254, others grey 205). With the default
+/// thresholds (ROS map_saver's 0.65 and 0.196) grey loads back as unknown. The YAML names the
+/// image relative to itself. Throws MapError when a file cannot be written or the map is empty.
 void save_map(const OccupancyMap& map, const std::string& base, double occupied_thresh = 0.65,
-              double free_thresh = 0.25);
+              double free_thresh = 0.196);
 
 /// A greyscale image: `pixels` row-major from the top row.
 struct GrayImage {

@@ -1,0 +1,127 @@
+// AMCL: a KLD-sampling particle filter (Fox 2003) with the differential-drive odometry motion
+// model, the likelihood-field laser model, low-variance resampling and augmented MCL's random
+// particles for a kidnapped robot (Thrun et al., Probabilistic Robotics, 8.3). Defaults as
+// Nav2's nav2_amcl, but for the recovery alphas (there 0, i.e. off).
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "veer_localization/likelihood_field.hpp"
+#include "veer_localization/motion_model.hpp"
+#include "veer_localization/occupancy_map.hpp"
+
+namespace veer::localization {
+
+struct AmclConfig {
+  int min_particles{500};          ///< KLD lower bound on the particle count.
+  int max_particles{2000};         ///< ... and upper bound.
+  double pf_err{0.05};             ///< KLD error bound epsilon.
+  double pf_z{0.99};               ///< KLD quantile term, used as the z value as Nav2 does.
+  double update_min_d{0.25};       ///< Filter update after this much travel (m) ...
+  double update_min_a{0.2};        ///< ... or this much turn (rad).
+  int resample_interval{1};        ///< Filter updates between resamplings.
+  double recovery_alpha_slow{0.001};  ///< Slow average of the measurement likelihood.
+  double recovery_alpha_fast{0.1};    ///< Fast average; random particles when fast < slow.
+  DiffDriveNoise noise{};          ///< alpha1..alpha4.
+  int max_beams{60};               ///< Beams used a scan, evenly spaced.
+  double z_hit{0.5};
+  double z_rand{0.5};
+  double sigma_hit{0.2};           ///< m
+  double laser_likelihood_max_dist{2.0};  ///< Cap of the distance field (m).
+  double laser_min_range{-1.0};    ///< Shorter beams ignored; < 0: the scan's own minimum.
+  double laser_max_range{100.0};   ///< Longer beams ignored; < 0: the scan's own maximum.
+  int min_valid_beams{10};         ///< A scan with fewer usable beams does not update the filter.
+  double max_odom_jump_m{2.0};     ///< An odometry step longer than this between updates ...
+  double max_odom_jump_rad{1.5};   ///< ... or turning more is a jump: not applied, reported.
+  uint32_t seed{1};
+
+  /// Empty, or what is wrong.
+  std::string validate() const;
+};
+
+struct Particle {
+  Pose2D pose;
+  double weight{0.0};
+};
+
+/// A scan in the robot base frame: `ranges[i]` at `angle_min + i * angle_increment` in the
+/// laser frame, the laser at `base_from_laser`.
+struct RangeScan {
+  std::vector<float> ranges;
+  double angle_min{0.0};
+  double angle_increment{0.0};
+  double range_min{0.0};
+  double range_max{0.0};
+  Pose2D base_from_laser{};
+};
+
+/// The estimate: the weighted mean of the heaviest particle cluster and its covariance
+/// (x, y, theta).
+struct PoseEstimate {
+  Pose2D pose;
+  Eigen::Matrix3d covariance{Eigen::Matrix3d::Zero()};
+  double cluster_weight{0.0};  ///< Share of the total weight in that cluster.
+};
+
+/// What an update did.
+struct AmclStep {
+  bool updated{false};      ///< Motion and measurement applied.
+  bool resampled{false};
+  int random_particles{0};  ///< Injected by augmented MCL this update.
+  std::string warning;      ///< Empty, or why the scan or odometry was not used.
+};
+
+class Amcl {
+ public:
+  Amcl(const AmclConfig& config, const OccupancyMap& map);
+  Amcl(const Amcl&) = delete;
+  Amcl& operator=(const Amcl&) = delete;
+
+  /// Replaces the map (the particles are kept).
+  void set_map(const OccupancyMap& map);
+  /// Particles from a Gaussian at `mean` with `covariance` (x, y, theta).
+  void initialize(const Pose2D& mean, const Eigen::Matrix3d& covariance);
+  /// Particles spread uniformly over the map's free cells, max_particles of them.
+  void global_localization();
+
+  /// Base pose `odom` (odometry frame) and a scan taken there. The filter updates when the
+  /// odometry moved past update_min_d / update_min_a since its last update, on the first
+  /// scan after (re)initialisation, or when `force`.
+  AmclStep update(const Pose2D& odom, const RangeScan& scan, bool force = false);
+
+  PoseEstimate estimate() const;
+  /// The transform that puts the odometry onto the map: estimate * (odometry at the last
+  /// filter update)^-1. Between updates the robot's pose is map_from_odom() * odom.
+  Pose2D map_from_odom() const;
+  const std::vector<Particle>& particles() const { return particles_; }
+  const AmclConfig& config() const { return config_; }
+  const LikelihoodField& field() const { return *field_; }
+  /// The likelihood-field measurement of `scan` at base pose `pose`: 1 + sum over the used
+  /// beams of p^3, as AMCL's likelihood_field model.
+  double measurement_likelihood(const Pose2D& pose, const RangeScan& scan) const;
+  /// The KLD-sampling bound for `k` occupied histogram bins, clamped to [min, max] particles.
+  int kld_limit(int k) const;
+  double w_slow() const { return w_slow_; }
+  double w_fast() const { return w_fast_; }
+
+ private:
+  void resample(AmclStep& step);
+  Pose2D random_free_pose();
+
+  AmclConfig config_;
+  std::unique_ptr<LikelihoodField> field_;
+  std::vector<std::pair<int, int>> free_cells_;
+  std::vector<Particle> particles_;
+  std::mt19937 rng_;
+  std::optional<Pose2D> last_update_odom_;
+  bool force_next_{true};
+  int updates_since_resample_{0};
+  double w_slow_{0.0}, w_fast_{0.0};
+};
+
+}  // namespace veer::localization
