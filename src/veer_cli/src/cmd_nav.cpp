@@ -68,21 +68,23 @@ int nav_goto(const GotoOptions& o) {
   auto s = CliSession::create();
   Executor::install_signal_handlers();
   std::optional<Status> result;
-  bool ours = false;
+  bool ours = false, sent = false;
   uint8_t last_state = 255;
   std::string last_reason;
   auto sub = s.node->create_subscription<Status>(
       "/navigation/status", qos::default_profile(), [&](const Status& m) {
         if (result) return;
-        // The first PLANNING or REJECTED after our goal is the answer to it; goals in the
-        // navigator's frame can be matched by position too.
         const bool same_frame = o.frame == m.header().frame_id();
         const auto& g = m.goal().pose().position();
         const bool matches = !same_frame || (std::abs(g.x() - o.x) < 1e-6 && std::abs(g.y() - o.y) < 1e-6);
         if (!ours) {
-          if ((m.state() == C::PLANNING || m.state() == C::REJECTED) && matches) ours = true;
-          else return;
-        } else if (m.state() == C::REJECTED) {
+          // In the goal's own frame any status about its position answers it; otherwise the
+          // first PLANNING or REJECTED after it.
+          const bool answer =
+              same_frame ? matches : m.state() == C::PLANNING || m.state() == C::REJECTED;
+          if (!answer || !sent) return;
+          ours = true;
+        } else if (m.state() == C::REJECTED && !matches) {
           return;  // someone else's refused goal
         }
         if (m.state() != last_state || m.reason() != last_reason) {
@@ -98,7 +100,16 @@ int nav_goto(const GotoOptions& o) {
   auto pub = s.node->create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose",
                                                                        qos::default_profile());
   wait_for_subscriber(*pub, "/goal_pose", o.discovery_s);
-  s.settle(0.2);  // let the status subscription match too
+  // The status must reach us from the first message on.
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<int64_t>(o.discovery_s * 1000));
+  while (sub->publisher_count() == 0 && std::chrono::steady_clock::now() < deadline &&
+         !Executor::interrupted()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (sub->publisher_count() == 0) {
+    throw Error("nothing publishes /navigation/status (is a navigator running?)");
+  }
   geometry_msgs::msg::PoseStamped goal;
   goal.header().frame_id(o.frame);
   const Time now = s.node->now();
@@ -110,6 +121,7 @@ int nav_goto(const GotoOptions& o) {
     goal.pose().orientation().z(std::sin(0.5 * *o.yaw));
     goal.pose().orientation().w(std::cos(0.5 * *o.yaw));
   }
+  sent = true;
   pub->publish(goal);
   pub->wait_for_acknowledgments(std::chrono::seconds(2));
   std::cout << "goal sent: (" << o.x << ", " << o.y << ")" << (o.yaw ? " yaw " + std::to_string(*o.yaw) : "")
