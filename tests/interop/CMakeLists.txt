@@ -62,12 +62,14 @@ endif()
 
 include(CTest)
 if(BUILD_TESTING)
-  file(GLOB INTEROP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+  # In test/, so that veer_system_tests (tests/CMakeLists.txt globs tests/*/test_*.py) does not
+  # pick them up as well.
+  file(GLOB INTEROP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/test_*.py)
   foreach(test_file ${INTEROP_TESTS})
     get_filename_component(test_name ${test_file} NAME_WE)
     add_test(NAME interop_${test_name}
       COMMAND ${VEER_TEST_PYTHON} -m unittest -v ${test_name}
-      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
     set_tests_properties(interop_${test_name} PROPERTIES TIMEOUT 400
       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;VEER_REPO_ROOT=${CMAKE_CURRENT_SOURCE_DIR}/../..;VEER_CYCLONE_PROBE=${VEER_CYCLONE_PROBE};VEER_IDL_ROOT=${VEER_IDL_ROOT}")
   endforeach()

@@ -9,9 +9,9 @@
  *   veer_cyclone_probe echo TOPIC TYPE [--qos default|sensor|latched] [--count N] [--raw]
  *       Subscribes and prints each sample decoded (or, with --raw, its CDR bytes in hex as
  *       received, encapsulation header included). TYPE is pkg/msg/Name.
- *   veer_cyclone_probe pub TOPIC TYPE X Y YAW [--frame F] [--readers N]
- *       Publishes one geometry_msgs/msg/PoseStamped or PoseWithCovarianceStamped once N
- *       readers matched, and waits for them to acknowledge it.
+ *   veer_cyclone_probe pub TOPIC TYPE X Y YAW [--frame F] [--readers N] [--repeat N]
+ *       Publishes a geometry_msgs/msg/PoseStamped or PoseWithCovarianceStamped (N times, every
+ *       0.5 s) once N readers matched, and waits for them to acknowledge it.
  *   veer_cyclone_probe discovery [--count N]
  *       Reads ros_discovery_info (rmw_dds_common/msg/ParticipantEntitiesInfo).
  *   veer_cyclone_probe endpoints
@@ -489,7 +489,7 @@ static void set_pose(geometry_msgs_msg_Pose *p, double x, double y, double yaw) 
 }
 
 static int cmd_pub(const char *topic, const char *type, double x, double y, double yaw,
-                   const char *frame, uint32_t readers) {
+                   const char *frame, uint32_t readers, long repeat) {
   const type_entry *te = find_type(type);
   dds_entity_t t = make_topic(rt_name(topic), te->desc, type);
   dds_qos_t *q = make_qos(QOS_DEFAULT);
@@ -502,32 +502,35 @@ static int cmd_pub(const char *topic, const char *type, double x, double y, doub
            readers);
     return 2;
   }
-  const dds_time_t now = dds_time();
-  builtin_interfaces_msg_Time stamp = {(int32_t)(now / 1000000000), (uint32_t)(now % 1000000000)};
-  dds_return_t rc;
-  if (strcmp(type, "geometry_msgs/msg/PoseStamped") == 0) {
-    geometry_msgs_msg_PoseStamped m;
-    memset(&m, 0, sizeof m);
-    m.header.stamp = stamp;
-    m.header.frame_id = (char *)frame;
-    set_pose(&m.pose, x, y, yaw);
-    rc = dds_write(w, &m);
-  } else if (strcmp(type, "geometry_msgs/msg/PoseWithCovarianceStamped") == 0) {
-    geometry_msgs_msg_PoseWithCovarianceStamped m;
-    memset(&m, 0, sizeof m);
-    m.header.stamp = stamp;
-    m.header.frame_id = (char *)frame;
-    set_pose(&m.pose.pose, x, y, yaw);
-    m.pose.covariance[0] = 0.25;   /* x */
-    m.pose.covariance[7] = 0.25;   /* y */
-    m.pose.covariance[35] = 0.0685; /* yaw, as RViz's 2D Pose Estimate */
-    rc = dds_write(w, &m);
-  } else {
-    fprintf(stderr, "veer_cyclone_probe: pub supports PoseStamped and PoseWithCovarianceStamped\n");
-    return 1;
+  for (long k = 0; k < repeat; ++k) {
+    if (k > 0) dds_sleepfor(DDS_MSECS(500));
+    const dds_time_t now = dds_time();
+    builtin_interfaces_msg_Time stamp = {(int32_t)(now / 1000000000), (uint32_t)(now % 1000000000)};
+    dds_return_t rc = 0;
+    if (strcmp(type, "geometry_msgs/msg/PoseStamped") == 0) {
+      geometry_msgs_msg_PoseStamped m;
+      memset(&m, 0, sizeof m);
+      m.header.stamp = stamp;
+      m.header.frame_id = (char *)frame;
+      set_pose(&m.pose, x, y, yaw);
+      rc = dds_write(w, &m);
+    } else if (strcmp(type, "geometry_msgs/msg/PoseWithCovarianceStamped") == 0) {
+      geometry_msgs_msg_PoseWithCovarianceStamped m;
+      memset(&m, 0, sizeof m);
+      m.header.stamp = stamp;
+      m.header.frame_id = (char *)frame;
+      set_pose(&m.pose.pose, x, y, yaw);
+      m.pose.covariance[0] = 0.25;   /* x */
+      m.pose.covariance[7] = 0.25;   /* y */
+      m.pose.covariance[35] = 0.0685; /* yaw, as RViz's 2D Pose Estimate */
+      rc = dds_write(w, &m);
+    } else {
+      fprintf(stderr, "veer_cyclone_probe: pub supports PoseStamped and PoseWithCovarianceStamped\n");
+      return 1;
+    }
+    if (rc != 0) die("dds_write", rc);
   }
-  if (rc != 0) die("dds_write", rc);
-  rc = dds_wait_for_acks(w, DDS_SECS(10));
+  dds_return_t rc = dds_wait_for_acks(w, DDS_SECS(10));
   printf("{\"published\":true,\"acked\":%s}\n", rc == 0 ? "true" : "false");
   return rc == 0 ? 0 : 2;
 }
@@ -770,7 +773,7 @@ static void usage(void) {
   fprintf(stderr,
           "usage: veer_cyclone_probe [--timeout S] COMMAND ...\n"
           "  echo TOPIC TYPE [--qos default|sensor|latched|discovery] [--count N] [--raw] [--dds-name]\n"
-          "  pub TOPIC TYPE X Y YAW [--frame F] [--readers N]\n"
+          "  pub TOPIC TYPE X Y YAW [--frame F] [--readers N] [--repeat N]\n"
           "  discovery [--count N]\n"
           "  endpoints\n"
           "  param-get NODE NAME...\n"
@@ -788,12 +791,14 @@ int main(int argc, char **argv) {
   bool raw = false, dds_name = false;
   const char *qos = "default", *frame = "map";
   uint32_t readers = 1;
+  long repeat = 1;
   for (int i = 1; i < argc; ++i) {
     if (strcmp(argv[i], "--timeout") == 0 && i + 1 < argc) g_timeout_s = atof(argv[++i]);
     else if (strcmp(argv[i], "--count") == 0 && i + 1 < argc) count = atol(argv[++i]);
     else if (strcmp(argv[i], "--qos") == 0 && i + 1 < argc) qos = argv[++i];
     else if (strcmp(argv[i], "--frame") == 0 && i + 1 < argc) frame = argv[++i];
     else if (strcmp(argv[i], "--readers") == 0 && i + 1 < argc) readers = (uint32_t)atol(argv[++i]);
+    else if (strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) repeat = atol(argv[++i]);
     else if (strcmp(argv[i], "--raw") == 0) raw = true;
     else if (strcmp(argv[i], "--dds-name") == 0) dds_name = true;
     else if (npos < 64) pos[npos++] = argv[i];
@@ -808,7 +813,8 @@ int main(int argc, char **argv) {
   if (strcmp(cmd, "echo") == 0 && npos == 3) {
     rc = cmd_echo(pos[1], pos[2], parse_qos(qos), count, raw, dds_name);
   } else if (strcmp(cmd, "pub") == 0 && npos == 6) {
-    rc = cmd_pub(pos[1], pos[2], atof(pos[3]), atof(pos[4]), atof(pos[5]), frame, readers);
+    rc = cmd_pub(pos[1], pos[2], atof(pos[3]), atof(pos[4]), atof(pos[5]), frame, readers,
+                 repeat);
   } else if (strcmp(cmd, "discovery") == 0 && npos == 1) {
     rc = cmd_discovery(count);
   } else if (strcmp(cmd, "endpoints") == 0 && npos == 1) {
