@@ -221,3 +221,16 @@ def discovery_server_argv(server_id, address, port):
     if exe:
         return [exe, "discovery", "-i", str(server_id), "-l", address, "-p", str(port)]
     return None
+
+
+def wait_until(predicate, timeout, period=0.1):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        time.sleep(period)
+    return bool(predicate())
+
+
+def run(argv, env, timeout=60):
+    return subprocess.run(argv, env=env, capture_output=True, text=True, timeout=timeout)
