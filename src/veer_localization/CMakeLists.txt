@@ -35,14 +35,44 @@ configure_file(cmake/veer_localizationConfig.cmake.in
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/veer_localizationConfig.cmake
   DESTINATION share/veer_localization/cmake)
 
+# The components: topics, parameters, tf. ros_conversions.hpp (messages <-> library types)
+# is installed for veer_slam's component too.
+find_package(veer_runtime REQUIRED)
+find_package(veer_interfaces REQUIRED)
+add_library(veer_localization_components SHARED component/map_server.cpp component/amcl.cpp)
+target_include_directories(veer_localization_components PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/component/include>)
+target_link_libraries(veer_localization_components PRIVATE veer_localization
+  veer_runtime::veer_runtime)
+# Loaded with dlopen: it finds libveer_localization.so beside it, and its other libraries where
+# they were linked from, whatever the environment.
+set_target_properties(veer_localization_components PROPERTIES INSTALL_RPATH "$ORIGIN"
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
+veer_register_component(veer_localization_components "veer_localization::MapServer")
+veer_register_component(veer_localization_components "veer_localization::Amcl")
+install(TARGETS veer_localization_components LIBRARY DESTINATION lib)
+install(DIRECTORY component/include/ DESTINATION include)
+veer_install_component_index()
+
+# The replay program (`veer localization replay` runs it), in lib/veer_localization/.
+add_executable(veer_localization_replay tools/localization_replay_main.cpp)
+target_link_libraries(veer_localization_replay PRIVATE veer_localization CLI11::CLI11)
+set_target_properties(veer_localization_replay PROPERTIES INSTALL_RPATH "$ORIGIN/.."
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
+install(TARGETS veer_localization_replay RUNTIME DESTINATION lib/veer_localization)
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB VEER_LOCALIZATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
   add_executable(veer_localization_tests ${VEER_LOCALIZATION_TESTS})
-  target_link_libraries(veer_localization_tests PRIVATE veer_localization GTest::gtest
-    GTest::gtest_main)
+  # Linking the component library registers the components, as loading it would.
+  target_link_libraries(veer_localization_tests PRIVATE veer_localization
+    veer_localization_components veer_runtime::veer_runtime GTest::gtest GTest::gtest_main)
+  target_include_directories(veer_localization_tests PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/component/include)
+  target_link_options(veer_localization_tests PRIVATE "LINKER:--no-as-needed")
   target_compile_definitions(veer_localization_tests PRIVATE
     VEER_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data")
   gtest_discover_tests(veer_localization_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60

@@ -25,12 +25,25 @@ HectorSlam::HectorSlam(const HectorSlamConfig& config) : config_(config) {
   if (const std::string bad = config_.validate(); !bad.empty()) {
     throw std::invalid_argument("HectorSlamConfig: " + bad);
   }
+  make_levels({0.0, 0.0});
+}
+
+void HectorSlam::make_levels(const Eigen::Vector2d& centre) {
+  levels_.clear();
   for (int l = 0; l < config_.levels; ++l) {
     const double res = config_.resolution * std::pow(2.0, l);
     const int cells = static_cast<int>(std::ceil(config_.map_size / res));
-    const double half = 0.5 * cells * res;
-    levels_.emplace_back(res, cells, cells, Eigen::Vector2d(-half, -half));
+    // Corners on multiples of the coarsest cell, so that the levels' cells nest.
+    const double coarsest = config_.resolution * std::pow(2.0, config_.levels - 1);
+    const Eigen::Vector2d corner =
+        ((centre.array() - 0.5 * cells * res) / coarsest).floor() * coarsest;
+    levels_.emplace_back(res, cells, cells, corner);
   }
+}
+
+void HectorSlam::set_initial_pose(const Pose2D& pose) {
+  pose_ = pose;
+  if (map_updates_ == 0) make_levels({pose.x, pose.y});
 }
 
 std::vector<Eigen::Vector2d> HectorSlam::scan_points(const LaserScan2D& scan) const {

@@ -22,13 +22,16 @@ SlamReplayResult replay_slam(const veer::localization::CarmenLog& log, HectorSla
   const std::size_t n = options.max_scans > 0 ? std::min(options.max_scans, log.scans.size())
                                               : log.scans.size();
   if (n < 2) throw std::invalid_argument("the log has fewer than 2 scans");
+  // Start at the first reference pose: the map is then in the log's frame (up to drift), and
+  // veer_localization_replay can localize against it with the log's poses.
+  slam.set_initial_pose(log.scans.front().reference);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = log.scans[i];
     std::optional<Pose2D> odom;
     if (options.use_odometry && s.has_odometry) odom = s.odometry;
     SlamStep step;
     if (options.reference_poses) {
-      step.pose = log.scans.front().reference.between(s.reference);
+      step.pose = s.reference;
       slam.integrate_at(carmen_scan(s), step.pose);
       step.matched = true;
     } else {

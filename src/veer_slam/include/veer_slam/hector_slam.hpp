@@ -26,19 +26,19 @@ struct LaserScan2D {
 struct HectorSlamConfig {
   double resolution{0.05};        ///< Finest cell (m).
   int levels{4};                  ///< Map levels, each twice as coarse as the one before.
-  double map_size{100.0};         ///< Edge of the square map (m), centred on the first pose.
+  double map_size{100.0};         ///< Edge of the square map (m), centred on the initial pose.
   double laser_min_range{0.1};    ///< Shorter beams are ignored (m).
   double laser_max_range{30.0};   ///< Longer beams (and max-range readings) are ignored (m).
   int min_valid_beams{30};        ///< A scan with fewer usable beams is not matched or mapped.
   double map_update_distance{0.25};  ///< Update the map after this much travel (m) ...
   double map_update_angle{0.25};     ///< ... or this much turn (rad) since the last update.
-  int iterations_per_level{20};   ///< Gauss-Newton steps a level at most.
+  int iterations_per_level{30};   ///< Gauss-Newton steps a level at most.
   double max_odom_step_m{2.0};    ///< An odometry step between scans longer than this is a jump:
   double max_odom_step_rad{1.5};  ///< ... it is ignored (the last pose is the initial guess).
   double max_correction_m{0.6};   ///< A match further than this from the odometry guess ...
   double max_correction_rad{0.6}; ///< ... or turned more than this is rejected (with odometry).
   double odometry_translation_weight{1.0};  ///< Pull of the odometry guess (1/m), 0: none.
-  double odometry_rotation_weight{0.0};     ///< Likewise for the heading (1/rad).
+  double odometry_rotation_weight{0.2};     ///< Likewise for the heading (1/rad).
   GridUpdateConfig update{};
 
   /// An empty string, or what is wrong.
@@ -70,7 +70,8 @@ class HectorSlam {
 
   /// The laser pose in the map frame (the first scan's pose is `initial_pose`, default 0).
   const Pose2D& pose() const { return pose_; }
-  void set_initial_pose(const Pose2D& pose) { pose_ = pose; }
+  /// Sets the pose of the next scan; before the first map update it also centres the map on it.
+  void set_initial_pose(const Pose2D& pose);
   std::size_t scans() const { return scans_; }
   std::size_t map_updates() const { return map_updates_; }
 
@@ -84,6 +85,8 @@ class HectorSlam {
   std::vector<Eigen::Vector2d> scan_points(const LaserScan2D& scan) const;
 
  private:
+  void make_levels(const Eigen::Vector2d& centre);
+
   HectorSlamConfig config_;
   std::vector<LogOddsGrid> levels_;
   Pose2D pose_{};

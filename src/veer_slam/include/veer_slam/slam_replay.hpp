@@ -35,7 +35,7 @@ struct SlamReplayResult {
   std::size_t scans{0}, matched{0}, map_updates{0}, warnings{0};
 };
 
-/// Runs `slam` (fresh) over `log`'s scans. The SLAM map frame starts at the first scan's pose.
+/// Runs `slam` (fresh) over `log`'s scans, starting at the first scan's reference pose.
 SlamReplayResult replay_slam(const veer::localization::CarmenLog& log, HectorSlam& slam,
                              const SlamReplayOptions& options = {});
 
