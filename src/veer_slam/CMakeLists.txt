@@ -39,13 +39,29 @@ set_target_properties(veer_slam_replay PROPERTIES INSTALL_RPATH "$ORIGIN/.."
   INSTALL_RPATH_USE_LINK_PATH TRUE)
 install(TARGETS veer_slam_replay RUNTIME DESTINATION lib/veer_slam)
 
+# The component: topics, parameters, tf.
+find_package(veer_runtime REQUIRED)
+find_package(veer_interfaces REQUIRED)
+add_library(veer_slam_components SHARED component/slam.cpp)
+target_link_libraries(veer_slam_components PRIVATE veer_slam veer_runtime::veer_runtime)
+# Loaded with dlopen: it finds libveer_slam.so beside it, and its other libraries where they
+# were linked from, whatever the environment.
+set_target_properties(veer_slam_components PROPERTIES INSTALL_RPATH "$ORIGIN"
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
+veer_register_component(veer_slam_components "veer_slam::Slam")
+install(TARGETS veer_slam_components LIBRARY DESTINATION lib)
+veer_install_component_index()
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB VEER_SLAM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/*_test.cpp)
   add_executable(veer_slam_tests ${VEER_SLAM_TESTS})
-  target_link_libraries(veer_slam_tests PRIVATE veer_slam GTest::gtest GTest::gtest_main)
+  # Linking the component library registers veer_slam::Slam, as loading it would.
+  target_link_libraries(veer_slam_tests PRIVATE veer_slam veer_slam_components
+    veer_runtime::veer_runtime GTest::gtest GTest::gtest_main)
+  target_link_options(veer_slam_tests PRIVATE "LINKER:--no-as-needed")
   target_compile_definitions(veer_slam_tests PRIVATE
     VEER_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data")
   gtest_discover_tests(veer_slam_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
