@@ -110,6 +110,8 @@ planner:
     allow_unknown: true
     allow_goal_tolerance: true
     goal_tolerance: 0.5
+    # The DWA's disc cover is up to 2 cm wider than the footprint: plans leave it room.
+    footprint_padding: 0.03
     replan_frequency: 1.0
     replan_lookahead: 3.0
 

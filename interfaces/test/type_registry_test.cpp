@@ -77,9 +77,11 @@ TEST(TypeRegistry, DefaultsAndConstants) {
   EXPECT_EQ(log->constants[0].kind, FieldKind::Octet);  // .msg byte is octet.
   const auto* status = find_type("veer_msgs/msg/NavigationStatus");
   ASSERT_NE(status, nullptr);
-  EXPECT_EQ(status->constants.size(), 7u);
+  EXPECT_EQ(status->constants.size(), 8u);
   EXPECT_EQ(status->constants[6].name, "STOPPED");
   EXPECT_EQ(status->constants[6].value, "6");
+  EXPECT_EQ(status->constants[7].name, "REJECTED");
+  EXPECT_EQ(status->constants[7].value, "7");
 }
 
 TEST(TypeRegistry, EmptyMessageKeepsItsDummyMember) {

@@ -1,5 +1,6 @@
 // Footprints: radii of discs and polygons, padding, and the errors of bad polygons.
 #include "veer_core/footprint.hpp"
+#include "veer_core/footprint_checker.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -64,3 +65,37 @@ TEST(Footprint, BadPolygonsAreClearErrors) {
 
 }  // namespace
 }  // namespace veer::core
+
+namespace {
+
+// A 2 m x 2 m map of 0.05 m cells with one lethal cell whose centre is at (1.025, 1.025).
+struct OneCell {
+  OneCell() : costs(40 * 40, veer::core::kFreeSpace) {
+    g.size_x = g.size_y = 40;
+    g.resolution = 0.05;
+    g.origin = {0.0, 0.0};
+    costs[g.index(20, 20)] = veer::core::kLethalObstacle;
+  }
+  veer::core::CostmapView view() const { return {g, "map", costs.data()}; }
+  veer::core::GridGeometry g;
+  std::vector<uint8_t> costs;
+};
+
+TEST(FootprintClearance, SignedDistanceToTheNearestLethalCell) {
+  OneCell m;
+  const auto v = m.view();
+  const auto disc = veer::core::Footprint::circle(0.2);
+  const veer::core::FootprintChecker dc(v, disc);
+  EXPECT_NEAR(dc.clearance(0.525, 1.025, 0.0, 1.0), 0.3, 1e-9);
+  EXPECT_NEAR(dc.clearance(0.925, 1.025, 0.0, 1.0), -0.1, 1e-9) << "inside: negative";
+  EXPECT_DOUBLE_EQ(dc.clearance(0.1, 0.1, 0.0, 0.2), 0.2) << "nothing within the horizon";
+  // A 0.6 x 0.2 box: its reach depends on the heading.
+  const auto box = veer::core::Footprint::polygon({{0.3, 0.1}, {-0.3, 0.1}, {-0.3, -0.1}, {0.3, -0.1}});
+  const veer::core::FootprintChecker bc(v, box);
+  EXPECT_NEAR(bc.clearance(0.625, 1.025, 0.0, 1.0), 0.1, 1e-9);   // nose 0.1 m short
+  EXPECT_NEAR(bc.clearance(0.625, 1.025, M_PI / 2, 1.0), 0.3, 1e-9);  // turned: its side
+  EXPECT_NEAR(bc.clearance(0.825, 1.025, 0.0, 1.0), -0.1, 1e-9);  // 0.1 m deep
+  EXPECT_TRUE(bc.clearance(0.825, 1.025, 0.0, 1.0) < bc.clearance(0.725, 1.025, 0.0, 1.0));
+}
+
+}  // namespace

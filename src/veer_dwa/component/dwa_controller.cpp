@@ -496,10 +496,13 @@ class DwaController : public veer::Component {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ++cycles_;
     VEER_DEBUG(node().logger(), "cycle " << cycles_ << ": at (" << pose.x << ", " << pose.y
-                                         << ") v0 " << odom_v_ << ", " << moving.size()
+                                         << ", " << pose.yaw << ") target (" << target.x() << ", "
+                                         << target.y() << ") v0 " << odom_v_ << " v_goal " << v_goal
+                                         << ", " << moving.size()
                                          << " moving; -> v " << r.v << " w " << r.w << ", "
                                          << r.admissible << "/" << r.candidates
-                                         << " admissible, dist " << r.best.dist);
+                                         << " admissible, dist " << r.best.dist << " heading "
+                                         << r.best.heading << " score " << r.best.score);
     send(r.v, r.w);
     publish_diagnostics(r, ms, r.stop_reason);
     publish_local_plan(now, frame, pose, r);

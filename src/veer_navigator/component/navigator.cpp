@@ -105,7 +105,10 @@ class Navigator : public veer::Component {
                                            "Longest time of a recovery motion (s).", positive);
     c.collision_lookahead = p.declare<double>(
         "collision_lookahead", c.collision_lookahead,
-        "A recovery motion stops when its pose this far ahead collides (s).", FloatingPointRange{0.0, 10.0});
+        "A recovery motion checks the pose this far ahead (s).", FloatingPointRange{0.0, 10.0});
+    c.recovery_clearance = p.declare<double>(
+        "recovery_clearance", c.recovery_clearance,
+        "A recovery motion keeps this clearance, or gains clearance (m).", FloatingPointRange{0.0, 10.0});
     global_frame_ = p.declare<std::string>("global_frame", "map", "Frame of the goals and the plan.");
     base_frame_ = p.declare<std::string>("robot_base_frame", "base_link", "The robot's frame.");
     global_costmap_ = p.declare<std::string>("global_costmap", "/global_costmap",
@@ -298,19 +301,20 @@ class Navigator : public veer::Component {
     }
   }
 
-  // The recovery motions' check, on the local costmap (in its frame).
-  bool collides(const veer::nav::Pose2D& p) {
+  // The recovery motions' check: the footprint's clearance on the local costmap (in its
+  // frame); unknown surroundings count as touching.
+  double clearance(const veer::nav::Pose2D& p) {
     auto& registry = veer::costmap::CostmapRegistry::instance();
     const auto view = registry.find(local_costmap_);
     const auto footprint = registry.find_footprint(local_costmap_);
-    if (!view || view->empty() || !footprint) return true;  // unknown surroundings: do not move
+    if (!view || view->empty() || !footprint) return -1.0;
     try {
       const auto t = tf_.lookup(view->frame_id(), global_frame_, veer::Time{0});
       const Eigen::Vector3d q = t.transform * Eigen::Vector3d(p.x, p.y, 0.0);
-      return veer::core::FootprintChecker(*view, *footprint).collides(q.x(), q.y(),
-                                                                       p.yaw + veer::yaw_of(t.transform));
+      return veer::core::FootprintChecker(*view, *footprint)
+          .clearance(q.x(), q.y(), p.yaw + veer::yaw_of(t.transform), 1.0);
     } catch (const veer::TransformError&) {
-      return true;
+      return -1.0;
     }
   }
 
@@ -318,7 +322,7 @@ class Navigator : public veer::Component {
     try_pending();
     const double now = now_s();
     const auto pose = robot_pose();
-    const auto out = nav_->step(now, pose, [this](const veer::nav::Pose2D& p) { return collides(p); });
+    const auto out = nav_->step(now, pose, [this](const veer::nav::Pose2D& p) { return clearance(p); });
     if (out.clear_local_costmap) {
       VEER_INFO(node().logger(), "recovery: clearing the local costmap");
       clear_pub_->publish(std_msgs::msg::Empty{});

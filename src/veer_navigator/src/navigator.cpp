@@ -77,6 +77,9 @@ std::string NavigatorConfig::validate() const {
   if (!std::isfinite(collision_lookahead) || collision_lookahead < 0.0) {
     return "'collision_lookahead' must be zero or more, not " + num(collision_lookahead);
   }
+  if (!std::isfinite(recovery_clearance) || recovery_clearance < 0.0) {
+    return "'recovery_clearance' must be zero or more, not " + num(recovery_clearance);
+  }
   return {};
 }
 
@@ -181,8 +184,27 @@ void Navigator::finish_recovery(const std::string& how, double now, StepOutput& 
   halt_ = false;  // the zero command goes out in this step
 }
 
+Pose2D Navigator::ahead(const Pose2D& pose, double sign) const {
+  Pose2D next = pose;
+  const double t = config_.collision_lookahead;
+  if (recovery_ == Recovery::kRotate) {
+    next.yaw += sign * config_.rotate_speed * t;
+  } else {
+    next.x -= config_.back_up_speed * t * std::cos(pose.yaw);
+    next.y -= config_.back_up_speed * t * std::sin(pose.yaw);
+  }
+  return next;
+}
+
+bool Navigator::may_move(const ClearanceCheck& clearance, const Pose2D& pose,
+                         const Pose2D& next) const {
+  if (!clearance) return true;
+  const double c_next = clearance(next);
+  return c_next >= config_.recovery_clearance || c_next > clearance(pose) + 1e-3;
+}
+
 void Navigator::step_recovery(double now, const std::optional<Pose2D>& pose,
-                              const CollisionCheck& collides, StepOutput& out) {
+                              const ClearanceCheck& clearance, StepOutput& out) {
   if (recovery_ == Recovery::kClearLocalCostmap) {
     out.clear_local_costmap = true;
     enter_planning("replanning after clearing the local costmap", now);
@@ -203,11 +225,15 @@ void Navigator::step_recovery(double now, const std::optional<Pose2D>& pose,
   const bool rotate = recovery_ == Recovery::kRotate;
   if (!recovery_start_) {
     recovery_start_ = recovery_last_ = pose;
-    // Turn towards the goal: the side the controller most likely wants to go.
+    // Turn towards the goal, the side the controller most likely wants, unless only the
+    // other side is free.
     const double bearing = std::atan2(goal_->y - pose->y, goal_->x - pose->x);
     turn_direction_ = angle_diff(bearing, pose->yaw) >= 0.0 ? 1.0 : -1.0;
+    if (rotate && !may_move(clearance, *pose, ahead(*pose, turn_direction_)) &&
+        may_move(clearance, *pose, ahead(*pose, -turn_direction_))) {
+      turn_direction_ = -turn_direction_;
+    }
   }
-  Pose2D next = *pose;
   Command cmd;
   if (rotate) {
     turned_ += std::abs(angle_diff(pose->yaw, recovery_last_->yaw));
@@ -217,7 +243,6 @@ void Navigator::step_recovery(double now, const std::optional<Pose2D>& pose,
       return;
     }
     cmd.w = turn_direction_ * config_.rotate_speed;
-    next.yaw += cmd.w * config_.collision_lookahead;
   } else {
     const double travelled = std::hypot(pose->x - recovery_start_->x, pose->y - recovery_start_->y);
     if (travelled >= config_.back_up_distance) {
@@ -225,12 +250,8 @@ void Navigator::step_recovery(double now, const std::optional<Pose2D>& pose,
       return;
     }
     cmd.v = -config_.back_up_speed;
-    const double ahead = cmd.v * config_.collision_lookahead;
-    next.x += ahead * std::cos(pose->yaw);
-    next.y += ahead * std::sin(pose->yaw);
   }
-  // A robot already touching an obstacle may still try to get away from it.
-  if (collides && collides(next) && !collides(*pose)) {
+  if (!may_move(clearance, *pose, ahead(*pose, turn_direction_))) {
     finish_recovery(rotate ? "stopped: an obstacle in the turn" : "stopped: an obstacle behind",
                     now, out);
     return;
@@ -239,7 +260,7 @@ void Navigator::step_recovery(double now, const std::optional<Pose2D>& pose,
 }
 
 StepOutput Navigator::step(double now, const std::optional<Pose2D>& pose,
-                           const CollisionCheck& collides) {
+                           const ClearanceCheck& clearance) {
   StepOutput out;
   switch (state_) {
     case State::kPlanning:
@@ -267,7 +288,7 @@ StepOutput Navigator::step(double now, const std::optional<Pose2D>& pose,
       break;
     }
     case State::kRecovering:
-      step_recovery(now, pose, collides, out);
+      step_recovery(now, pose, clearance, out);
       break;
     default:
       break;

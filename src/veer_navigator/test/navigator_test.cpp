@@ -17,7 +17,7 @@ using veer::nav::Recovery;
 using veer::nav::State;
 using veer::nav::StepOutput;
 
-const veer::nav::CollisionCheck kFree = [](const Pose2D&) { return false; };
+const veer::nav::ClearanceCheck kFree = [](const Pose2D&) { return 10.0; };
 
 // A robot that does what it is told, integrated at the navigator's step.
 struct Robot {
@@ -181,8 +181,8 @@ TEST(Navigator, RecoveryMotionsStopBeforeAnObstacle) {
   nav.step(0.0, Pose2D{}, kFree);
   nav.step(1.5, Pose2D{}, kFree);
   ASSERT_EQ(nav.state(), State::kRecovering);
-  // A wall 0.1 m behind the robot.
-  const veer::nav::CollisionCheck wall_behind = [](const Pose2D& p) { return p.x < -0.1; };
+  // A wall 0.15 m behind the robot's centre (clearance from its centre).
+  const veer::nav::ClearanceCheck wall_behind = [](const Pose2D& p) { return p.x + 0.15; };
   Robot robot;
   double t = 1.5;
   StepOutput out;
@@ -196,8 +196,48 @@ TEST(Navigator, RecoveryMotionsStopBeforeAnObstacle) {
   EXPECT_EQ(nav.state(), State::kPlanning);
   ASSERT_TRUE(out.cmd);
   EXPECT_EQ(out.cmd->v, 0.0) << "the motion ends with a zero command";
-  EXPECT_GT(robot.pose.x, -0.1) << "it never reached the wall";
+  EXPECT_GT(robot.pose.x + 0.15, c.recovery_clearance - 1e-9) << "it kept its clearance";
   EXPECT_NE(nav.reason().find("obstacle behind"), std::string::npos) << nav.reason();
+}
+
+TEST(Navigator, ASqueezedRobotMayBackAwayFromAnObstacleButNotIntoOne) {
+  NavigatorConfig c;
+  c.recoveries = {Recovery::kBackUp};
+  c.progress_time = 1.0;
+  for (const double side : {+1.0, -1.0}) {
+    Navigator nav(c);
+    nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
+    nav.on_plan(0.0);
+    nav.step(0.0, Pose2D{}, kFree);
+    nav.step(1.5, Pose2D{}, kFree);
+    // 2 cm from an obstacle: in front (side +1, backing up gains clearance) or behind.
+    const veer::nav::ClearanceCheck tight = [side](const Pose2D& p) { return 0.02 - side * p.x; };
+    const auto out = nav.step(1.55, Pose2D{}, tight);
+    if (side > 0) {
+      ASSERT_TRUE(out.cmd);
+      EXPECT_LT(out.cmd->v, 0.0) << "backing away from the obstacle in front";
+      EXPECT_EQ(nav.state(), State::kRecovering);
+    } else {
+      EXPECT_EQ(nav.state(), State::kPlanning) << "not into the obstacle behind";
+      EXPECT_NE(nav.reason().find("obstacle behind"), std::string::npos) << nav.reason();
+    }
+  }
+}
+
+TEST(Navigator, RotateTurnsTheOtherWayWhenOnlyThatIsFree) {
+  NavigatorConfig c;
+  c.recoveries = {Recovery::kRotate};
+  c.progress_time = 1.0;
+  Navigator nav(c);
+  nav.start(Goal{0.0, 5.0, std::nullopt}, 0.0);  // to the left
+  nav.on_plan(0.0);
+  nav.step(0.0, Pose2D{}, kFree);
+  nav.step(1.5, Pose2D{}, kFree);
+  // Turning left loses clearance below the threshold; turning right gains it.
+  const veer::nav::ClearanceCheck left_blocked = [](const Pose2D& p) { return 0.03 - p.yaw; };
+  const auto out = nav.step(1.55, Pose2D{}, left_blocked);
+  ASSERT_TRUE(out.cmd);
+  EXPECT_LT(out.cmd->w, 0.0);
 }
 
 TEST(Navigator, RotateTurnsTowardsTheGoalWithinItsSpeed) {

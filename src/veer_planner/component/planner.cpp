@@ -22,6 +22,7 @@
 #include <veer_msgs/msg/navigation_status.hpp>
 #include <veer_msgs/msg/planner_status.hpp>
 
+#include "veer_core/footprint_checker.hpp"
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_planner/global_planner.hpp"
 #include "veer_planner/path_check.hpp"
@@ -70,6 +71,9 @@ class Planner : public veer::Component {
         "give_up_after_s", 5.0,
         "Keep the last plan and retry for this long after planning starts failing (s).",
         FloatingPointRange{0.0, 3600.0});
+    extra_padding_ = p.declare<double>(
+        "footprint_padding", 0.0,
+        "Padding added to the costmap's footprint for planning (m).", FloatingPointRange{0.0, 1.0});
     const int64_t seed = p.declare<int64_t>("seed", 1, "Seed of OMPL's sampling.",
                                             veer::IntegerRange{0, 4294967295LL});
     if (const std::string bad = c.validate(); !bad.empty()) {
@@ -160,7 +164,12 @@ class Planner : public veer::Component {
     if (!footprint_) {
       footprint_ = veer::costmap::CostmapRegistry::instance().find_footprint(costmap_name_);
       if (footprint_) {
-        config_.footprint = *footprint_;
+        // The costmap's footprint, padded further: a plan the local controller (whose checks
+        // may be more conservative than the costmap's) can follow.
+        config_.footprint = footprint_->is_circle()
+                                ? veer::core::Footprint::circle(
+                                      footprint_->circumscribed_radius() + extra_padding_)
+                                : veer::core::Footprint::polygon(footprint_->points(), extra_padding_);
         planner_ = std::make_unique<veer::planner::GlobalPlanner>(config_);
         // For a start that touches an obstacle (the robot squeezed past one): the robot's
         // centre alone, on the same inflated costs, until it is clear again.
@@ -193,9 +202,15 @@ class Planner : public veer::Component {
       publish_plan(std::hypot(goal.x - start->x, goal.y - start->y), 0.0);
       return;
     }
-    auto r = planner_->plan(*view, *start, goal);
-    if (!r.ok && r.error.find("start") != std::string::npos &&
-        r.error.find("collision") != std::string::npos) {
+    // A robot that squeezed past an obstacle may touch it in the costmap: plan for its
+    // centre then (the controller and the navigator's recoveries get it clear).
+    const bool start_touches =
+        veer::core::FootprintChecker(*view, *footprint_).collides(start->x, start->y, start->yaw);
+    auto r = (start_touches ? centre_planner_ : planner_)->plan(*view, *start, goal);
+    // The same when the start touches only at the path's own first heading (a turn in place
+    // there would touch).
+    if (!r.ok && !start_touches && r.error.find("collision") != std::string::npos &&
+        (r.error.find("start") != std::string::npos || r.error.find("pose 0 ") != std::string::npos)) {
       r = centre_planner_->plan(*view, *start, goal);
     }
     const veer::Time now_t = node().now();
@@ -319,6 +334,7 @@ class Planner : public veer::Component {
   std::optional<veer::Time> last_warn_;
   bool failed_{false}, done_{false}, retry_{false};
   double give_up_after_s_{5.0};
+  double extra_padding_{0.0};
   std::optional<veer::Time> failing_since_;
   std::shared_ptr<veer::Publisher<nav_msgs::msg::Path>> plan_pub_;
   std::shared_ptr<veer::Publisher<S::NavigationStatus>> status_pub_;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -66,7 +67,53 @@ class FootprintChecker {
     return outline_max(x, y, yaw, 0, /*off_map_is_unknown=*/false) == kLethalObstacle;
   }
 
+  /// Signed distance (m) from the footprint at the pose to the nearest kLethalObstacle cell
+  /// centre within `horizon` of it: negative when a cell centre lies inside the footprint;
+  /// `horizon` when none is that close. Graded where collides() is yes or no: a motion out of
+  /// a tight spot raises it.
+  double clearance(double x, double y, double yaw, double horizon) const {
+    const GridGeometry& g = view_->geometry();
+    const double reach = footprint_->circumscribed_radius() + horizon;
+    const double res = g.resolution;
+    const int x0 = std::max(0, static_cast<int>(std::floor((x - reach - g.origin.x()) / res)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((y - reach - g.origin.y()) / res)));
+    const int x1 = std::min(g.size_x - 1, static_cast<int>(std::floor((x + reach - g.origin.x()) / res)));
+    const int y1 = std::min(g.size_y - 1, static_cast<int>(std::floor((y + reach - g.origin.y()) / res)));
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    double best = horizon;
+    for (int my = y0; my <= y1; ++my) {
+      for (int mx = x0; mx <= x1; ++mx) {
+        if (view_->cost(mx, my) != kLethalObstacle) continue;
+        const Eigen::Vector2d d = g.map_to_world(mx, my) - Eigen::Vector2d(x, y);
+        // The cell centre in base_link.
+        const Eigen::Vector2d q(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+        best = std::min(best, signed_distance(q));
+      }
+    }
+    return best;
+  }
+
  private:
+  // Signed distance from the footprint (in base_link) to the point q: negative inside.
+  double signed_distance(const Eigen::Vector2d& q) const {
+    if (footprint_->is_circle()) return q.norm() - footprint_->circumscribed_radius();
+    const std::vector<Eigen::Vector2d>& pts = footprint_->points();
+    double d = std::numeric_limits<double>::infinity();
+    bool inside = false;
+    for (std::size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++) {
+      const Eigen::Vector2d& a = pts[j];
+      const Eigen::Vector2d& b = pts[i];
+      const Eigen::Vector2d ab = b - a;
+      const double t = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      d = std::min(d, (a + t * ab - q).norm());
+      if ((a.y() > q.y()) != (b.y() > q.y()) &&
+          q.x() < a.x() + (q.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x())) {
+        inside = !inside;
+      }
+    }
+    return inside ? -d : d;
+  }
+
   // The highest cost along the outline at the pose, starting from `start`; stops at lethal.
   uint8_t outline_max(double x, double y, double yaw, uint8_t start,
                       bool off_map_is_unknown) const {

@@ -55,6 +55,10 @@ struct NavigatorConfig {
   double back_up_speed{0.1};      ///< m/s of that drive (a positive number)
   double recovery_timeout{10.0};  ///< s a motion recovery may take at most
   double collision_lookahead{0.5};  ///< s ahead a recovery motion checks for obstacles
+  /// m: a recovery motion goes on while the pose collision_lookahead ahead keeps this
+  /// clearance, or at least gains clearance (a robot squeezed against an obstacle may move
+  /// away from it, never into it).
+  double recovery_clearance{0.05};
 
   /// Empty when the configuration is usable, else the first bad field and why.
   std::string validate() const;
@@ -78,8 +82,9 @@ struct StepOutput {
   bool changed{false};
 };
 
-/// True when the robot's footprint at that pose (global frame) touches an obstacle.
-using CollisionCheck = std::function<bool(const Pose2D&)>;
+/// Clearance (m) of the robot's footprint at that pose (global frame) from the nearest
+/// obstacle: negative when it overlaps one.
+using ClearanceCheck = std::function<double(const Pose2D&)>;
 
 /// Nav2's simple progress checker: the robot must leave a circle of `radius` around the pose
 /// where it last made progress within `time` seconds.
@@ -120,8 +125,8 @@ class Navigator {
   void on_controller_cycle(bool blocked, double now);
 
   /// Advances the state machine. `pose` is the robot in the global frame (none: unknown now);
-  /// `collides` checks the poses a recovery motion is about to reach.
-  StepOutput step(double now, const std::optional<Pose2D>& pose, const CollisionCheck& collides);
+  /// `clearance` measures the poses a recovery motion is about to reach (none: no checks).
+  StepOutput step(double now, const std::optional<Pose2D>& pose, const ClearanceCheck& clearance);
 
   State state() const { return state_; }
   const std::string& reason() const { return reason_; }
@@ -139,8 +144,12 @@ class Navigator {
   void enter_planning(const std::string& why, double now);
   void stuck(const std::string& why, double now);
   void finish_recovery(const std::string& how, double now, StepOutput& out);
-  void step_recovery(double now, const std::optional<Pose2D>& pose, const CollisionCheck& collides,
-                     StepOutput& out);
+  void step_recovery(double now, const std::optional<Pose2D>& pose,
+                     const ClearanceCheck& clearance, StepOutput& out);
+  // The pose a recovery motion reaches collision_lookahead from `pose` in direction `sign`.
+  Pose2D ahead(const Pose2D& pose, double sign) const;
+  // True when the motion from `pose` to `next` is allowed (see recovery_clearance).
+  bool may_move(const ClearanceCheck& clearance, const Pose2D& pose, const Pose2D& next) const;
   bool goal_reached(const Pose2D& pose, double& distance) const;
 
   NavigatorConfig config_;
