@@ -50,6 +50,7 @@ class Amcl : public veer::Component {
     c.noise.alpha3 = p.declare<double>("alpha3", 0.2, "Translation noise from translation.", FloatingPointRange{0.0, 10.0});
     c.noise.alpha4 = p.declare<double>("alpha4", 0.2, "Translation noise from rotation.", FloatingPointRange{0.0, 10.0});
     c.max_beams = static_cast<int>(p.declare<int64_t>("max_beams", 60, "Beams used a scan.", IntegerRange{2, 10000}));
+    c.laser_model = p.declare<std::string>("laser_model_type", "likelihood_field", "likelihood_field (nav2_amcl's sum of p^3) or likelihood_field_product.");
     c.z_hit = p.declare<double>("z_hit", 0.5, "Weight of the hit part of the laser model.", unit);
     c.z_rand = p.declare<double>("z_rand", 0.5, "Weight of the random part of the laser model.", unit);
     c.sigma_hit = p.declare<double>("sigma_hit", 0.2, "Std deviation of the hit part (m).", FloatingPointRange{1e-3, 10.0});

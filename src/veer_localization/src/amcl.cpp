@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -40,6 +41,10 @@ std::string AmclConfig::validate() const {
     return "z_hit and z_rand must be >= 0, not both 0";
   }
   if (!(laser_likelihood_max_dist > 0.0)) return "laser_likelihood_max_dist must be positive";
+  if (laser_model != "likelihood_field" && laser_model != "likelihood_field_product") {
+    return "laser_model must be likelihood_field or likelihood_field_product, not '" +
+           laser_model + "'";
+  }
   return "";
 }
 
@@ -122,6 +127,28 @@ double Amcl::measurement_likelihood(const Pose2D& pose, const RangeScan& scan) c
   return p;
 }
 
+double Amcl::measurement_log_likelihood(const Pose2D& pose, const RangeScan& scan,
+                                        int& beams) const {
+  const double lo = config_.laser_min_range >= 0.0 ? config_.laser_min_range : scan.range_min;
+  const double hi = config_.laser_max_range >= 0.0 ? std::min(config_.laser_max_range, scan.range_max)
+                                                   : scan.range_max;
+  const Pose2D laser = pose * scan.base_from_laser;
+  const std::size_t n = scan.ranges.size();
+  const std::size_t step = std::max<std::size_t>(1, n / static_cast<std::size_t>(config_.max_beams));
+  double sum = 0.0;
+  beams = 0;
+  for (std::size_t i = 0; i < n; i += step) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r >= hi || r < lo) continue;
+    const double a = laser.theta + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const double d = field_->distance(laser.x + r * std::cos(a), laser.y + r * std::sin(a));
+    sum += std::log(LikelihoodField::beam_likelihood(d, config_.z_hit, config_.z_rand,
+                                                     config_.sigma_hit, hi));
+    ++beams;
+  }
+  return sum;
+}
+
 int Amcl::kld_limit(int k) const {
   if (k <= 1) return config_.min_particles;
   const double a = 2.0 / (9.0 * (k - 1));
@@ -173,17 +200,37 @@ AmclStep Amcl::update(const Pose2D& odom, const RangeScan& scan, bool force) {
   }
   last_update_odom_ = odom;
 
-  // Measurement.
+  // Measurement. The product model works in logs (its likelihoods underflow); its average
+  // for augmented MCL is the per-beam geometric mean, so that the rates see one scale.
   double total = 0.0;
-  for (auto& p : particles_) {
-    p.weight *= measurement_likelihood(p.pose, scan);
-    total += p.weight;
+  double w_avg_product = -1.0;
+  if (config_.laser_model == "likelihood_field_product") {
+    std::vector<double> log_l(particles_.size());
+    int beams = 0;
+    double best = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      log_l[i] = measurement_log_likelihood(particles_[i].pose, scan, beams);
+      best = std::max(best, log_l[i]);
+    }
+    double geometric = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      particles_[i].weight *= std::exp(log_l[i] - best);
+      total += particles_[i].weight;
+      geometric += beams > 0 ? std::exp(log_l[i] / beams) : 0.0;
+    }
+    w_avg_product = geometric / static_cast<double>(particles_.size());
+  } else {
+    for (auto& p : particles_) {
+      p.weight *= measurement_likelihood(p.pose, scan);
+      total += p.weight;
+    }
   }
   if (!(total > 0.0) || !std::isfinite(total)) {
     for (auto& p : particles_) p.weight = 1.0 / static_cast<double>(particles_.size());
     step.warning = "the measurement gave every particle zero weight: weights reset";
   } else {
-    const double w_avg = total / static_cast<double>(particles_.size());
+    const double w_avg =
+        w_avg_product >= 0.0 ? w_avg_product : total / static_cast<double>(particles_.size());
     if (w_slow_ == 0.0) w_slow_ = w_avg;
     else w_slow_ += config_.recovery_alpha_slow * (w_avg - w_slow_);
     if (w_fast_ == 0.0) w_fast_ = w_avg;

@@ -32,10 +32,13 @@ double error_of(const Amcl& amcl, const Pose2D& truth, const Pose2D& odom) {
   return std::hypot(e.x - truth.x, e.y - truth.y);
 }
 
-TEST(Amcl, ConvergesFromAWrongInitialGuess) {
+class AmclModels : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AmclModels, ConvergesFromAWrongInitialGuess) {
   const OccupancyMap map = test::room_map();
   AmclConfig c;
   c.seed = 7;
+  c.laser_model = GetParam();
   Amcl amcl(c, map);
   Pose2D truth{3.5, 4.0, 0.0}, odom{0, 0, 0};
   // The guess is 0.6 m and 0.3 rad off, with a covariance that covers the truth.
@@ -53,6 +56,15 @@ TEST(Amcl, ConvergesFromAWrongInitialGuess) {
   EXPECT_LT(amcl.particles().size(), 2000u);
   EXPECT_GE(amcl.particles().size(), 500u);
   EXPECT_LT(amcl.estimate().covariance(0, 0), 0.1);
+}
+
+INSTANTIATE_TEST_SUITE_P(LaserModels, AmclModels,
+                         ::testing::Values("likelihood_field", "likelihood_field_product"));
+
+TEST(Amcl, UnknownLaserModelIsNamed) {
+  AmclConfig c;
+  c.laser_model = "beam";
+  EXPECT_NE(c.validate().find("'beam'"), std::string::npos) << c.validate();
 }
 
 TEST(Amcl, GlobalLocalization) {

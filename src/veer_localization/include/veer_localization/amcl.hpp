@@ -29,6 +29,10 @@ struct AmclConfig {
   double recovery_alpha_fast{0.1};    ///< Fast average; random particles when fast < slow.
   DiffDriveNoise noise{};          ///< alpha1..alpha4.
   int max_beams{60};               ///< Beams used a scan, evenly spaced.
+  /// "likelihood_field": nav2_amcl's, weight 1 + sum of p^3 over the beams (flat: tolerant of
+  /// map errors, slow to correct). "likelihood_field_product": the textbook likelihood, the
+  /// product of p over the beams (Probabilistic Robotics, table 6.3), for sparse scans far apart.
+  std::string laser_model{"likelihood_field"};
   double z_hit{0.5};
   double z_rand{0.5};
   double sigma_hit{0.2};           ///< m
@@ -104,6 +108,9 @@ class Amcl {
   /// The likelihood-field measurement of `scan` at base pose `pose`: 1 + sum over the used
   /// beams of p^3, as AMCL's likelihood_field model.
   double measurement_likelihood(const Pose2D& pose, const RangeScan& scan) const;
+  /// The product model's log-likelihood: sum of log p over the used beams; `beams` gets
+  /// their count.
+  double measurement_log_likelihood(const Pose2D& pose, const RangeScan& scan, int& beams) const;
   /// The KLD-sampling bound for `k` occupied histogram bins, clamped to [min, max] particles.
   int kld_limit(int k) const;
   double w_slow() const { return w_slow_; }
