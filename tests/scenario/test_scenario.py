@@ -278,6 +278,26 @@ class NavigationStackTest(ScenarioBase):
         self.assertEqual(proc.returncode, 3, proc.stderr[-2000:])
         self.assertEqual(r["outcome"], "aborted")
         self.assertIn("no plan", r["reason"])
+        # The navigator passed the planner's word on.
+        self.assertEqual(r["navigation"]["state"], "aborted")
+        self.assertIn("the planner gave up", r["navigation"]["reason"])
+
+    def test_a_goal_inside_an_obstacle_is_refused_at_once(self):
+        proc, r, _ = self.run_world(world("goal_in_obstacle"), "--stack", NAV)
+        self.assertEqual(proc.returncode, 3, proc.stderr[-2000:])
+        self.assertEqual(r["outcome"], "aborted")
+        self.assertIn("goal rejected: the goal (4.5, 2) in 'map' is in an obstacle", r["reason"])
+        self.assertLess(r["sim_time_s"], 1.0)
+        self.assertEqual(r["navigation"]["state"], "rejected")
+
+    def test_a_goal_heading_is_turned_to(self):
+        # The world checks the heading (yaw_tolerance 0.3 about +y): the controller must turn
+        # in place once there, which a goal without a heading never asks.
+        proc, r, out = self.run_world(world("turn_at_goal"), "--stack", NAV)
+        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
+        rows = self.read_trajectory(out)
+        self.assertLess(abs(float(rows[-1]["yaw"]) - 1.5708), 0.3)
+        self.assertLess(abs(float(rows[-1]["v"])), 0.05, "it turned on the spot")
 
 
 if __name__ == "__main__":
