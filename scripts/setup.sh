@@ -12,7 +12,7 @@ VEER_PACKAGES=(
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-metadata
   python3-colcon-library-path python3-colcon-bash
-  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   python3-matplotlib python3-rosidl
 )
 

@@ -10,17 +10,19 @@ add_compile_options(-Wall -Wextra -Werror=return-type)
 
 find_package(veer_runtime REQUIRED)
 find_package(veer_sim REQUIRED)
+find_package(veer_localization REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 
 file(GLOB VEER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(veer ${VEER_CLI_SOURCES})
 target_link_libraries(veer PRIVATE veer_runtime::veer_runtime veer_sim::veer_sim_components
-  nlohmann_json::nlohmann_json)
+  veer_localization::veer_localization nlohmann_json::nlohmann_json)
 if(TARGET CLI11::CLI11)
   target_link_libraries(veer PRIVATE CLI11::CLI11)
 endif()
-set_target_properties(veer PROPERTIES INSTALL_RPATH "$ORIGIN/../lib" BUILD_WITH_INSTALL_RPATH OFF)
+set_target_properties(veer PROPERTIES INSTALL_RPATH "$ORIGIN/../lib" BUILD_WITH_INSTALL_RPATH OFF
+  INSTALL_RPATH_USE_LINK_PATH TRUE)
 install(TARGETS veer RUNTIME DESTINATION bin)
 
 # The repository's launch files, parameter sets and report script, for `veer scenario`

@@ -9,6 +9,7 @@
   <depend>veer_runtime</depend>
   <depend>veer_interfaces</depend>
   <depend>veer_sim</depend>
+  <depend>veer_localization</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
   <export>
     <build_type>cmake</build_type>

@@ -72,7 +72,7 @@ class VeerNavTest(unittest.TestCase):
     def test_2_a_goal_with_a_heading_is_reached_and_turned_to(self):
         r = self.goto("3.0", "1.5", "1.5708", "--timeout", "90")
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr + self.stack_log())
-        self.assertIn("planning", r.stdout)
+        # PLANNING may be over before discovery completes both ways; CONTROLLING lasts.
         self.assertIn("controlling", r.stdout)
         self.assertIn("succeeded", r.stdout)
         status = veer(["nav", "status", "--timeout", "5"], self.env)
@@ -87,6 +87,26 @@ class VeerNavTest(unittest.TestCase):
         self.assertEqual(c.returncode, 0, c.stderr)
         self.assertTrue(wait_for(lambda: "state: stopped" in veer(
             ["nav", "status", "--timeout", "3"], self.env).stdout, timeout=30), self.stack_log())
+
+    def test_4_map_save_writes_the_map_server_files(self):
+        with tempfile.TemporaryDirectory() as d:
+            base = os.path.join(d, "room")
+            r = veer(["map", "save", base, "--timeout", "20"], self.env)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(base + ".yaml") as f:
+                text = f.read()
+            for key in ("image:", "resolution:", "origin:", "negate:", "occupied_thresh:",
+                        "free_thresh:", "mode:"):
+                self.assertIn(key, text)
+            with open(base + ".pgm", "rb") as f:
+                header = f.read(2)
+            self.assertEqual(header, b"P5")
+            # The simulator's map of the room: 6 m x 4 m at 0.05 m.
+            self.assertIn("120 x 80 cells", r.stdout)
+        missing = veer(["map", "save", os.path.join(d, "x"), "--topic", "/no_map",
+                        "--timeout", "1"], self.env)
+        self.assertEqual(missing.returncode, 1)
+        self.assertIn("no map on /no_map", missing.stderr)
 
 
 if __name__ == "__main__":

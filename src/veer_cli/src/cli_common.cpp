@@ -4,11 +4,14 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <iostream>
 #include <set>
 #include <thread>
 
+#include "veer_runtime/component_loader.hpp"
 #include "veer_runtime/error.hpp"
 #include "veer_runtime/graph.hpp"
 
@@ -102,6 +105,30 @@ ComponentSpec to_spec(const ComponentDescription& c) {
   }
   for (const auto& r : c.remaps) s.remaps.push_back(names::Remap{r.from, r.to});
   return s;
+}
+
+void exec_installed(const std::string& relative, std::vector<std::string> args,
+                    const std::string& hint) {
+  std::filesystem::path path;
+  const ComponentLoader loader;
+  for (const auto& prefix : loader.prefixes()) {
+    const auto candidate = std::filesystem::path(prefix) / relative;
+    if (std::filesystem::exists(candidate)) {
+      path = candidate;
+      break;
+    }
+  }
+  const std::string program = std::filesystem::path(relative).filename().string();
+  if (path.empty()) {
+    throw Error(program + " is not installed in any prefix (is the workspace sourced?" +
+                (hint.empty() ? "" : " " + hint) + ")");
+  }
+  args.insert(args.begin(), path.string());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(path.c_str(), argv.data());
+  throw Error("cannot run " + path.string() + ": " + std::strerror(errno));
 }
 
 }  // namespace veer::cli

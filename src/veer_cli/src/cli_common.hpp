@@ -32,6 +32,12 @@ std::string discover_topic_type(const CliSession& s, const std::string& topic, d
 /// naming the package when no prefix has it.
 std::string find_package_share(const std::string& package);
 
+/// Replaces this process with the program at `relative` (e.g. "bin/veer_dwa_bench" or
+/// "lib/veer_slam/veer_slam_replay") in the first install prefix that has it, passing `args`;
+/// throws veer::Error naming the program (and `hint`) when no prefix has it.
+[[noreturn]] void exec_installed(const std::string& relative, std::vector<std::string> args,
+                                 const std::string& hint = "");
+
 /// What the container loads for one component of a launch file.
 ComponentSpec to_spec(const ComponentDescription& c);
 

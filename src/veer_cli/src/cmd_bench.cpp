@@ -1,44 +1,11 @@
 // veer bench ...: benchmarks that measure against a baseline in the same run.
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-
 #include "bench_pubsub.hpp"
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "veer_runtime/component_loader.hpp"
 #include "veer_runtime/error.hpp"
 
 namespace veer::cli {
-
-namespace {
-
-// Runs the Google Benchmark program `program` from the bin folder of an install prefix (a
-// colcon install keeps each package under its own prefix), with `args`.
-[[noreturn]] void exec_benchmark(const std::string& program, std::vector<std::string> args) {
-  std::filesystem::path path;
-  const ComponentLoader loader;
-  for (const auto& prefix : loader.prefixes()) {
-    const auto candidate = std::filesystem::path(prefix) / "bin" / program;
-    if (std::filesystem::exists(candidate)) {
-      path = candidate;
-      break;
-    }
-  }
-  if (path.empty()) {
-    throw Error(program + " is not installed in any prefix (is the workspace sourced? it is "
-                "built when libbenchmark-dev is present)");
-  }
-  args.insert(args.begin(), path.string());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  execv(path.c_str(), argv.data());
-  throw Error("cannot run " + path.string() + ": " + std::strerror(errno));
-}
-
-}  // namespace
 
 void add_bench_commands(CLI::App& root, int& rc) {
   auto* bench =
@@ -80,7 +47,7 @@ void add_bench_commands(CLI::App& root, int& rc) {
     auto* sub = bench->add_subcommand(name, help + " Extra arguments go to the program.");
     sub->allow_extras();
     sub->callback([sub, program = "veer_" + name + "_bench"] {
-      exec_benchmark(program, sub->remaining());
+      exec_installed("bin/" + program, sub->remaining(), "it is built when libbenchmark-dev is present");
     });
   }
 }

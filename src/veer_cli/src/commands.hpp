@@ -14,5 +14,6 @@ void add_bench_commands(CLI::App& root, int& rc);
 void add_scenario_commands(CLI::App& root, int& rc);
 void add_costmap_commands(CLI::App& root, int& rc);
 void add_nav_commands(CLI::App& root, int& rc);
+void add_map_commands(CLI::App& root, int& rc);
 
 }  // namespace veer::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   veer::cli::add_scenario_commands(app, rc);
   veer::cli::add_costmap_commands(app, rc);
   veer::cli::add_nav_commands(app, rc);
+  veer::cli::add_map_commands(app, rc);
   veer::cli::add_bench_commands(app, rc);
   try {
     app.parse(argc, argv);
