@@ -118,10 +118,11 @@ class WireBytes(unittest.TestCase):
         raw = s.probe_stream(["echo", topic, ros_type, "--raw", "--count", "1"], self.env,
                              timeout=60)
         self.addCleanup(raw.stop)
-        r = s.run(["veer", "topic", "pub", topic, ros_type, yaml_text, "--once", "-w", "1",
-                   "--max-wait-time-secs", "30"], self.env, timeout=90)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertNotIn("no subscription matched", r.stderr)
+        # Published twice a second until Cyclone has one: on a loaded machine a single sample
+        # can be sent before Cyclone's reader has matched the writer.
+        pub = s.Proc(["veer", "topic", "pub", topic, ros_type, yaml_text, "--rate", "2"],
+                     self.env, name="veer topic pub")
+        self.addCleanup(pub.stop)
         got = raw.wait_for(lambda o: "hex" in o, 60)
         self.assertIsNotNone(got, "Cyclone received nothing on " + topic)
         return bytes.fromhex(got["hex"])
