@@ -13,6 +13,7 @@ VEER_PACKAGES=(
   colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-metadata
   python3-colcon-library-path python3-colcon-bash
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
+  cyclonedds-dev cyclonedds-tools iproute2
   python3-matplotlib python3-rosidl
 )
 
@@ -33,12 +34,16 @@ veer_install_packages() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
+# Where colcon looks for packages: the workspace, and the interop tests (tests/ is a package
+# itself, so colcon would not look below it).
+VEER_BASE_PATHS=(. tests/interop)
+
 veer_build() {
   cd "$VEER_ROOT"
   # Debian's python (with rosidl and colcon) must come first, whatever else is on PATH.
   export PATH="/usr/bin:$PATH"
-  colcon build --parallel-workers "${VEER_BUILD_JOBS:-2}" --event-handlers console_cohesion+ \
-    --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  colcon build --base-paths "${VEER_BASE_PATHS[@]}" --parallel-workers "${VEER_BUILD_JOBS:-2}" \
+    --event-handlers console_cohesion+ --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo
 }
 
 veer_source() {

@@ -8,7 +8,7 @@ veer_build
 cd "$VEER_ROOT"
 export PATH="/usr/bin:$PATH"
 set +e
-colcon test --parallel-workers 1 --event-handlers console_cohesion+ \
+colcon test --base-paths "${VEER_BASE_PATHS[@]}" --parallel-workers 1 --event-handlers console_cohesion+ \
   --ctest-args --output-on-failure -j2
 test_rc=$?
 set -e

@@ -30,8 +30,6 @@
 #include <optional>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
-#include <geometry_msgs/msg/twist.hpp>
-#include <geometry_msgs/msg/twist_stamped.hpp>
 #include <nav_msgs/msg/odometry.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <sensor_msgs/msg/laser_scan.hpp>
@@ -45,6 +43,7 @@
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_dwa/dwa.hpp"
 #include "veer_dwa/tracker.hpp"
+#include "veer_runtime/cmd_vel.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
 #include "veer_runtime/tf.hpp"
@@ -77,12 +76,7 @@ class DwaController : public veer::Component {
     declare_parameters();
     auto& n = node();
     listener_ = std::make_unique<veer::TransformListener>(n, tf_);
-    if (stamped_) {
-      cmd_stamped_pub_ = n.create_publisher<geometry_msgs::msg::TwistStamped>(
-          "cmd_vel", veer::qos::default_profile());
-    } else {
-      cmd_pub_ = n.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", veer::qos::default_profile());
-    }
+    cmd_ = std::make_unique<veer::CmdVelPublisher>(n, "cmd_vel", stamped_, base_frame_);
     local_plan_pub_ = n.create_publisher<nav_msgs::msg::Path>("local_plan", veer::qos::default_profile());
     markers_pub_ = n.create_publisher<visualization_msgs::msg::MarkerArray>(
         "dwa/trajectories", veer::qos::default_profile());
@@ -538,20 +532,8 @@ class DwaController : public veer::Component {
     return true;
   }
 
-  void send(double v, double w) {
-    if (stamped_) {
-      geometry_msgs::msg::TwistStamped m;
-      veer::set_header(m.header(), node().now(), base_frame_);
-      m.twist().linear().x(v);
-      m.twist().angular().z(w);
-      cmd_stamped_pub_->publish(m);
-    } else {
-      geometry_msgs::msg::Twist m;
-      m.linear().x(v);
-      m.angular().z(w);
-      cmd_pub_->publish(m);
-    }
-  }
+  void send(double v, double w) { cmd_->publish(v, w); }
+
 
   void publish_diagnostics(const veer::dwa::DwaResult& r, double ms, const std::string& reason) {
     veer_msgs::msg::DwaDiagnostics d;
@@ -662,8 +644,7 @@ class DwaController : public veer::Component {
   std::shared_ptr<veer::Subscription<veer_msgs::msg::NavigationStatus>> nav_sub_;
   uint64_t cycles_{0};
 
-  std::shared_ptr<veer::Publisher<geometry_msgs::msg::Twist>> cmd_pub_;
-  std::shared_ptr<veer::Publisher<geometry_msgs::msg::TwistStamped>> cmd_stamped_pub_;
+  std::unique_ptr<veer::CmdVelPublisher> cmd_;
   std::shared_ptr<veer::Publisher<nav_msgs::msg::Path>> local_plan_pub_;
   std::shared_ptr<veer::Publisher<visualization_msgs::msg::MarkerArray>> markers_pub_;
   std::shared_ptr<veer::Publisher<veer_msgs::msg::DwaDiagnostics>> diag_pub_;

@@ -23,8 +23,6 @@
 #include <optional>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
-#include <geometry_msgs/msg/twist.hpp>
-#include <geometry_msgs/msg/twist_stamped.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <std_msgs/msg/empty.hpp>
 #include <veer_msgs/msg/dwa_diagnostics.hpp>
@@ -35,6 +33,7 @@
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_navigator/goal_check.hpp"
 #include "veer_navigator/navigator.hpp"
+#include "veer_runtime/cmd_vel.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
 #include "veer_runtime/tf.hpp"
@@ -137,11 +136,7 @@ class Navigator : public veer::Component {
     listener_ = std::make_unique<veer::TransformListener>(n, tf_);
     status_pub_ = n.create_publisher<K::NavigationStatus>("navigation/status", veer::qos::default_profile());
     clear_pub_ = n.create_publisher<std_msgs::msg::Empty>("local_costmap/clear", veer::qos::default_profile());
-    if (stamped_) {
-      cmd_stamped_pub_ = n.create_publisher<geometry_msgs::msg::TwistStamped>("cmd_vel", veer::qos::default_profile());
-    } else {
-      cmd_pub_ = n.create_publisher<geometry_msgs::msg::Twist>("cmd_vel", veer::qos::default_profile());
-    }
+    cmd_ = std::make_unique<veer::CmdVelPublisher>(n, "cmd_vel", stamped_, base_frame_);
     goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
         "goal_pose", veer::qos::default_profile(),
         [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
@@ -355,20 +350,8 @@ class Navigator : public veer::Component {
     return s;
   }
 
-  void send(double v, double w) {
-    if (stamped_) {
-      geometry_msgs::msg::TwistStamped m;
-      veer::set_header(m.header(), node().now(), base_frame_);
-      m.twist().linear().x(v);
-      m.twist().angular().z(w);
-      cmd_stamped_pub_->publish(m);
-    } else {
-      geometry_msgs::msg::Twist m;
-      m.linear().x(v);
-      m.angular().z(w);
-      cmd_pub_->publish(m);
-    }
-  }
+  void send(double v, double w) { cmd_->publish(v, w); }
+
 
   // Parameters.
   std::string global_frame_, base_frame_, global_costmap_, local_costmap_;
@@ -386,8 +369,7 @@ class Navigator : public veer::Component {
 
   std::shared_ptr<veer::Publisher<K::NavigationStatus>> status_pub_;
   std::shared_ptr<veer::Publisher<std_msgs::msg::Empty>> clear_pub_;
-  std::shared_ptr<veer::Publisher<geometry_msgs::msg::Twist>> cmd_pub_;
-  std::shared_ptr<veer::Publisher<geometry_msgs::msg::TwistStamped>> cmd_stamped_pub_;
+  std::unique_ptr<veer::CmdVelPublisher> cmd_;
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::shared_ptr<veer::Subscription<std_msgs::msg::Empty>> cancel_sub_;
   std::shared_ptr<veer::Subscription<nav_msgs::msg::Path>> plan_sub_;
