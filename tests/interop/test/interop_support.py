@@ -197,8 +197,12 @@ def probe_stream(args, env, timeout=120.0):
 
 def world_copy(directory, name="paper_case1", time_s=600):
     """The shared world with a longer time limit (a real-time run on a loaded machine, or one
-    that stops on purpose, must not time out)."""
-    with open(os.path.join(SHARED, "data", "scenarios", name + ".yaml")) as f:
+    that stops on purpose, must not time out). Skips the test when the shared data is absent."""
+    source = os.path.join(SHARED, "data", "scenarios", name + ".yaml")
+    if not os.path.exists(source):
+        import unittest
+        raise unittest.SkipTest("no shared scenarios beside the repository (" + source + ")")
+    with open(source) as f:
         text = f.read()
     import re
     text, n = re.subn(r"limits:\s*\{\s*time_s:\s*[0-9.]+\s*\}", "limits: {time_s: %d}" % time_s,
