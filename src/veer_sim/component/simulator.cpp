@@ -124,6 +124,10 @@ Simulator::Simulator(const veer::ComponentOptions& options) : veer::Component(op
         publish_status();
       });
 
+  teleport_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
+      "sim/teleport", veer::qos::default_profile(),
+      [this](const geometry_msgs::msg::PoseStamped& m) { on_teleport(m); });
+
   VEER_INFO(n.logger(), "world '" << sim_->world().name << "' from " << world_file_ << ": "
                                   << sim_->world().obstacles.size() << " obstacles, "
                                   << sim_->world().dynamic_obstacles.size() << " moving, goal ("
@@ -274,6 +278,34 @@ void Simulator::on_command(double v, double w) {
   received_v_ = v;
   received_w_ = w;
   sim_->set_command(v, w);
+}
+
+void Simulator::on_teleport(const geometry_msgs::msg::PoseStamped& m) {
+  const std::string& frame = m.header().frame_id();
+  if (!frame.empty() && frame != map_frame_) {
+    VEER_WARN(node().logger(), "sim/teleport: refused: the pose is in frame '"
+                                   << frame << "', expected '" << map_frame_ << "'");
+    return;
+  }
+  const auto& q = m.pose().orientation();
+  const double yaw =
+      std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+  teleport(Pose2D{m.pose().position().x(), m.pose().position().y(), yaw});
+}
+
+bool Simulator::teleport(const Pose2D& pose, std::string* why) {
+  std::string reason;
+  if (!sim_->teleport(pose, &reason)) {
+    VEER_WARN(node().logger(), "sim/teleport: refused: " << reason);
+    if (why) *why = reason;
+    return false;
+  }
+  VEER_INFO(node().logger(), "sim/teleport: the robot was kidnapped to (" << pose.x << ", "
+                                 << pose.y << ", yaw " << pose.yaw << ") at " << sim_->time()
+                                 << " s; odometry does not know");
+  if (why) why->clear();
+  publish_status();
+  return true;
 }
 
 bool Simulator::step() {

@@ -4,6 +4,9 @@
 // Topics (names relative, so they follow the namespace and remappings):
 //   subscribes cmd_vel            geometry_msgs/Twist (TwistStamped with cmd_vel_stamped), default QoS
 //              navigation/status  veer_msgs/NavigationStatus: ABORTED ends the run as aborted
+//              sim/teleport       geometry_msgs/PoseStamped in the map frame: kidnaps the robot
+//                                 there (odometry does not see it); refused with a warning
+//                                 into an obstacle, outside the world or in another frame
 //   publishes  clock              rosgraph_msgs/Clock, best effort keep last 1, every step
 //              odom               nav_msgs/Odometry (odom -> base_link), default QoS
 //              tf                 odom -> base_link (and map -> odom with fake_localization)
@@ -27,6 +30,7 @@
 #include <memory>
 #include <string>
 
+#include <geometry_msgs/msg/pose_stamped.hpp>
 #include <geometry_msgs/msg/twist.hpp>
 #include <geometry_msgs/msg/twist_stamped.hpp>
 #include <nav_msgs/msg/occupancy_grid.hpp>
@@ -54,6 +58,9 @@ class Simulator : public veer::Component {
   bool step();
 
   const veer::sim::Simulation& simulation() const { return *sim_; }
+  /// Kidnaps the robot to `pose` in the map frame (what sim/teleport does): false, with a
+  /// warning logged and the reason in *why, when the simulation refuses it.
+  bool teleport(const veer::sim::Pose2D& pose, std::string* why = nullptr);
   bool lockstep() const { return lockstep_; }
   /// The last cmd_vel as received, before the base clips it (zero before the first).
   double received_v() const { return received_v_; }
@@ -66,6 +73,7 @@ class Simulator : public veer::Component {
  private:
   void declare_parameters();
   void on_command(double v, double w);
+  void on_teleport(const geometry_msgs::msg::PoseStamped& m);
   void publish_due(const veer::sim::StepEvents& events);
   void publish_clock();
   void publish_odometry();
@@ -102,6 +110,7 @@ class Simulator : public veer::Component {
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::Twist>> cmd_sub_;
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::TwistStamped>> cmd_stamped_sub_;
   std::shared_ptr<veer::Subscription<veer_msgs::msg::NavigationStatus>> nav_status_sub_;
+  std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> teleport_sub_;
   std::shared_ptr<veer::Timer> wall_timer_;
 
   double received_v_{0.0};

@@ -168,6 +168,46 @@ void Simulation::check_outcome() {
   }
 }
 
+bool Simulation::teleport(const Pose2D& pose, std::string* why) {
+  auto refuse = [why](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  std::ostringstream where;
+  where << "(" << pose.x << ", " << pose.y << ", yaw " << pose.yaw << ")";
+  if (finished()) return refuse("the run is over (" + std::string(to_string(outcome_)) + ")");
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw)) {
+    return refuse("the pose " + where.str() + " is not finite");
+  }
+  if (world_.bounds) {
+    const Bounds& b = *world_.bounds;
+    if (pose.x < b.xmin || pose.x > b.xmax || pose.y < b.ymin || pose.y > b.ymax) {
+      std::ostringstream out;
+      out << where.str() << " is outside the world [" << b.xmin << ", " << b.xmax << "] x ["
+          << b.ymin << ", " << b.ymax << "]";
+      return refuse(out.str());
+    }
+  }
+  const Pose2D target{pose.x, pose.y, wrap_angle(pose.yaw)};
+  if (const auto c = index_.contact(config_.robot.footprint_at(target))) {
+    return refuse("the footprint at " + where.str() + " would touch " +
+                  (c->moving ? "moving obstacle " + std::to_string(c->index)
+                             : describe_static(world_, c->index)));
+  }
+  // Set down at rest; the command in force stays (the controller's next one replaces it).
+  const double cmd_v = robot_.command_v(), cmd_w = robot_.command_w();
+  const double cmd_t = robot_.last_command_time();
+  robot_.reset(target, 0.0, 0.0, cmd_t);
+  robot_.set_command(cmd_v, cmd_w, cmd_t);
+  ++teleports_;
+  last_teleport_t_ = time();
+  clearance_ = index_.clearance(robot_.footprint());
+  min_clearance_ = std::min(min_clearance_, clearance_);
+  check_outcome();
+  if (why) why->clear();
+  return true;
+}
+
 void Simulation::abort(const std::string& reason) {
   if (finished()) return;
   finish(Outcome::Aborted, reason.empty() ? "the navigation stack gave up" : reason);

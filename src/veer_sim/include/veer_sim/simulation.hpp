@@ -78,6 +78,17 @@ class Simulation {
   /// A laser scan at the current time (draws noise from the laser's stream).
   Scan scan();
 
+  /// Kidnaps the robot: puts its true pose at `pose` (map frame), at rest, as if picked up
+  /// and set down. Odometry does not see the jump and keeps integrating from where it was,
+  /// as a real robot's wheels do; the jump is not counted in the path length. Refused (false,
+  /// and the reason in *why when given) for a non-finite pose, a centre outside the world's
+  /// bounds, a footprint that touches an obstacle, a wall or a moving obstacle now, or a run
+  /// that is over. The outcome is checked at once (a teleport onto the goal succeeds).
+  bool teleport(const Pose2D& pose, std::string* why = nullptr);
+  /// Teleports so far, and the sim time of the last one (nullopt before the first).
+  int teleports() const { return teleports_; }
+  std::optional<double> last_teleport_time() const { return last_teleport_t_; }
+
   /// Ends the run as aborted (the navigation stack gave up), unless it already ended.
   void abort(const std::string& reason);
 
@@ -137,6 +148,8 @@ class Simulation {
   double abs_v_integral_{0.0};
   double max_speed_{0.0};
   int collisions_{0};
+  int teleports_{0};
+  std::optional<double> last_teleport_t_;
 };
 
 }  // namespace veer::sim
