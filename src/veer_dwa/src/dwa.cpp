@@ -186,12 +186,34 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   for (size_t i = 0; i < n_discs; ++i) disc_norm[i] = discs_.centres[i].norm();
   std::vector<Candidate> candidates;
   candidates.reserve(vs.size() * ws.size());
+  // Every arc of one w turns the same: the heading change after k steps, (cos, sin) of
+  // w k sim_dt, once per w (by incremental rotation) for all the v that share it. A pose at
+  // any step is then a few products, and the search jumps straight to the next step at which
+  // some disc's distance must be looked up.
+  const int max_horizon = 3 * steps_;
+  const size_t stride = static_cast<size_t>(max_horizon) + 1;
+  std::vector<double> rot_c_all(stride * ws.size()), rot_s_all(rot_c_all.size());
+  for (size_t wi = 0; wi < ws.size(); ++wi) {
+    double* rc = &rot_c_all[wi * stride];
+    double* rs = &rot_s_all[wi * stride];
+    const double cos_d = std::cos(ws[wi] * c.sim_dt), sin_d = std::sin(ws[wi] * c.sim_dt);
+    rc[0] = 1.0;
+    rs[0] = 0.0;
+    for (int k = 1; k <= max_horizon; ++k) {
+      rc[k] = rc[k - 1] * cos_d - rs[k - 1] * sin_d;
+      rs[k] = rs[k - 1] * cos_d + rc[k - 1] * sin_d;
+    }
+  }
+  const double c0 = std::cos(pose.yaw), s0 = std::sin(pose.yaw);
   for (double v : vs) {
-    for (double w : ws) {
+    for (size_t wi = 0; wi < ws.size(); ++wi) {
+      const double w = ws[wi];
+      const double* rot_c = &rot_c_all[wi * stride];
+      const double* rot_s = &rot_s_all[wi * stride];
+      const bool turning = std::abs(w) > 1e-9;
       Candidate cand;
       cand.v = v;
       cand.w = w;
-      const bool turning = std::abs(w) > 1e-9;
       const double radius = turning ? v / w : 0.0;
       // The arc is followed for sim_time, and further along the same curve (up to three times
       // as long) until dist_cap metres are covered: dist looks that far ahead, as Fox et al.'s
@@ -199,33 +221,54 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       const double speed = std::abs(v);
       int horizon = steps_;
       if (speed * c.sim_dt > 0.0) {
-        horizon = std::clamp(static_cast<int>(std::ceil(cap / (speed * c.sim_dt))), steps_, 3 * steps_);
+        horizon = std::clamp(static_cast<int>(std::ceil(cap / (speed * c.sim_dt))), steps_, max_horizon);
       }
       double steps_per_metre[kMaxDiscs];
       for (size_t i = 0; i < n_discs; ++i) {
         const double per_step = (speed + std::abs(w) * disc_norm[i]) * c.sim_dt;
         steps_per_metre[i] = per_step > 0.0 ? 1.0 / per_step : 1e9;
       }
-      const double cos_d = std::cos(w * c.sim_dt), sin_d = std::sin(w * c.sim_dt);
-      double ch = std::cos(pose.yaw), sh = std::sin(pose.yaw);
-      const double c0 = ch, s0 = sh;
-      double x = pose.x, y = pose.y;
+      // The same for the disc of radius `reach` round base_link, which holds every disc: one
+      // lookup clears them all while the robot is far from everything.
+      const double per_step_all = (speed + std::abs(w) * discs_.reach) * c.sim_dt;
+      const double steps_per_metre_all = per_step_all > 0.0 ? 1.0 / per_step_all : 1e9;
       int free_steps = 0;
       int skip_until[kMaxDiscs] = {0, 0, 0, 0, 0, 0, 0, 0};
       bool collided = false;
-      for (int k = 1; k <= horizon; ++k) {
-        // The pose after k steps, exactly on the arc, with the heading rotated incrementally.
+      int k = 0;
+      while (true) {
+        // The next step where a check is due: every step with prediction (the movers move),
+        // else the first step at which some disc's skip runs out.
+        int next = k + 1;
+        if (shortcut && !predict) {
+          int due = skip_until[0];
+          for (size_t i = 1; i < n_discs; ++i) due = std::min(due, skip_until[i]);
+          next = std::max(next, due + 1);
+        }
+        if (next > horizon) {
+          free_steps = horizon;
+          break;
+        }
+        k = next;
+        // The pose after k steps, exactly on the arc.
         const double t = k * c.sim_dt;
-        const double nc = ch * cos_d - sh * sin_d;
-        const double ns = sh * cos_d + ch * sin_d;
-        ch = nc;
-        sh = ns;
+        const double ch = c0 * rot_c[k] - s0 * rot_s[k];
+        const double sh = s0 * rot_c[k] + c0 * rot_s[k];
+        double x, y;
         if (turning) {
           x = pose.x + radius * (sh - s0);
           y = pose.y - radius * (ch - c0);
         } else {
           x = pose.x + v * t * c0;
           y = pose.y + v * t * s0;
+        }
+        if (shortcut && n_discs > 1) {
+          const double s_all = distance(x, y) - discs_.reach;
+          if (s_all > cell_slack) {
+            const int until = k + static_cast<int>(std::min((s_all - cell_slack) * steps_per_metre_all, 1e6));
+            for (size_t i = 0; i < n_discs; ++i) skip_until[i] = std::max(skip_until[i], until);
+            if (!predict) continue;
+          }
         }
         bool hit = false;
         for (size_t i = 0; i < n_discs && !hit; ++i) {
@@ -259,15 +302,18 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
         }
         if (hit) {
           collided = true;
+          free_steps = k - 1;  // every step before was checked or provably clear
           break;
         }
-        free_steps = k;
       }
       // The pose the heading is judged at: the end of sim_time, or the last free pose.
-      const double t_end = std::min(free_steps, steps_) * c.sim_dt;
+      const int k_end = std::min(free_steps, steps_);
+      const double t_end = k_end * c.sim_dt;
       const double th = pose.yaw + w * t_end;
+      const double ce = c0 * rot_c[k_end] - s0 * rot_s[k_end];
+      const double se = s0 * rot_c[k_end] + c0 * rot_s[k_end];
       if (turning) {
-        cand.end = {pose.x + radius * (std::sin(th) - s0), pose.y - radius * (std::cos(th) - c0), th};
+        cand.end = {pose.x + radius * (se - s0), pose.y - radius * (ce - c0), th};
       } else {
         cand.end = {pose.x + v * t_end * c0, pose.y + v * t_end * s0, th};
       }
@@ -281,8 +327,9 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       // Braking does not save the robot from something that comes at it: an arc that meets a
       // moving obstacle's predicted position sooner than moving_safety_time is out.
       if (cand.mover_collision_time < c.moving_safety_time) cand.admissible = false;
-      const double bearing = std::atan2(target.y() - cand.end.y, target.x() - cand.end.x);
-      const double angle = std::remainder(bearing - cand.end.yaw, 2.0 * kPi);
+      // The angle between the heading at the end (ce, se) and the direction to the target.
+      const double tx = target.x() - cand.end.x, ty = target.y() - cand.end.y;
+      const double angle = std::atan2(ce * ty - se * tx, ce * tx + se * ty);
       cand.heading = 1.0 - std::abs(angle) / kPi;
       candidates.push_back(cand);
     }
