@@ -15,5 +15,6 @@ void add_scenario_commands(CLI::App& root, int& rc);
 void add_costmap_commands(CLI::App& root, int& rc);
 void add_nav_commands(CLI::App& root, int& rc);
 void add_map_commands(CLI::App& root, int& rc);
+void add_security_commands(CLI::App& root, int& rc);
 
 }  // namespace veer::cli

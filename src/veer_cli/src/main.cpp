@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   veer::cli::add_costmap_commands(app, rc);
   veer::cli::add_nav_commands(app, rc);
   veer::cli::add_map_commands(app, rc);
+  veer::cli::add_security_commands(app, rc);
   veer::cli::add_bench_commands(app, rc);
   try {
     app.parse(argc, argv);

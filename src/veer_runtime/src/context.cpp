@@ -21,6 +21,7 @@
 #include "veer_runtime/graph.hpp"
 #include "veer_runtime/intra_process.hpp"
 #include "veer_runtime/rosout.hpp"
+#include "veer_runtime/security.hpp"
 
 namespace veer {
 
@@ -92,6 +93,10 @@ ContextOptions ContextOptions::from_environment() {
   }
   o.shared_memory = trim(env_or_empty("VEER_SHARED_MEMORY")) == "1";
   o.profiles_file = env_or_empty("FASTRTPS_DEFAULT_PROFILES_FILE");
+  // Veer has no --ros-args --enclave: the enclave is rcl's default "/" unless
+  // ROS_SECURITY_ENCLAVE_OVERRIDE names one (docs/security.md).
+  const std::string enclave_override = trim(env_or_empty("ROS_SECURITY_ENCLAVE_OVERRIDE"));
+  if (!enclave_override.empty()) o.enclave = enclave_override;
   return o;
 }
 
@@ -150,6 +155,15 @@ Context::Context(const ContextOptions& options)
 void Context::create_participant() {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos pqos = factory->get_default_participant_qos();
+  // DDS Security as rcl + rmw_fastrtps: the keystore's enclave directory gives the PKI-DH,
+  // Access-Permissions and AES-GCM-GMAC properties; Enforce without credentials throws.
+  const auto security =
+      security::resolve(options_.enclave, security::SecurityOptions::from_environment());
+  if (!security.warning.empty()) std::cerr << "[WARN] " << security.warning << "\n";
+  options_.enclave = security.enclave;
+  for (const auto& [name, value] : security.properties) {
+    pqos.properties().properties().emplace_back(name, value);
+  }
   pqos.name(options_.enclave);
   const std::string enclave = "enclave=" + options_.enclave + ";";
   std::vector<eprosima::fastrtps::rtps::octet> user_data(enclave.begin(), enclave.end());
@@ -162,7 +176,13 @@ void Context::create_participant() {
                                              dds::StatusMask::none());
   if (participant_ == nullptr) {
     throw Error("cannot create the DDS participant on domain " +
-                std::to_string(options_.domain_id) + " (see Fast DDS's log above)");
+                std::to_string(options_.domain_id) +
+                (security.secured
+                     ? " with the security enclave '" + options_.enclave +
+                           "' (check that its permissions and governance are signed by the "
+                           "keystore's permissions CA, valid now and for this domain)"
+                     : std::string()) +
+                " (see Fast DDS's log above)");
   }
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
