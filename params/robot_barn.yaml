@@ -129,3 +129,37 @@ navigator:
     rotate_speed: 1.0
     back_up_distance: 0.3
     back_up_speed: 0.2
+
+# AMCL on a known map (scenario_amcl.launch.yaml): as the paper robot's (robot_paper.yaml), with
+# the Jackal's laser ranges.
+amcl:
+  ros__parameters:
+    laser_model_type: likelihood_field_product
+    max_beams: 120
+    z_hit: 0.9
+    z_rand: 0.1
+    sigma_hit: 0.05
+    laser_likelihood_max_dist: 1.0
+    laser_min_range: 0.1
+    laser_max_range: 30.0
+    update_min_d: 0.1
+    update_min_a: 0.1
+    alpha1: 0.05
+    alpha2: 0.05
+    alpha3: 0.05
+    alpha4: 0.05
+    min_particles: 500
+    max_particles: 2000
+    transform_tolerance: 0.1
+    # Augmented MCL: a fast average that drops within a few updates of a kidnapping.
+    recovery_alpha_slow: 0.001
+    recovery_alpha_fast: 0.5
+    recovery_reset_averages: false
+
+# Hector-style SLAM (scenario_slam.launch.yaml): the Jackal's laser ranges.
+slam:
+  ros__parameters:
+    laser_min_range: 0.1
+    laser_max_range: 29.9
+    map_size: 60.0
+    map_publish_period: 1.0

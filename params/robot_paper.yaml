@@ -130,3 +130,39 @@ navigator:
     rotate_speed: 0.5
     back_up_distance: 0.3
     back_up_speed: 0.1
+
+# AMCL on a known map (scenario_amcl.launch.yaml): the product of the beams' likelihoods (the
+# flat nav2 sum of p^3 is slow to pull in), a sharp hit model for the NAV245's 12 mm noise on a
+# 5 cm map, updates every 10 cm or 0.1 rad, and motion noise for odometry good to a few percent.
+amcl:
+  ros__parameters:
+    laser_model_type: likelihood_field_product
+    max_beams: 120
+    z_hit: 0.9
+    z_rand: 0.1
+    sigma_hit: 0.05
+    laser_likelihood_max_dist: 1.0
+    laser_min_range: 0.5
+    laser_max_range: 35.0
+    update_min_d: 0.1
+    update_min_a: 0.1
+    alpha1: 0.05
+    alpha2: 0.05
+    alpha3: 0.05
+    alpha4: 0.05
+    min_particles: 500
+    max_particles: 2000
+    transform_tolerance: 0.1
+    # Augmented MCL: a fast average that drops within a few updates of a kidnapping.
+    recovery_alpha_slow: 0.001
+    recovery_alpha_fast: 0.5
+    recovery_reset_averages: false
+
+# Hector-style SLAM (scenario_slam.launch.yaml): the NAV245's ranges; the map is published
+# every second so that the global costmap follows it.
+slam:
+  ros__parameters:
+    laser_min_range: 0.5
+    laser_max_range: 34.9
+    map_size: 60.0
+    map_publish_period: 1.0

@@ -34,7 +34,19 @@ void add_scenario_commands(CLI::App& root, int& rc) {
       ->capture_default_str()
       ->check(CLI::Range(0.1, 1000.0));
   run->add_flag("--quiet", o.quiet, "Print nothing but errors.");
-  run->callback([seed_opt, &rc] {
+  static std::string kidnap;
+  auto* kidnap_opt = run->add_option(
+      "--kidnap", kidnap,
+      "T,X,Y,YAW: at sim time T teleport the robot to (X, Y, YAW) in the map frame (a kidnapped "
+      "robot: odometry does not see it); result.json gets kidnap_recovery_s.");
+  run->callback([seed_opt, kidnap_opt, &rc] {
+    if (*kidnap_opt) {
+      try {
+        o.kidnap = parse_kidnap(kidnap);
+      } catch (const std::invalid_argument& e) {
+        throw CLI::ValidationError("--kidnap", e.what());
+      }
+    }
     o.realtime = realtime;
     if (*seed_opt) {
       if (seed < 0) throw CLI::ValidationError("--seed", "must not be negative");

@@ -16,6 +16,21 @@
 
 namespace veer::cli {
 
+/// A scheduled kidnapping: at sim time t the robot is teleported to (x, y, yaw) in the map
+/// frame (on the simulator's sim/teleport topic); odometry does not see it.
+struct Kidnap {
+  double t{0.0}, x{0.0}, y{0.0}, yaw{0.0};
+};
+
+/// Parses "T,X,Y,YAW" (four finite numbers, T >= 0); throws std::invalid_argument naming the
+/// problem.
+Kidnap parse_kidnap(const std::string& text);
+
+/// A kidnapped robot counts as recovered once the estimate is this close to the truth and
+/// stays so to the end of the run.
+inline constexpr double kRecoveredXy = 0.2;    // m
+inline constexpr double kRecoveredYaw = 0.2;   // rad
+
 struct ScenarioOptions {
   std::string world;
   /// Parameter files for every component; when empty, the robot set of the world's
@@ -32,6 +47,7 @@ struct ScenarioOptions {
   bool report{true};
   double record_hz{20.0};
   bool quiet{false};
+  std::optional<Kidnap> kidnap;
 };
 
 /// Exit status: 0 succeeded, 3 the run ended otherwise (collided, timed_out, aborted);

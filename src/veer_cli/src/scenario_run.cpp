@@ -2,6 +2,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <nlohmann/json.hpp>
@@ -32,11 +35,62 @@ using sim::Outcome;
 
 constexpr const char* kDefaultStack = "scenario_nav.launch.yaml";
 constexpr const char* kSimulatorClass = "veer_sim::Simulator";
+// Localization components that the runner starts at the world's start pose.
+constexpr const char* kAmclClass = "veer_localization::Amcl";
+constexpr const char* kSlamClass = "veer_slam::Slam";
 
 // One row of trajectory.csv.
 struct Row {
   double t, x, y, yaw, x_est, y_est, yaw_est, v_cmd, w_cmd, v, w;
+  bool from_tf;  // The estimate came from tf map -> base_link (not written to the csv).
 };
+
+double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// Localization error of the rows whose estimate came from tf: RMS and max of the position
+// and heading errors; for a kidnapped robot, how long after the teleport the error fell under
+// kRecoveredXy and kRecoveredYaw for good.
+void localization_error(const std::vector<Row>& rows, const std::optional<double>& kidnap_t,
+                        json& result) {
+  double sum_xy = 0.0, sum_yaw = 0.0, max_xy = 0.0, max_yaw = 0.0;
+  size_t n = 0;
+  for (const Row& r : rows) {
+    if (!r.from_tf) continue;
+    const double e = std::hypot(r.x_est - r.x, r.y_est - r.y);
+    const double ey = std::abs(wrap(r.yaw_est - r.yaw));
+    sum_xy += e * e;
+    sum_yaw += ey * ey;
+    max_xy = std::max(max_xy, e);
+    max_yaw = std::max(max_yaw, ey);
+    ++n;
+  }
+  auto value = [n](double v) { return n > 0 ? json(v) : json(nullptr); };
+  result["localization_rmse_m"] = value(std::sqrt(sum_xy / std::max<size_t>(n, 1)));
+  result["localization_max_m"] = value(max_xy);
+  result["localization_rmse_yaw_rad"] = value(std::sqrt(sum_yaw / std::max<size_t>(n, 1)));
+  result["localization_max_yaw_rad"] = value(max_yaw);
+  result["localization_samples"] = n;
+  if (!kidnap_t) {
+    result["kidnap_recovery_s"] = nullptr;
+    return;
+  }
+  // The first row after the teleport from which every later row is within the bounds.
+  std::optional<double> recovered_at;
+  bool any_after = false;
+  for (const Row& r : rows) {
+    if (r.t < *kidnap_t) continue;
+    any_after = true;
+    const bool ok = r.from_tf && std::hypot(r.x_est - r.x, r.y_est - r.y) < kRecoveredXy &&
+                    std::abs(wrap(r.yaw_est - r.yaw)) < kRecoveredYaw;
+    if (!ok) {
+      recovered_at.reset();
+    } else if (!recovered_at) {
+      recovered_at = r.t;
+    }
+  }
+  result["kidnap_recovery_s"] =
+      any_after && recovered_at ? json(*recovered_at - *kidnap_t) : json(nullptr);
+}
 
 json shape_json(const sim::Shape& shape) {
   if (const auto* c = std::get_if<sim::Circle>(&shape)) {
@@ -141,6 +195,31 @@ void render_report(const fs::path& out_dir, bool quiet) {
 
 std::string veer_share_dir() { return find_package_share("veer"); }
 
+Kidnap parse_kidnap(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+    if (used == 0 || used != item.size() || !std::isfinite(x)) {
+      throw std::invalid_argument("'" + item + "' is not a number (expected T,X,Y,YAW)");
+    }
+    v.push_back(x);
+  }
+  if (v.size() != 4) {
+    throw std::invalid_argument("expected 4 numbers T,X,Y,YAW, got " + std::to_string(v.size()));
+  }
+  if (v[0] < 0.0) throw std::invalid_argument("the time T must not be negative");
+  return Kidnap{v[0], v[1], v[2], v[3]};
+}
+
 int run_scenario(const ScenarioOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   // The world first: a bad file is an error before anything starts.
@@ -187,6 +266,15 @@ int run_scenario(const ScenarioOptions& o) {
                                                   false, ""};
       };
       set("use_sim_time", ParameterValue(true));
+      if ((c.plugin == kAmclClass || c.plugin == kSlamClass) &&
+          spec.parameters.count("set_initial_pose") == 0) {
+        // Localization starts from the world's start pose (a known start), unless the stack
+        // says otherwise (set_initial_pose: false for AMCL's global localization).
+        set("set_initial_pose", ParameterValue(true));
+        set("initial_pose.x", ParameterValue(world.start.x));
+        set("initial_pose.y", ParameterValue(world.start.y));
+        set("initial_pose.yaw", ParameterValue(world.start.yaw));
+      }
       if (c.plugin == kSimulatorClass) {
         set("world_file", ParameterValue(world_path));
         set("lockstep", ParameterValue(!o.realtime));
@@ -214,6 +302,8 @@ int run_scenario(const ScenarioOptions& o) {
   TransformListener tf_listener(node, tf_buffer);
   auto goal_pub = node.create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose",
                                                                          qos::default_profile());
+  auto teleport_pub = node.create_publisher<geometry_msgs::msg::PoseStamped>(
+      "/sim/teleport", qos::default_profile());
   // The navigator's last word, when the stack has one.
   std::optional<veer_msgs::msg::NavigationStatus> nav_status;
   auto nav_sub = node.create_subscription<veer_msgs::msg::NavigationStatus>(
@@ -240,7 +330,7 @@ int run_scenario(const ScenarioOptions& o) {
   auto record = [&] {
     const sim::Pose2D& truth = s.ground_truth();
     Row r{s.time(), truth.x, truth.y, truth.yaw, 0, 0, 0, simulator->received_v(),
-          simulator->received_w(), s.robot().v(), s.robot().w()};
+          simulator->received_w(), s.robot().v(), s.robot().w(), false};
     // The stack's estimate: map -> base_link from tf when something publishes map -> odom,
     // else the odometry from the start pose.
     std::string why;
@@ -249,6 +339,7 @@ int run_scenario(const ScenarioOptions& o) {
       r.x_est = t.transform.translation().x();
       r.y_est = t.transform.translation().y();
       r.yaw_est = veer::yaw_of(t.transform);
+      r.from_tf = true;
       estimate_from_tf = true;
     } else {
       const sim::Pose2D& odo = s.odometry().pose();
@@ -269,12 +360,36 @@ int run_scenario(const ScenarioOptions& o) {
   };
   record_if_due();
 
+  // The scheduled kidnapping: sent on sim/teleport at the first step at or past its time.
+  bool kidnap_sent = false;
+  auto kidnap_if_due = [&] {
+    if (!o.kidnap || kidnap_sent || s.time() + 1e-9 < o.kidnap->t || s.finished()) return;
+    kidnap_sent = true;
+    const int before = s.teleports();
+    geometry_msgs::msg::PoseStamped m;
+    m.header().frame_id(simulator->map_frame());
+    m.pose().position().x(o.kidnap->x);
+    m.pose().position().y(o.kidnap->y);
+    m.pose().orientation().z(std::sin(0.5 * o.kidnap->yaw));
+    m.pose().orientation().w(std::cos(0.5 * o.kidnap->yaw));
+    teleport_pub->publish(m);
+    if (!o.realtime) {
+      executor.spin_until_idle();
+      if (s.teleports() == before) {
+        throw Error("--kidnap: the simulator refused the teleport to (" +
+                    std::to_string(o.kidnap->x) + ", " + std::to_string(o.kidnap->y) +
+                    ") at " + std::to_string(s.time()) + " s (its warning says why)");
+      }
+    }
+  };
+
   bool interrupted = false;
   if (!o.realtime) {
     while (true) {
       const bool running = simulator->step();
       executor.spin_until_idle();
       if (!running || s.finished()) break;
+      kidnap_if_due();
       record_if_due();
     }
   } else {
@@ -285,6 +400,7 @@ int run_scenario(const ScenarioOptions& o) {
         break;
       }
       executor.spin_once(std::chrono::milliseconds(10));
+      kidnap_if_due();
       record_if_due();
     }
   }
@@ -329,6 +445,18 @@ int run_scenario(const ScenarioOptions& o) {
     result["navigation"] = nullptr;
   }
   result["estimated_pose"] = estimate_from_tf ? "tf map -> base_link" : "odometry from the start";
+  localization_error(rows, s.last_teleport_time(), result);
+  if (o.kidnap) {
+    result["kidnap"] = {{"t", o.kidnap->t},
+                        {"x", o.kidnap->x},
+                        {"y", o.kidnap->y},
+                        {"yaw", o.kidnap->yaw},
+                        {"teleported_at_s", optional_json(s.last_teleport_time())},
+                        {"recovered_xy_m", kRecoveredXy},
+                        {"recovered_yaw_rad", kRecoveredYaw}};
+  } else {
+    result["kidnap"] = nullptr;
+  }
   write_text(out_dir / "result.json", result.dump(2) + "\n");
   write_text(out_dir / "trajectory.csv", csv(rows));
   write_text(out_dir / "world.json", world_json(s, s.time()).dump() + "\n");

@@ -45,6 +45,7 @@ class Amcl : public veer::Component {
     c.resample_interval = static_cast<int>(p.declare<int64_t>("resample_interval", 1, "Filter updates between resamplings.", IntegerRange{1, 1000}));
     c.recovery_alpha_slow = p.declare<double>("recovery_alpha_slow", 0.001, "Slow likelihood average rate (0: no recovery).", unit);
     c.recovery_alpha_fast = p.declare<double>("recovery_alpha_fast", 0.1, "Fast likelihood average rate (0: no recovery).", unit);
+    c.recovery_reset_averages = p.declare<bool>("recovery_reset_averages", true, "Restart the likelihood averages after injecting random particles (nav2_amcl); false: keep injecting while lost.");
     c.noise.alpha1 = p.declare<double>("alpha1", 0.2, "Rotation noise from rotation.", FloatingPointRange{0.0, 10.0});
     c.noise.alpha2 = p.declare<double>("alpha2", 0.2, "Rotation noise from translation.", FloatingPointRange{0.0, 10.0});
     c.noise.alpha3 = p.declare<double>("alpha3", 0.2, "Translation noise from translation.", FloatingPointRange{0.0, 10.0});

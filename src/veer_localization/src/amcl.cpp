@@ -283,7 +283,8 @@ void Amcl::resample(AmclStep& step) {
   }
   for (auto& p : next) p.weight = 1.0 / static_cast<double>(next.size());
   particles_ = std::move(next);
-  if (w_diff > 0.0) w_slow_ = w_fast_ = 0.0;  // as AMCL: restart the averages after injecting
+  // As AMCL: restart the averages after injecting (unless told to keep them going).
+  if (w_diff > 0.0 && config_.recovery_reset_averages) w_slow_ = w_fast_ = 0.0;
   step.resampled = true;
 }
 

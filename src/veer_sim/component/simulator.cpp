@@ -482,13 +482,17 @@ void Simulator::publish_map() {
                             " makes a map of " + std::to_string(nx) + " x " + std::to_string(ny) +
                             " cells; choose a coarser one");
   }
-  // A cell is occupied when a static shape reaches within half a cell of its centre.
+  // A cell is occupied when a static shape reaches within half a cell of its centre. The
+  // margin of a millionth of a cell breaks the tie of an edge on a cell boundary (walls and
+  // boxes at round coordinates) the same way on every side: with `<=` alone rounding made the
+  // cell beyond such an edge occupied on some sides and not on others, which shifted the map
+  // by half a cell against the world (AMCL on it was 2 cm off in x and y).
   const veer::sim::ObstacleIndex statics(sim_->index().static_shapes(), 0.5);
   std::vector<int8_t> data(static_cast<size_t>(nx) * ny, 0);
   for (int my = 0; my < ny; ++my) {
     for (int mx = 0; mx < nx; ++mx) {
       const Eigen::Vector2d c(b.xmin + (mx + 0.5) * res, b.ymin + (my + 0.5) * res);
-      if (statics.clearance(c) <= 0.5 * res) data[static_cast<size_t>(my) * nx + mx] = 100;
+      if (statics.clearance(c) < 0.5 * res * (1.0 - 1e-6)) data[static_cast<size_t>(my) * nx + mx] = 100;
     }
   }
   nav_msgs::msg::OccupancyGrid m;

@@ -53,6 +53,11 @@ class Slam : public veer::Component {
     base_frame_ = p.declare<std::string>("base_frame", "base_link", "The robot's frame.");
     const double period = p.declare<double>("map_publish_period", 2.0, "Map publishing period (s).", FloatingPointRange{0.01, 3600.0});
     tolerance_ = veer::Duration::from_seconds(p.declare<double>("transform_tolerance", 0.1, "Future-dating of map -> odom (s).", FloatingPointRange{0.0, 10.0}));
+    const bool set_initial = p.declare<bool>("set_initial_pose", false, "Put the robot at initial_pose.* in the map at the first scan (else the map starts where odometry is).");
+    const double ix = p.declare<double>("initial_pose.x", 0.0, "The robot's x in the map at the first scan (m).", FloatingPointRange{-1e6, 1e6});
+    const double iy = p.declare<double>("initial_pose.y", 0.0, "... its y (m).", FloatingPointRange{-1e6, 1e6});
+    const double iyaw = p.declare<double>("initial_pose.yaw", 0.0, "... its heading (rad).", FloatingPointRange{-10.0, 10.0});
+    if (set_initial) initial_pose_ = Pose2D{ix, iy, iyaw};
     if (const std::string bad = c.validate(); !bad.empty()) {
       throw veer::ConfigError(node().fqn() + ": " + bad);
     }
@@ -79,8 +84,10 @@ class Slam : public veer::Component {
       return warn(std::string("scan not used, no transform: ") + e.what());
     }
     if (!started_) {
-      // The map frame starts where odometry is: map -> odom is identity until matching moves it.
-      slam_->set_initial_pose(odom_from_base * base_from_laser);
+      // The map frame starts where odometry is (map -> odom is identity until matching moves
+      // it), or with set_initial_pose where the robot is said to be (a known start).
+      slam_->set_initial_pose(initial_pose_ ? *initial_pose_ * base_from_laser
+                                            : odom_from_base * base_from_laser);
       started_ = true;
     }
     veer::slam::LaserScan2D scan;
@@ -119,6 +126,7 @@ class Slam : public veer::Component {
   std::string map_frame_, odom_frame_, base_frame_;
   veer::Duration tolerance_{};
   Pose2D map_from_odom_{};
+  std::optional<Pose2D> initial_pose_;
   std::optional<veer::Time> last_warn_;
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;

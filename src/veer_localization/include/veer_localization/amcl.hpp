@@ -27,6 +27,10 @@ struct AmclConfig {
   int resample_interval{1};        ///< Filter updates between resamplings.
   double recovery_alpha_slow{0.001};  ///< Slow average of the measurement likelihood.
   double recovery_alpha_fast{0.1};    ///< Fast average; random particles when fast < slow.
+  /// Restart both averages at zero after an injection, as nav2_amcl does (one burst of
+  /// random particles a drop); false keeps them going (Probabilistic Robotics, table 8.3):
+  /// random particles keep coming while the fast average stays below the slow one.
+  bool recovery_reset_averages{true};
   DiffDriveNoise noise{};          ///< alpha1..alpha4.
   int max_beams{60};               ///< Beams used a scan, evenly spaced.
   /// "likelihood_field": nav2_amcl's, weight 1 + sum of p^3 over the beams (flat: tolerant of
