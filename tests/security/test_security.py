@@ -6,6 +6,7 @@ Each test leases its own ROS_DOMAIN_ID and makes its keystores for that domain (
 permissions name the domain, as SROS2's) in a temporary directory.
 """
 import os
+import re
 import shutil
 import socket
 import subprocess
@@ -19,8 +20,10 @@ import uuid
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "cli"))
 from veer_test_support import REPO, DomainLease, veer, wait_for  # noqa: E402
 
+# Removed from the test's environment: the security variables (each process gets its own) and
+# shared memory (the capture must see every message on the loopback UDP).
 SECURITY_VARS = ("ROS_SECURITY_KEYSTORE", "ROS_SECURITY_ENABLE", "ROS_SECURITY_STRATEGY",
-                 "ROS_SECURITY_ENCLAVE_OVERRIDE")
+                 "ROS_SECURITY_ENCLAVE_OVERRIDE", "VEER_SHARED_MEMORY")
 
 # /veer/teleop may publish chatter (and what every node needs), subscribe to anything, use and
 # serve any service; it has no permission to publish /cmd_vel.
@@ -326,6 +329,34 @@ class SecurityTest(unittest.TestCase):
         self.assertTrue(wait_for(lambda: "I heard" in self.read(plain), 30), self.read(perm))
         self.assertIn("SECURITY WARNING", self.read(perm))
         self.assertIn("WITHOUT security", self.read(perm))
+
+    def test_secured_launch_reaches_paper_case1_goal(self):
+        world = os.path.join(REPO, "..", "shared", "data", "scenarios", "paper_case1.yaml")
+        if not os.path.isfile(world):
+            self.skipTest("the shared scenario %s is absent" % world)
+        self.make(["create-enclave", self.keystore, "/veer/robot"])
+        self.spawn("paper_case1", ["launch", os.path.join(REPO, "launch-scripts",
+                                                          "paper_case1.launch.yaml"),
+                                   "world:=" + world], self.env("/veer/robot"))
+        operator = self.env("/veer/listener")
+        _, status = self.spawn("status", ["topic", "echo", "/sim/status",
+                                          "veer_msgs/msg/SimulationStatus", "--no-arr",
+                                          "--qos-durability", "transient_local",
+                                          "--qos-reliability", "reliable"], operator)
+        r = veer(["topic", "pub", "/goal_pose", "geometry_msgs/msg/PoseStamped",
+                  "{header: {frame_id: map}, pose: {position: {x: 9.0, y: 3.0}, "
+                  "orientation: {w: 1.0}}}", "--once", "-w", "1", "--max-wait-time-secs", "90"],
+                 operator, timeout=150)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("no subscription matched", r.stderr)
+
+        def ended():
+            return [int(o) for o in re.findall(r"outcome: (\d+)", self.read(status)) if o != "0"]
+        self.assertTrue(wait_for(lambda: ended(), 180, period=0.5),
+                        "the secured run did not end:\n" + self.read(status)[-2000:])
+        self.assertEqual(ended()[0], 1, "not succeeded:\n" + self.read(status)[-2000:])
+        self.assertIn("the robot reached the goal",
+                      self.read(os.path.join(self.tmp, "paper_case1.log")))
 
 
 if __name__ == "__main__":
