@@ -163,3 +163,5 @@ slam:
     laser_max_range: 29.9
     map_size: 60.0
     map_publish_period: 1.0
+    # Wide enough that the goal, 10 m ahead past what the 270-degree laser sees, is on the map.
+    map_publish_margin: 12.0

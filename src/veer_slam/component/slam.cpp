@@ -51,6 +51,7 @@ class Slam : public veer::Component {
     map_frame_ = p.declare<std::string>("map_frame", "map", "The map frame.");
     odom_frame_ = p.declare<std::string>("odom_frame", "odom", "The odometry frame.");
     base_frame_ = p.declare<std::string>("base_frame", "base_link", "The robot's frame.");
+    map_margin_ = p.declare<double>("map_publish_margin", 0.25, "Unknown margin round the known cells in the published map (m): wider lets a goal beyond what was seen lie on the map.", FloatingPointRange{0.0, 1000.0});
     const double period = p.declare<double>("map_publish_period", 2.0, "Map publishing period (s).", FloatingPointRange{0.01, 3600.0});
     tolerance_ = veer::Duration::from_seconds(p.declare<double>("transform_tolerance", 0.1, "Future-dating of map -> odom (s).", FloatingPointRange{0.0, 10.0}));
     const bool set_initial = p.declare<bool>("set_initial_pose", false, "Put the robot at initial_pose.* in the map at the first scan (else the map starts where odometry is).");
@@ -109,7 +110,7 @@ class Slam : public veer::Component {
   void publish_map() {
     if (!map_dirty_) return;
     map_dirty_ = false;
-    map_pub_->publish(conv::to_grid_msg(slam_->occupancy_map(), node().now(), map_frame_));
+    map_pub_->publish(conv::to_grid_msg(slam_->occupancy_map(static_cast<int>(std::lround(map_margin_ / config_.resolution))), node().now(), map_frame_));
   }
 
   // At most one warning a second, on the steady clock.
@@ -127,6 +128,7 @@ class Slam : public veer::Component {
   veer::Duration tolerance_{};
   Pose2D map_from_odom_{};
   std::optional<Pose2D> initial_pose_;
+  double map_margin_{0.25};
   std::optional<veer::Time> last_warn_;
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;

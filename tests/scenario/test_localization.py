@@ -1,0 +1,89 @@
+"""AMCL and SLAM in the simulator, the stack driving on the pose they give (issue 7,
+"Simulation"): localization error against the ground truth, a kidnapped robot, a SLAM run."""
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from test_scenario import PAPER, REPO, ScenarioBase, world  # noqa: E402
+
+AMCL = os.path.join(REPO, "launch-scripts", "scenario_amcl.launch.yaml")
+SLAM = os.path.join(REPO, "launch-scripts", "scenario_slam.launch.yaml")
+LOCALIZATION_KEYS = ["localization_rmse_m", "localization_max_m", "localization_rmse_yaw_rad",
+                     "localization_max_yaw_rad", "kidnap_recovery_s"]
+
+
+def pose_errors(rows):
+    return [(math.hypot(float(r["x_est"]) - float(r["x"]), float(r["y_est"]) - float(r["y"])),
+             abs(math.remainder(float(r["yaw_est"]) - float(r["yaw"]), 2 * math.pi)))
+            for r in rows]
+
+
+class LocalizationTest(ScenarioBase):
+    def paper_case_1(self, *args):
+        world_file = os.path.join(PAPER, "paper_case1.yaml")
+        if not os.path.exists(world_file):
+            self.skipTest("no shared scenarios at " + PAPER)
+        params = [os.path.join(REPO, "params", "robot_paper.yaml"),
+                  os.path.join(REPO, "params", "paper_case1.yaml")]
+        return self.run_world(world_file, "--stack", AMCL, "--params", *params, *args,
+                              timeout=300)
+
+    def test_amcl_from_the_known_start_meets_the_target_on_paper_case_1(self):
+        proc, r, out = self.paper_case_1()
+        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
+        self.assertEqual(r["estimated_pose"], "tf map -> base_link")
+        for key in LOCALIZATION_KEYS:
+            self.assertIn(key, r)
+        self.assertLess(r["localization_rmse_m"], 0.05)
+        self.assertLess(r["localization_rmse_yaw_rad"], 0.05)
+        self.assertIsNone(r["kidnap_recovery_s"], "no kidnapping in this run")
+        # The keys are what trajectory.csv says (every row has AMCL's estimate from tf).
+        errors = pose_errors(self.read_trajectory(out))
+        self.assertAlmostEqual(r["localization_max_m"], max(e for e, _ in errors), places=4)
+        rms = math.sqrt(sum(e * e for e, _ in errors) / len(errors))
+        self.assertAlmostEqual(r["localization_rmse_m"], rms, delta=2e-3)
+        # Not the ground truth in disguise: AMCL is off by something.
+        self.assertGreater(r["localization_max_m"], 1e-3)
+
+    def test_a_kidnapped_robot_recovers_within_10_s(self):
+        # At 5 s the robot, near (2.8, 3.7), is carried 1.1 m up to (3.0, 4.8) and turned.
+        proc, r, out = self.paper_case_1("--kidnap", "5,3.0,4.8,0.0")
+        self.assertIsNotNone(r["kidnap"], proc.stderr[-2000:])
+        self.assertAlmostEqual(r["kidnap"]["teleported_at_s"], 5.0, delta=0.011)
+        rows = self.read_trajectory(out)
+        after = [row for row in rows if float(row["t"]) >= 5.0]
+        self.assertAlmostEqual(float(after[0]["x"]), 3.0, delta=0.05, msg="the truth jumped")
+        self.assertAlmostEqual(float(after[0]["y"]), 4.8, delta=0.05)
+        # Right after the jump the estimate is still where the robot was.
+        self.assertGreater(pose_errors(after[:2])[0][0], 0.5)
+        self.assertIsNotNone(r["kidnap_recovery_s"], "never recovered: " + proc.stderr[-2000:])
+        self.assertLess(r["kidnap_recovery_s"], 10.0)
+        # Recovered for good: every later row within 0.2 m and 0.2 rad.
+        t_rec = 5.0 + r["kidnap_recovery_s"]
+        for e, ey in pose_errors([row for row in after if float(row["t"]) >= t_rec - 1e-6]):
+            self.assertLess(e, 0.2)
+            self.assertLess(ey, 0.2)
+
+    def test_a_refused_kidnapping_is_an_error(self):
+        proc, r, _ = self.paper_case_1("--kidnap", "1,3.0,3.1,0.0")  # into the post at (3, 3.1)
+        self.assertEqual(proc.returncode, 1, proc.stderr[-2000:])
+        self.assertIn("refused", proc.stderr)
+        self.assertIn("obstacle 0", proc.stderr)
+        proc, _, _ = self.paper_case_1("--kidnap", "1,2,3")
+        self.assertNotEqual(proc.returncode, 0)
+        self.assertIn("--kidnap", proc.stderr)
+
+    def test_slam_builds_the_map_the_stack_drives_on(self):
+        proc, r, out = self.run_world(world("busy_room"), "--stack", SLAM, timeout=300)
+        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
+        self.assertEqual(r["estimated_pose"], "tf map -> base_link")
+        self.assertIsNotNone(r["localization_rmse_m"])
+        self.assertLess(r["localization_rmse_m"], 0.1)
+        self.assertLess(r["localization_rmse_yaw_rad"], 0.05)
+        self.assertGreater(r["localization_max_m"], 0.0, "SLAM's pose, not the ground truth")
+
+
+if __name__ == "__main__":
+    unittest.main()
