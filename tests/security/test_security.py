@@ -52,6 +52,90 @@ TELEOP_POLICY = """<?xml version="1.0" encoding="UTF-8"?>
 """
 
 
+def openssl(*args, cwd=None):
+    r = subprocess.run(["openssl"] + list(args), capture_output=True, text=True, cwd=cwd)
+    if r.returncode != 0:
+        raise RuntimeError("openssl %s: %s" % (" ".join(args), r.stderr))
+    return r.stdout
+
+
+def make_sros2_shaped_keystore(root, domain, enclaves):
+    """A keystore shaped as `ros2 security create_keystore` / `create_enclave` make it, made
+    here with plain openssl (not with veer): ONE CA, `sros2CA`, to which identity_ca.* and
+    permissions_ca.* are symlinks; SROS2's governance; permissions with ISO dates carrying a
+    UTC offset, as SROS2 on Jazzy writes them."""
+    for d in ("public", "private", "enclaves"):
+        os.makedirs(os.path.join(root, d))
+    cnf = os.path.join(root, "ca.cnf")
+    with open(cnf, "w") as f:
+        f.write("[req]\ndistinguished_name=dn\nprompt=no\n[dn]\nCN=sros2CA\n"
+                "[ca]\nbasicConstraints=critical,CA:TRUE,pathlen:1\n"
+                "[leaf]\nbasicConstraints=CA:FALSE\n")
+    key, cert = os.path.join(root, "private", "ca.key.pem"), os.path.join(root, "public",
+                                                                          "ca.cert.pem")
+    openssl("genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out", key)
+    openssl("req", "-new", "-x509", "-config", cnf, "-extensions", "ca", "-key", key, "-out",
+            cert, "-days", "3650", "-sha256")
+    for kind in ("identity_ca", "permissions_ca"):
+        os.symlink("ca.cert.pem", os.path.join(root, "public", kind + ".cert.pem"))
+        os.symlink("ca.key.pem", os.path.join(root, "private", kind + ".key.pem"))
+    gov = os.path.join(root, "enclaves", "governance.xml")
+    with open(gov, "w") as f:
+        f.write("""<?xml version="1.0" encoding="UTF-8"?>
+<dds><domain_access_rules><domain_rule>
+ <domains><id>%d</id></domains>
+ <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+ <enable_join_access_control>true</enable_join_access_control>
+ <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
+ <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
+ <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
+ <topic_access_rules><topic_rule>
+  <topic_expression>*</topic_expression>
+  <enable_discovery_protection>true</enable_discovery_protection>
+  <enable_liveliness_protection>true</enable_liveliness_protection>
+  <enable_read_access_control>true</enable_read_access_control>
+  <enable_write_access_control>true</enable_write_access_control>
+  <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+  <data_protection_kind>ENCRYPT</data_protection_kind>
+ </topic_rule></topic_access_rules>
+</domain_rule></domain_access_rules></dds>
+""" % domain)
+    openssl("smime", "-sign", "-text", "-in", gov, "-out", gov[:-3] + "p7s", "-signer", cert,
+            "-inkey", key)
+    for enclave in enclaves:
+        d = os.path.join(root, "enclaves", *enclave.strip("/").split("/"))
+        os.makedirs(d)
+        for link, target in (("identity_ca.cert.pem", "public/identity_ca.cert.pem"),
+                             ("permissions_ca.cert.pem", "public/permissions_ca.cert.pem"),
+                             ("governance.p7s", "enclaves/governance.p7s")):
+            os.symlink(os.path.relpath(os.path.join(root, target), d), os.path.join(d, link))
+        ekey, ecert, csr = (os.path.join(d, n) for n in ("key.pem", "cert.pem", "c.csr"))
+        openssl("genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out",
+                ekey)
+        openssl("req", "-new", "-key", ekey, "-out", csr, "-subj", "/CN=" + enclave.replace(
+            "/", "\\/"))
+        openssl("x509", "-req", "-in", csr, "-CA", cert, "-CAkey", key, "-set_serial", "4711",
+                "-days", "3650", "-sha256", "-extfile", cnf, "-extensions", "leaf", "-out",
+                ecert)
+        os.remove(csr)
+        now = time.time()
+        iso = lambda t: time.strftime("%Y-%m-%dT%H:%M:%S+00:00", time.gmtime(t))  # noqa: E731
+        topics = "".join("<topic>%s</topic>" % t for t in (
+            "ros_discovery_info", "rq/*Request", "rr/*Reply", "rt/*"))
+        perm = os.path.join(d, "permissions.xml")
+        with open(perm, "w") as f:
+            f.write("""<dds><permissions><grant name="%s">
+ <subject_name>CN=%s</subject_name>
+ <validity><not_before>%s</not_before><not_after>%s</not_after></validity>
+ <allow_rule><domains><id>%d</id></domains>
+  <publish><topics>%s</topics></publish><subscribe><topics>%s</topics></subscribe>
+ </allow_rule><default>DENY</default>
+</grant></permissions></dds>
+""" % (enclave, enclave, iso(now - 60), iso(now + 86400 * 365), domain, topics, topics))
+        openssl("smime", "-sign", "-text", "-in", perm, "-out", os.path.join(
+            d, "permissions.p7s"), "-signer", cert, "-inkey", key)
+
+
 class Capture:
     """Every frame on the loopback interface (AF_PACKET, needs root) while running."""
 
@@ -208,6 +292,24 @@ class SecurityTest(unittest.TestCase):
         self.assertIn("<topic>rr/*Reply</topic>", teleop)
         self.assertIn("<topic>ros_discovery_info</topic>", teleop)
         self.assertNotIn("cmd_vel", teleop)
+
+
+    def test_a_keystore_shaped_by_ros2_security_works_unchanged(self):
+        sros2 = os.path.join(self.tmp, "sros2_keystore")
+        make_sros2_shaped_keystore(sros2, self.lease.id, ["/talker", "/listener"])
+        # `veer security create-enclave` into it works through its links too.
+        self.make(["create-enclave", sros2, "/veer/extra"])
+        self.talker(self.env("/talker", keystore=sros2))
+        _, heard = self.listener(self.env("/listener", keystore=sros2), "sros2_listener")
+        _, extra = self.listener(self.env("/veer/extra", keystore=sros2), "extra_listener",
+                                 "extra")
+        for log in (heard, extra):
+            self.assertTrue(wait_for(lambda: "I heard: [Hello World" in self.read(log), 30),
+                            self.read(log))
+        # ...and it is another CA than the test's keystore: no exchange across the two.
+        _, other = self.listener(self.env("/veer/listener"), "other_listener", "other")
+        time.sleep(5)
+        self.assertNotIn("I heard", self.read(other))
 
     def test_secured_pair_communicates_and_strangers_get_nothing(self):
         secured_talker = self.env("/veer/talker")
