@@ -445,6 +445,24 @@ class SecurityTest(unittest.TestCase):
                                           "veer_msgs/msg/SimulationStatus", "--no-arr",
                                           "--qos-durability", "transient_local",
                                           "--qos-reliability", "reliable"], operator)
+
+        def position():
+            r = veer(["topic", "echo", "/odom", "nav_msgs/msg/Odometry", "--once", "--no-arr",
+                      "--timeout", "60"], operator, timeout=90)
+            m = re.search(r"position:\s+x: (\S+)\s+y: (\S+)", r.stdout)
+            self.assertIsNotNone(m, r.stdout + r.stderr)
+            return float(m.group(1)), float(m.group(2))
+
+        # The simulator runs (and would obey /cmd_vel) before any goal; the enclave without a
+        # /cmd_vel grant cannot move it.
+        start = position()
+        denied = veer(["topic", "pub", "/cmd_vel", "geometry_msgs/msg/Twist",
+                       "{linear: {x: 0.5}}", "-r", "10", "-t", "20"], self.env("/veer/teleop"),
+                      timeout=60)
+        self.assertNotEqual(denied.returncode, 0, denied.stdout + denied.stderr)
+        after = position()
+        self.assertAlmostEqual(after[0], start[0], delta=0.01)
+        self.assertAlmostEqual(after[1], start[1], delta=0.01)
         r = veer(["topic", "pub", "/goal_pose", "geometry_msgs/msg/PoseStamped",
                   "{header: {frame_id: map}, pose: {position: {x: 9.0, y: 3.0}, "
                   "orientation: {w: 1.0}}}", "--once", "-w", "1", "--max-wait-time-secs", "90"],
