@@ -13,7 +13,7 @@ VEER_PACKAGES=(
   colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-metadata
   python3-colcon-library-path python3-colcon-bash
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
-  cyclonedds-dev cyclonedds-tools iproute2
+  cyclonedds-dev cyclonedds-tools iproute2 openssl
   python3-matplotlib python3-rosidl
 )
 
