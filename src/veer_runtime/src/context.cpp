@@ -154,6 +154,18 @@ Context::Context(const ContextOptions& options)
 
 void Context::create_participant() {
   auto* factory = dds::DomainParticipantFactory::get_instance();
+  // A user's Fast DDS XML profile (FASTRTPS_DEFAULT_PROFILES_FILE, as rmw_fastrtps honours it):
+  // the factory's default participant profile (transports, QoS) comes from it; a file Fast
+  // DDS cannot load is an error naming it instead of a line in its log.
+  // (Fast DDS 2.9 reads it only in load_profiles(), which create_participant() calls but
+  // get_default_participant_qos() does not: without this the profile's transports were lost.)
+  const auto ok = eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  if ((factory->load_profiles() != ok && !options_.profiles_file.empty()) ||
+      (!options_.profiles_file.empty() && factory->load_XML_profiles_file(options_.profiles_file) != ok)) {
+    throw Error("FASTRTPS_DEFAULT_PROFILES_FILE '" + options_.profiles_file +
+                "' is not a Fast DDS XML profile file that can be loaded (see Fast DDS's log above)");
+  }
+
   dds::DomainParticipantQos pqos = factory->get_default_participant_qos();
   // DDS Security as rcl + rmw_fastrtps: the keystore's enclave directory gives the PKI-DH,
   // Access-Permissions and AES-GCM-GMAC properties; Enforce without credentials throws.
