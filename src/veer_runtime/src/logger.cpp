@@ -68,7 +68,9 @@ void Logger::log(LogLevel level, const std::string& msg, const char* file, const
                  stamp.nanosec(), name_.c_str(), msg.c_str());
   }
   if (context_ != nullptr) {
-    context_->rosout().write(stamp, static_cast<uint8_t>(level), name_, msg, file ? file : "",
+    // /rosout carries system time, as rcutils stamps every log line (even on sim time); the
+    // console shows the node's clock, which is what a simulated run's log wants.
+    context_->rosout().write(Clock::system_now(), static_cast<uint8_t>(level), name_, msg, file ? file : "",
                              function ? function : "", static_cast<uint32_t>(line));
   }
 }
