@@ -14,6 +14,7 @@ VEER_PACKAGES=(
   python3-colcon-library-path python3-colcon-bash
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   cyclonedds-dev cyclonedds-tools iproute2 openssl
+  clang libclang-rt-14-dev
   python3-matplotlib python3-rosidl
 )
 
@@ -36,7 +37,7 @@ veer_install_packages() {
 
 # Where colcon looks for packages: the workspace, and the interop tests (tests/ is a package
 # itself, so colcon would not look below it).
-VEER_BASE_PATHS=(. tests/interop)
+VEER_BASE_PATHS=(. tests/interop tests/fuzz)
 
 veer_build() {
   cd "$VEER_ROOT"
