@@ -270,8 +270,9 @@ class CycloneAgainstTheStack(unittest.TestCase):
             o for o in self.rosout.objects() if o.get("name") == "simulator"])
         self.assertIn(m["level"], (10, 20, 30, 40, 50))
         self.assertTrue(m["msg"])
-        # (The stamp is the node's clock, sim time here; rcl stamps log lines with the system
-        # time. Reported, not asserted: see docs/interop.md.)
+        # rcutils stamps log lines with the system time, also on sim time (the stack here runs
+        # on the simulator's clock, which starts at 0).
+        self.assertGreater(m["stamp"][0], 1_000_000_000, m)
 
     def test_zz_goal_pose_and_initialpose_reach_the_stack(self):
         """Runs last (it sets the robot going)."""
