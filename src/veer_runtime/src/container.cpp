@@ -2,11 +2,15 @@
 
 #include <set>
 
+#include "callback_fault.hpp"
 #include "veer_runtime/error.hpp"
 
 namespace veer {
 
-Container::Container(std::shared_ptr<Context> context) : context_(std::move(context)) {}
+Container::Container(std::shared_ptr<Context> context) : context_(std::move(context)) {
+  // A bad VEER_ON_EXCEPTION stops the start, not the first fault (callback_fault.hpp).
+  detail::on_exception_policy();
+}
 
 Container::~Container() {
   // Instances before libraries: loader_ is destroyed after components_ is cleared.

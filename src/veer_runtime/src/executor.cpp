@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <csignal>
 
+#include "callback_fault.hpp"
 #include "veer_runtime/timer.hpp"
 
 namespace veer {
@@ -61,13 +62,24 @@ std::size_t Executor::run_ready() {
       }
     }
   }
+  // Components' callbacks report their faults with the node's name (node.cpp, subscription.cpp,
+  // service.cpp); this is the last net, for work posted by anything else: one throwing task
+  // never takes the rest of the batch, or the executor, with it.
   for (auto& task : batch) {
-    task();
+    try {
+      task();
+    } catch (...) {
+      detail::report_callback_fault(nullptr, "a task on the executor", std::current_exception());
+    }
     ++ran;
   }
   for (auto& t : timers) {
     if (t->take_if_due()) {
-      t->fire();
+      try {
+        t->fire();
+      } catch (...) {
+        detail::report_callback_fault(nullptr, "a timer", std::current_exception());
+      }
       ++ran;
     }
   }

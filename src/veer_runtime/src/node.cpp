@@ -1,5 +1,7 @@
 #include "veer_runtime/node.hpp"
 
+#include "callback_fault.hpp"
+
 #include <rosgraph_msgs/msg/clock.hpp>
 #include <veer_interfaces/type_registry.hpp>
 
@@ -102,15 +104,30 @@ std::shared_ptr<GenericSubscription> Node::create_generic_subscription(
   return sub;
 }
 
+namespace {
+
+// A timer's callback that reports what it throws with the node's name (callback_fault.hpp).
+std::function<void()> guarded(const Logger& logger, std::function<void()> callback) {
+  return [logger, callback = std::move(callback)] {
+    try {
+      callback();
+    } catch (...) {
+      detail::report_callback_fault(&logger, "a timer", std::current_exception());
+    }
+  };
+}
+
+}  // namespace
+
 std::shared_ptr<Timer> Node::create_timer(Duration period, std::function<void()> callback) {
-  auto t = std::make_shared<Timer>(clock_, period, std::move(callback));
+  auto t = std::make_shared<Timer>(clock_, period, guarded(logger_, std::move(callback)));
   context_->executor().add_timer(t);
   return t;
 }
 
 std::shared_ptr<Timer> Node::create_wall_timer(Duration period, std::function<void()> callback) {
   auto t = std::make_shared<Timer>(Clock(ClockType::Steady, context_->time_source()), period,
-                                   std::move(callback));
+                                   guarded(logger_, std::move(callback)));
   context_->executor().add_timer(t);
   return t;
 }

@@ -1,5 +1,7 @@
 #include "veer_runtime/service.hpp"
 
+#include "callback_fault.hpp"
+
 #include <fastdds/rtps/common/WriteParams.h>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
@@ -155,10 +157,18 @@ void ServiceBase::drain() {
       id.reply_reader_gid = detail::to_gid(related);
     }
     bool replied = false;
-    const bool ok = handle(sample.bytes, id, [&](const void* typed, dds::TopicDataType* support) {
-      send_reply(id, typed, support);
-      replied = true;
-    });
+    bool ok = true;
+    try {
+      ok = handle(sample.bytes, id, [&](const void* typed, dds::TopicDataType* support) {
+        send_reply(id, typed, support);
+        replied = true;
+      });
+    } catch (...) {
+      // No reply: the client's call times out, as with a server that went away.
+      detail::report_callback_fault(&node_.logger(), "the service '" + name_ + "'",
+                                    std::current_exception());
+      continue;
+    }
     if (!ok) {
       VEER_WARN(node_.logger(), "service '" << name_ << "' dropped a malformed request");
     }

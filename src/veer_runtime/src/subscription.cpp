@@ -1,5 +1,7 @@
 #include "veer_runtime/subscription.hpp"
 
+#include "callback_fault.hpp"
+
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -115,7 +117,12 @@ void SubscriptionBase::drain_dds() {
     mi.source_timestamp = Time{info.source_timestamp.to_ns()};
     // Samples of this process's typed writers were already delivered intra-process.
     if (intra_ && context_->intra_process().is_intra_writer(mi.publisher_gid)) continue;
-    handle_serialized(sample.bytes, mi);
+    try {
+      handle_serialized(sample.bytes, mi);
+    } catch (...) {
+      detail::report_callback_fault(&node_.logger(), "the subscription on '" + topic_ + "'",
+                                    std::current_exception());
+    }
   }
 }
 
@@ -146,7 +153,12 @@ void SubscriptionBase::drain_intra() {
     MessageInfo mi;
     mi.publisher_gid = gid;
     mi.intra_process = true;
-    handle_intra(msg, mi);
+    try {
+      handle_intra(msg, mi);
+    } catch (...) {
+      detail::report_callback_fault(&node_.logger(), "the subscription on '" + topic_ + "'",
+                                    std::current_exception());
+    }
   }
 }
 
