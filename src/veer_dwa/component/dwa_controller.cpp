@@ -107,6 +107,16 @@ class DwaController : public veer::Component {
     timer_ = n.create_timer(veer::Duration::from_seconds(config_.control_period), [this] { cycle(); });
   }
 
+  // Shutdown (SIGINT, SIGTERM, unload): a controller that commanded the base leaves it a zero
+  // command, so the robot does not coast on the last one until the base's own timeout.
+  ~DwaController() override {
+    if (!commanded_) return;
+    try {
+      send(0.0, 0.0);
+    } catch (...) {
+    }
+  }
+
  private:
   void declare_parameters() {
     auto& p = node().parameters();
@@ -221,6 +231,24 @@ class DwaController : public veer::Component {
   }
 
   void on_scan(const sensor_msgs::msg::LaserScan& m) {
+    // A scan without one reading in range (all +inf: no return anywhere; all NaN: a blind
+    // laser) is no scan: the robot stops on input_timeout_s as for a silent laser, saying why.
+    std::size_t inf = 0, nan = 0, valid = 0;
+    for (const float r : m.ranges()) {
+      if (std::isnan(r))
+        ++nan;
+      else if (std::isinf(r))
+        ++inf;
+      else if (r >= m.range_min() && r <= m.range_max())
+        ++valid;
+    }
+    if (valid == 0) {
+      scan_problem_ = nan >= inf ? "its " + std::to_string(m.ranges().size()) + " readings are all NaN"
+                                 : "its " + std::to_string(m.ranges().size()) +
+                                       " readings are all +inf or out of range";
+      return;
+    }
+    scan_problem_.clear();
     last_scan_ = node().now();
     if (!track_) return;
     const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
@@ -427,7 +455,11 @@ class DwaController : public veer::Component {
       return stop("no navigation status for " + std::to_string(navigator_timeout_s_) + " s");
     }
     if (age(last_odom_) > input_timeout_s_) return stop("no odometry for " + std::to_string(input_timeout_s_) + " s");
-    if (age(last_scan_) > input_timeout_s_) return stop("no scan for " + std::to_string(input_timeout_s_) + " s");
+    if (age(last_scan_) > input_timeout_s_) {
+      return stop(scan_problem_.empty()
+                      ? "no scan for " + std::to_string(input_timeout_s_) + " s"
+                      : "no valid scan for " + std::to_string(input_timeout_s_) + " s: " + scan_problem_);
+    }
     const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
     if (!view || view->empty()) return stop("no local costmap '" + costmap_name_ + "'");
     if (!dwa_) {
@@ -532,7 +564,10 @@ class DwaController : public veer::Component {
     return true;
   }
 
-  void send(double v, double w) { cmd_->publish(v, w); }
+  void send(double v, double w) {
+    cmd_->publish(v, w);
+    commanded_ = true;
+  }
 
 
   void publish_diagnostics(const veer::dwa::DwaResult& r, double ms, const std::string& reason) {
@@ -623,6 +658,8 @@ class DwaController : public veer::Component {
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;
   std::optional<veer::Time> last_odom_, last_scan_, last_warn_;
+  std::string scan_problem_;  // why the latest scan was no scan, or empty
+  bool commanded_{false};
   std::string last_warning_;
   bool track_{true};
   veer::dwa::TrackerConfig tracker_config_;
