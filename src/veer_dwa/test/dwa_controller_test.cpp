@@ -2,6 +2,9 @@
 // input is missing or stale, and drives once everything is there.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <geometry_msgs/msg/twist.hpp>
 #include <nav_msgs/msg/odometry.hpp>
@@ -61,6 +64,12 @@ struct Rig {
         s.header().stamp().sec(t.sec());
         s.header().stamp().nanosec(t.nanosec());
         s.header().frame_id("base_link");
+        s.range_min(0.1f);
+        s.range_max(10.0f);
+        s.ranges(std::vector<float>(8, scan_range));
+        s.angle_min(0.0f);
+        s.angle_increment(0.5f);
+        s.angle_max(3.5f);
         scan->publish(s);
         veer::StampedTransform a{t, "map", "odom", Eigen::Isometry3d::Identity()};
         veer::StampedTransform b{t, "odom", "base_link", Eigen::Isometry3d::Identity()};
@@ -93,6 +102,7 @@ struct Rig {
   std::unique_ptr<veer::TransformBroadcaster> tf;
   int commands{0};
   double last_v{-1.0};
+  float scan_range{5.0f};  // every beam of the fed scans
   std::string reason;
 };
 
@@ -124,6 +134,26 @@ TEST(DwaController, StopsAndSaysWhyWhenInputsAreMissingOrStale) {
   rig.advance(0.8, false);
   EXPECT_EQ(rig.last_v, 0.0);
   EXPECT_NE(rig.reason.find("no odometry"), std::string::npos) << rig.reason;
+}
+
+TEST(DwaController, AScanOfOnlyInfOrNaNIsNoScanAndStopsTheRobotUntilValidScansReturn) {
+  Rig rig;
+  rig.offer_costmap();
+  send_goal(rig, 2.0);
+  rig.advance(0.5, true);
+  ASSERT_GT(rig.last_v, 0.0);
+  for (const float bad : {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()}) {
+    rig.scan_range = bad;
+    rig.advance(0.8, true);  // past input_timeout_s (0.5 s)
+    EXPECT_EQ(rig.last_v, 0.0);
+    EXPECT_NE(rig.reason.find("no valid scan"), std::string::npos) << rig.reason;
+    EXPECT_NE(rig.reason.find(std::isnan(bad) ? "all NaN" : "all +inf"), std::string::npos)
+        << rig.reason;
+    rig.scan_range = 5.0f;  // the data returns: it drives on
+    rig.advance(0.5, true);
+    EXPECT_GT(rig.last_v, 0.0);
+    EXPECT_EQ(rig.reason, "");
+  }
 }
 
 }  // namespace
