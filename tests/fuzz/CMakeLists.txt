@@ -77,7 +77,7 @@ veer_fuzz_harness(fuzz_launch harness/fuzz_launch.cpp SOURCES ${LAUNCH_SOURCES}
   INCLUDES ${RT} LIBS veer_runtime::veer_runtime)
 veer_fuzz_harness(fuzz_carmen harness/fuzz_carmen.cpp
   SOURCES ${VEER_REPO}/src/veer_localization/src/carmen_log.cpp
-  LIBS veer_localization::veer_localization)
+  LIBS veer_localization::veer_localization z)
 veer_fuzz_harness(fuzz_map harness/fuzz_map.cpp
   SOURCES ${VEER_REPO}/src/veer_localization/src/map_io.cpp
   LIBS veer_localization::veer_localization yaml-cpp)

@@ -1,12 +1,15 @@
 // ParameterFile: reading ROS 2 parameter YAML into node sections of typed overrides.
 #include "veer_runtime/parameter_file.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <sstream>
+#include <vector>
 
 #include "parameter_file_text.hpp"
 #include "veer_runtime/error.hpp"
@@ -20,6 +23,33 @@ int line_of(const YAML::Node& node) {
   const int line = node.Mark().line;
   return line >= 0 ? line + 1 : 0;
 }
+
+// Records where the root node of each document starts. Used instead of YAML::LoadAll, which
+// in yaml-cpp 0.7 loops forever, allocating, on some malformed input (e.g. a stray ',' after
+// a flow sequence; fixed upstream by jbeder/yaml-cpp#1319): only two documents are ever read.
+class RootMarks : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> roots;
+  void OnDocumentStart(const YAML::Mark&) override { in_root_ = true; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { root(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { root(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override { root(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override { root(m); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override { root(m); }
+  void OnMapEnd() override {}
+
+ private:
+  void root(const YAML::Mark& m) {
+    if (in_root_) roots.push_back(m);
+    in_root_ = false;
+  }
+  bool in_root_{false};
+};
 
 bool is_name_token(const std::string& token) {
   if (token.empty()) return false;
@@ -107,19 +137,24 @@ ParameterFile ParameterFile::load(const std::string& path) {
 
 ParameterFile ParameterFile::parse(const std::string& text, const std::string& name_for_errors) {
   const std::string& file = name_for_errors;
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    RootMarks marks;
+    int documents = 0;
+    while (documents < 2 && parser.HandleNextDocument(marks)) ++documents;
+    if (documents > 1) {
+      const int line = marks.roots.size() > 1 && marks.roots[1].line >= 0 ? marks.roots[1].line + 1 : 0;
+      throw ConfigError(file, line, "", "a parameter file holds one YAML document");
+    }
+    if (documents == 1) root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
   }
-  if (documents.size() > 1) {
-    throw ConfigError(file, line_of(documents[1]), "", "a parameter file holds one YAML document");
-  }
-  if (documents.empty() || documents[0].IsNull()) {
+  if (!root || root.IsNull()) {
     throw ConfigError(file, 0, "", "the file is empty: expected '<node>: {ros__parameters: ...}'");
   }
-  const YAML::Node& root = documents[0];
   if (!root.IsMap()) {
     throw ConfigError(file, line_of(root), "",
                       "the top level must map node names to '{ros__parameters: ...}'");
