@@ -324,9 +324,18 @@ class SecurityTest(unittest.TestCase):
         _, plain = self.listener(self.env(None), "listener_plain", "intruder")
         _, foreign = self.listener(self.env("/veer/listener", keystore=self.foreign),
                                    "listener_foreign", "intruder")
+        # Each intruder side first sees its own kind (the tool works there; between two
+        # participants of the foreign CA the handshake can take a while on a loaded machine)...
+        seen_plain, seen_foreign = set(), set()
+        for seen, env in ((seen_plain, self.env(None)),
+                          (seen_foreign, self.env("/veer/listener", keystore=self.foreign))):
+            def sees_intruder(seen=seen, env=env):
+                seen.update(self.nodes(env))
+                return "/intruder" in seen
+            wait_for(sees_intruder, 60, period=0.5)
+        # ...then, for 8 s more, never the secured pair.
         heard_before = self.read(ok).count("I heard")
         deadline = time.monotonic() + 8
-        seen_plain, seen_foreign = set(), set()
         while time.monotonic() < deadline:
             seen_plain.update(self.nodes(self.env(None)))
             seen_foreign.update(self.nodes(self.env("/veer/listener", keystore=self.foreign)))

@@ -11,6 +11,7 @@ live stack in test_cyclone_interop.py (and again here for ros_discovery_info's b
 """
 import os
 import struct
+import time
 import unittest
 
 import interop_support as s
@@ -159,23 +160,40 @@ class WireBytes(unittest.TestCase):
         self.addCleanup(raw.stop)
         dec = s.probe_stream(["discovery"], self.env, timeout=60)
         self.addCleanup(dec.stop)
-        snap = dec.wait_for(lambda o: any(n["name"] == "talker" and n["writers"]
-                                          for n in o["nodes"]), 60)
-        self.assertIsNotNone(snap)
-        node = next(n for n in snap["nodes"] if n["name"] == "talker")
-        c = Cdr()
-        c.b += bytes.fromhex(snap["gid"])
-        c.u32(1).string("/").string("talker")
-        c.u32(len(node["readers"]))
-        for g in node["readers"]:
-            c.b += bytes.fromhex(g)
-        c.u32(len(node["writers"]))
-        for g in node["writers"]:
-            c.b += bytes.fromhex(g)
-        want = c.payload()
-        got = raw.find(lambda o: bytes.fromhex(o["hex"])[:len(want)] == want, 60)
-        self.assertIsNotNone(got, "no ros_discovery_info sample with the layout %s; got %s" % (
-            want.hex(), [o["hex"] for o in raw.objects()]))
+        # The node's endpoints appear one by one and ros_discovery_info is republished on each
+        # change; the raw reader (transient local, keep last 1) may join after a state the
+        # decoding one saw. So: some decoded state of the talker must match some raw sample.
+        def layout(snap):
+            node = next(n for n in snap["nodes"] if n["name"] == "talker")
+            c = Cdr()
+            c.b += bytes.fromhex(snap["gid"])
+            c.u32(1).string("/").string("talker")
+            c.u32(len(node["readers"]))
+            for g in node["readers"]:
+                c.b += bytes.fromhex(g)
+            c.u32(len(node["writers"]))
+            for g in node["writers"]:
+                c.b += bytes.fromhex(g)
+            return c.payload()
+
+        def talker_states():
+            return [o for o in dec.objects()
+                    if isinstance(o, dict) and any(n.get("name") == "talker" and n.get("writers")
+                                                   for n in o.get("nodes", []))]
+
+        snap, got = None, None
+        deadline = time.monotonic() + 60
+        while got is None and time.monotonic() < deadline:
+            raws = [bytes.fromhex(o["hex"]) for o in raw.objects() if isinstance(o, dict) and "hex" in o]
+            for state in talker_states():
+                want = layout(state)
+                if any(r[:len(want)] == want for r in raws):
+                    snap, got = state, want
+                    break
+            time.sleep(0.2)
+        self.assertIsNotNone(got, "no ros_discovery_info sample with the layout of a decoded state; "
+                             "decoded %s; raw %s" % ([layout(t).hex() for t in talker_states()],
+                                                     [o.get("hex") for o in raw.objects()]))
         self.assertEqual(snap["gid"][24:], "000001c1")
 
 
