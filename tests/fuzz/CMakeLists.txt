@@ -112,7 +112,10 @@ if(BUILD_TESTING)
       string(REGEX REPLACE "^fuzz_" "" dir ${t})
     endif()
     add_test(NAME ${t} COMMAND ${t} ${FUZZ_ARGS} ${CORPUS}/${dir})
-    set_tests_properties(${t} PROPERTIES TIMEOUT 120 ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
+    # A handler that throws is caught by the executor and only logged; VEER_ON_EXCEPTION=exit
+    # makes it end the process with a failure status instead, so the test fails.
+    set_tests_properties(${t} PROPERTIES TIMEOUT 120
+      ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR};VEER_ON_EXCEPTION=exit")
   endforeach()
   # The seeds of every type as veer_interfaces has them now (the committed ones may predate a
   # new type): generated, then run through the generic codec.
