@@ -10,13 +10,14 @@ REPO = os.environ.get("VEER_REPO_ROOT", os.path.join(os.path.dirname(__file__), 
 
 
 class DomainLease:
-    """Locks one DDS domain id (as veer_runtime/testing.hpp does) for this test's processes."""
+    """Locks one DDS domain id in [lowest, lowest + count) (a lock file per id, as
+    veer_runtime/testing.hpp does) for this test's processes."""
 
-    def __init__(self):
-        first = random.randrange(100)
+    def __init__(self, lowest=100, count=100):
+        first = random.randrange(count)
         self.fd = None
-        for i in range(100):
-            domain = 100 + (first + i) % 100
+        for i in range(count):
+            domain = lowest + (first + i) % count
             path = os.path.join(tempfile.gettempdir(), "veer-test-domain-%d.lock" % domain)
             fd = os.open(path, os.O_CREAT | os.O_RDWR, 0o666)
             try:

@@ -46,6 +46,10 @@ namespace K = veer_msgs::msg;
 
 namespace {
 
+// How far a plan's end may be from the goal (m): the planner may move a blocked goal within
+// its goal_tolerance (0.5 m).
+constexpr double kPlanGoalSlack = 1.0;
+
 uint8_t to_msg(State s) {
   switch (s) {
     case State::kIdle: return K::NavigationStatus_Constants::IDLE;
@@ -274,14 +278,11 @@ class Navigator : public veer::Component {
     // A plan for another goal (an old request still on its way) does not count.
     const auto& g = *nav_->goal();
     const veer::Time stamp = veer::Time::from_msg(m.header().stamp().sec(), m.header().stamp().nanosec());
-    if (stamp < goal_accepted_ || (path.back() - Eigen::Vector2d(g.x, g.y)).norm() > plan_goal_slack()) return;
+    if (stamp < goal_accepted_ || (path.back() - Eigen::Vector2d(g.x, g.y)).norm() > kPlanGoalSlack) return;
     plan_ = std::move(path);
     nav_->on_plan(now_s());
     tick();
   }
-
-  // How far a plan's end may be from the goal (the planner may move a blocked goal).
-  double plan_goal_slack() const { return 1.0; }
 
   // ------------------------------------------------------------------ the cycle
 

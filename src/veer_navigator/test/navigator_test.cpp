@@ -30,6 +30,15 @@ struct Robot {
   }
 };
 
+// Follows a plan to `goal` from the origin and stands still there until, at 1.5 s, the first
+// recovery starts (with progress_time 1 s).
+void stall_into_recovery(Navigator& nav, const Goal& goal) {
+  nav.start(goal, 0.0);
+  nav.on_plan(0.0);
+  nav.step(0.0, Pose2D{}, kFree);
+  nav.step(1.5, Pose2D{}, kFree);
+}
+
 TEST(Navigator, PlansThenFollowsThenSucceeds) {
   Navigator nav(NavigatorConfig{});
   EXPECT_EQ(nav.state(), State::kIdle);
@@ -176,10 +185,7 @@ TEST(Navigator, RecoveryMotionsStopBeforeAnObstacle) {
   c.recoveries = {Recovery::kBackUp};
   c.progress_time = 1.0;
   Navigator nav(c);
-  nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
-  nav.on_plan(0.0);
-  nav.step(0.0, Pose2D{}, kFree);
-  nav.step(1.5, Pose2D{}, kFree);
+  stall_into_recovery(nav, Goal{5.0, 0.0, std::nullopt});
   ASSERT_EQ(nav.state(), State::kRecovering);
   // A wall 0.15 m behind the robot's centre (clearance from its centre).
   const veer::nav::ClearanceCheck wall_behind = [](const Pose2D& p) { return p.x + 0.15; };
@@ -206,10 +212,7 @@ TEST(Navigator, ASqueezedRobotMayBackAwayFromAnObstacleButNotIntoOne) {
   c.progress_time = 1.0;
   for (const double side : {+1.0, -1.0}) {
     Navigator nav(c);
-    nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
-    nav.on_plan(0.0);
-    nav.step(0.0, Pose2D{}, kFree);
-    nav.step(1.5, Pose2D{}, kFree);
+    stall_into_recovery(nav, Goal{5.0, 0.0, std::nullopt});
     // 2 cm from an obstacle: in front (side +1, backing up gains clearance) or behind.
     const veer::nav::ClearanceCheck tight = [side](const Pose2D& p) { return 0.02 - side * p.x; };
     const auto out = nav.step(1.55, Pose2D{}, tight);
@@ -229,10 +232,7 @@ TEST(Navigator, RotateTurnsTheOtherWayWhenOnlyThatIsFree) {
   c.recoveries = {Recovery::kRotate};
   c.progress_time = 1.0;
   Navigator nav(c);
-  nav.start(Goal{0.0, 5.0, std::nullopt}, 0.0);  // to the left
-  nav.on_plan(0.0);
-  nav.step(0.0, Pose2D{}, kFree);
-  nav.step(1.5, Pose2D{}, kFree);
+  stall_into_recovery(nav, Goal{0.0, 5.0, std::nullopt});  // to the left
   // Turning left loses clearance below the threshold; turning right gains it.
   const veer::nav::ClearanceCheck left_blocked = [](const Pose2D& p) { return 0.03 - p.yaw; };
   const auto out = nav.step(1.55, Pose2D{}, left_blocked);
@@ -245,10 +245,7 @@ TEST(Navigator, RotateTurnsTowardsTheGoalWithinItsSpeed) {
   c.recoveries = {Recovery::kRotate};
   c.progress_time = 1.0;
   Navigator nav(c);
-  nav.start(Goal{0.0, -5.0, std::nullopt}, 0.0);  // to the robot's right
-  nav.on_plan(0.0);
-  nav.step(0.0, Pose2D{}, kFree);
-  nav.step(1.5, Pose2D{}, kFree);
+  stall_into_recovery(nav, Goal{0.0, -5.0, std::nullopt});  // to the robot's right
   const auto out = nav.step(1.55, Pose2D{}, kFree);
   ASSERT_TRUE(out.cmd);
   EXPECT_DOUBLE_EQ(out.cmd->w, -c.rotate_speed);
@@ -261,10 +258,7 @@ TEST(Navigator, AMotionRecoveryWithoutAPoseWaitsThenTimesOut) {
   c.progress_time = 1.0;
   c.recovery_timeout = 3.0;
   Navigator nav(c);
-  nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
-  nav.on_plan(0.0);
-  nav.step(0.0, Pose2D{}, kFree);
-  nav.step(1.5, Pose2D{}, kFree);
+  stall_into_recovery(nav, Goal{5.0, 0.0, std::nullopt});
   ASSERT_EQ(nav.state(), State::kRecovering);
   auto out = nav.step(2.0, std::nullopt, kFree);
   ASSERT_TRUE(out.cmd);
@@ -300,10 +294,7 @@ TEST(Navigator, CancelStopsAndARunningMotionGetsAZeroCommand) {
   c.recoveries = {Recovery::kRotate};
   c.progress_time = 1.0;
   Navigator nav(c);
-  nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
-  nav.on_plan(0.0);
-  nav.step(0.0, Pose2D{}, kFree);
-  nav.step(1.5, Pose2D{}, kFree);
+  stall_into_recovery(nav, Goal{5.0, 0.0, std::nullopt});
   ASSERT_TRUE(nav.step(1.55, Pose2D{}, kFree).cmd);
   nav.cancel("cancelled", 1.6);
   EXPECT_EQ(nav.state(), State::kStopped);

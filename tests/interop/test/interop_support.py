@@ -1,12 +1,11 @@
 """Helpers of the interop tests: a DDS domain of one's own, processes, the Cyclone probe."""
-import fcntl
 import json
 import os
 import queue
-import random
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -16,6 +15,9 @@ REPO = os.path.abspath(os.environ.get("VEER_REPO_ROOT", os.path.join(HERE, "..",
 SHARED = os.path.abspath(os.path.join(REPO, "..", "shared"))
 PROBE = os.environ.get("VEER_CYCLONE_PROBE", "")
 LAUNCH_DIR = os.path.join(HERE, "..", "launch")
+
+sys.path.insert(0, os.path.join(REPO, "tests", "cli"))
+from veer_test_support import DomainLease as _CliDomainLease  # noqa: E402
 
 
 def probe_missing():
@@ -28,32 +30,10 @@ def probe_missing():
     return None
 
 
-class DomainLease:
-    """Locks one DDS domain id in 150..230, with the lock files of tests/cli's DomainLease and
-    veer_runtime/testing.hpp, so that concurrent test runs never share a domain."""
-
-    def __init__(self):
-        first = random.randrange(81)
-        self.fd = None
-        for i in range(81):
-            domain = 150 + (first + i) % 81
-            path = os.path.join(tempfile.gettempdir(), "veer-test-domain-%d.lock" % domain)
-            fd = os.open(path, os.O_CREAT | os.O_RDWR, 0o666)
-            try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except OSError:
-                os.close(fd)
-                continue
-            self.fd, self.id = fd, domain
-            break
-        if self.fd is None:
-            raise RuntimeError("no free DDS domain id in 150..230")
-
-    def release(self):
-        if self.fd is not None:
-            fcntl.flock(self.fd, fcntl.LOCK_UN)
-            os.close(self.fd)
-            self.fd = None
+def DomainLease():
+    """A domain id in 150..230 (tests/cli's DomainLease: the same lock files as
+    veer_runtime/testing.hpp, so concurrent test runs never share a domain)."""
+    return _CliDomainLease(lowest=150, count=81)
 
 
 def localhost_env(domain):
