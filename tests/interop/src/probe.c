@@ -36,6 +36,7 @@
 #include "dds/ddsi/ddsi_serdata.h"
 
 #include "builtin_interfaces/msg/Time.h"
+#include "geometry_msgs/msg/PoseArray.h"
 #include "geometry_msgs/msg/PoseStamped.h"
 #include "geometry_msgs/msg/PoseWithCovarianceStamped.h"
 #include "geometry_msgs/msg/Twist.h"
@@ -207,6 +208,32 @@ static void print_pose_cov(const void *s) {
   printf("}\n");
 }
 
+/* A particle cloud: its size, the mean position and heading (circular mean) and the standard
+ * deviation of x and y. */
+static void print_pose_array(const void *s) {
+  const geometry_msgs_msg_PoseArray *m = s;
+  const uint32_t n = m->poses._length;
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sc = 0, ss = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    const geometry_msgs_msg_Pose *p = &m->poses._buffer[i];
+    const double yaw = yaw_of(&p->orientation);
+    sx += p->position.x; sy += p->position.y;
+    sxx += p->position.x * p->position.x; syy += p->position.y * p->position.y;
+    sc += cos(yaw); ss += sin(yaw);
+  }
+  putchar('{'); print_header(&m->header);
+  printf(",\"n_poses\":%" PRIu32, n);
+  if (n > 0) {
+    const double mx = sx / n, my = sy / n;
+    printf(",\"mean_x\":"); json_num(mx);
+    printf(",\"mean_y\":"); json_num(my);
+    printf(",\"mean_yaw\":"); json_num(atan2(ss, sc));
+    printf(",\"std_x\":"); json_num(sqrt(fmax(0.0, sxx / n - mx * mx)));
+    printf(",\"std_y\":"); json_num(sqrt(fmax(0.0, syy / n - my * my)));
+  }
+  printf("}\n");
+}
+
 static void print_status(const void *s) {
   const veer_msgs_msg_SimulationStatus *m = s;
   putchar('{'); print_header(&m->header);
@@ -246,6 +273,7 @@ static void print_tf(const void *s) {
     printf(",\"child_frame_id\":"); json_str(t->child_frame_id);
     printf(",\"x\":"); json_num(t->transform.translation.x);
     printf(",\"y\":"); json_num(t->transform.translation.y);
+    printf(",\"yaw\":"); json_num(yaw_of(&t->transform.rotation));
     putchar('}');
   }
   printf("]}\n");
@@ -295,6 +323,7 @@ static const type_entry TYPES[] = {
   {"geometry_msgs/msg/PoseStamped", &geometry_msgs_msg_PoseStamped_desc, print_pose_stamped},
   {"geometry_msgs/msg/PoseWithCovarianceStamped",
    &geometry_msgs_msg_PoseWithCovarianceStamped_desc, print_pose_cov},
+  {"geometry_msgs/msg/PoseArray", &geometry_msgs_msg_PoseArray_desc, print_pose_array},
   {"sensor_msgs/msg/LaserScan", &sensor_msgs_msg_LaserScan_desc, print_scan},
   {"nav_msgs/msg/OccupancyGrid", &nav_msgs_msg_OccupancyGrid_desc, print_grid},
   {"nav_msgs/msg/Path", &nav_msgs_msg_Path_desc, print_path},

@@ -274,8 +274,8 @@ class CycloneAgainstTheStack(unittest.TestCase):
         # on the simulator's clock, which starts at 0).
         self.assertGreater(m["stamp"][0], 1_000_000_000, m)
 
-    def test_zz_goal_pose_and_initialpose_reach_the_stack(self):
-        """Runs last (it sets the robot going)."""
+    def test_zz_goal_pose_moves_the_robot(self):
+        """Runs last (it sets the robot going). /initialpose: test_cyclone_amcl.py."""
         plan = s.probe_stream(["echo", "/plan", "nav_msgs/msg/Path"], self.env, timeout=120)
         cmd = s.probe_stream(["echo", "/cmd_vel", "geometry_msgs/msg/Twist"], self.env,
                              timeout=120)
@@ -302,27 +302,6 @@ class CycloneAgainstTheStack(unittest.TestCase):
         moved = odom.wait_for(lambda o: math.hypot(o["x"] - start["x"], o["y"] - start["y"]) > 0.5,
                               60)
         self.assertIsNotNone(moved, "the robot did not move")
-
-        # Nothing in this stack subscribes to /initialpose yet (AMCL will); a Veer reader
-        # (veer topic echo, Fast DDS) must decode what Cyclone publishes.
-        echo = s.Proc(["veer", "topic", "echo", "/initialpose",
-                       "geometry_msgs/msg/PoseWithCovarianceStamped", "--once",
-                       "--timeout", "60"], self.env, name="veer topic echo")
-        self.addCleanup(echo.stop)
-        # Published every 0.5 s until the echo has one (whoever else reads /initialpose).
-        rc, objs, err = s.probe(["pub", "/initialpose",
-                                 "geometry_msgs/msg/PoseWithCovarianceStamped", "1.5", "2.5",
-                                 "0.5", "--frame", "map", "--readers", "1", "--repeat", "20"],
-                                self.env, timeout=60)
-        self.assertEqual(rc, 0, err + str(objs))
-        echo.p.wait(timeout=70)
-        out = echo.output()
-        self.assertEqual(echo.p.returncode, 0, out)
-        self.assertIn("frame_id: map", out)
-        self.assertIn("x: 1.5", out)
-        self.assertIn("y: 2.5", out)
-        self.assertIn("w: %s" % repr(math.cos(0.25)), out)
-        self.assertIn("- 0.0685", out)  # covariance[35]
 
 
 if __name__ == "__main__":
