@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Builds the whole workspace with gcc's AddressSanitizer and UndefinedBehaviorSanitizer into
+# build-asan/ and install-asan/ (build/ and install/ are not touched) and runs every test there
+# (docs/sanitizers.md). Any sanitizer report fails the run: UBSan aborts at the first report
+# (-fno-sanitize-recover=undefined, halt_on_error=1), ASan at its first error, and because a
+# report in a child process of a system test (a `veer launch` the test stops) does not always
+# reach the test's verdict, every report is also written to log-asan/reports/ and the script
+# fails if any is there.
+#
+#   scripts/sanitize.sh            build, then test
+#   scripts/sanitize.sh build      build only
+#   scripts/sanitize.sh test       test only (after a build)
+#   VEER_SANITIZE_CTEST_ARGS='-R cdr' scripts/sanitize.sh test    a subset of the tests
+#
+# Long (more than an hour on 2 cores): run it under `nice -n 10`.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
+cd "$VEER_ROOT"
+export PATH="/usr/bin:$PATH"
+what="${1:-all}"
+
+BUILD_BASE=build-asan
+INSTALL_BASE=install-asan
+LOG_BASE=log-asan
+REPORTS="$VEER_ROOT/$LOG_BASE/reports"
+SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+
+if [ "$what" = all ] || [ "$what" = build ]; then
+  veer_install_packages
+  colcon --log-base "$LOG_BASE" build --base-paths "${VEER_BASE_PATHS[@]}" \
+    --build-base "$BUILD_BASE" --install-base "$INSTALL_BASE" \
+    --parallel-workers "${VEER_BUILD_JOBS:-1}" --event-handlers console_cohesion+ \
+    --cmake-args -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      "-DCMAKE_C_FLAGS=$SAN" "-DCMAKE_CXX_FLAGS=$SAN" \
+      "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
+      "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" \
+      "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined"
+fi
+
+if [ "$what" = all ] || [ "$what" = test ]; then
+  rm -rf "$REPORTS"
+  mkdir -p "$REPORTS"
+  set +u
+  # shellcheck disable=SC1091
+  source "$VEER_ROOT/$INSTALL_BASE/setup.bash"
+  set -u
+  # halt_on_error: the first report ends the process with a failure status. Leaks are checked
+  # at exit (detect_leaks=1), with the suppressions of scripts/lsan.supp (each one explained
+  # there). log_path: every report is also a file in $REPORTS (<name>.<pid>).
+  export ASAN_OPTIONS="halt_on_error=1:abort_on_error=0:exitcode=86:detect_leaks=1:detect_stack_use_after_return=0:check_initialization_order=1:log_path=$REPORTS/asan"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87:log_path=$REPORTS/ubsan"
+  export LSAN_OPTIONS="suppressions=$VEER_ROOT/scripts/lsan.supp:print_suppressions=0"
+  set +e
+  # shellcheck disable=SC2086
+  colcon --log-base "$LOG_BASE" test --base-paths "${VEER_BASE_PATHS[@]}" \
+    --build-base "$BUILD_BASE" --install-base "$INSTALL_BASE" \
+    --test-result-base "$BUILD_BASE" --parallel-workers 1 \
+    --event-handlers console_cohesion+ --ctest-args --output-on-failure -j1 \
+    ${VEER_SANITIZE_CTEST_ARGS:-}
+  test_rc=$?
+  set -e
+  colcon test-result --test-result-base "$BUILD_BASE" --verbose || true
+  summary=$(colcon test-result --test-result-base "$BUILD_BASE" --all 2>&1 | tail -n 1)
+  echo "$summary"
+  reports=$(find "$REPORTS" -type f | sort)
+  if [ -n "$reports" ]; then
+    echo "veer: sanitizer reports:"
+    for r in $reports; do
+      echo "== $r"
+      head -n 40 "$r"
+    done
+    exit 1
+  fi
+  if [ "$test_rc" -ne 0 ] || ! echo "$summary" | grep -q " 0 errors, 0 failures"; then
+    echo "veer: tests failed under the sanitizers (no sanitizer report file)"
+    exit 1
+  fi
+  echo "veer: every test passed under ASan and UBSan, no sanitizer report"
+fi
