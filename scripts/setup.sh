@@ -37,7 +37,7 @@ veer_install_packages() {
 
 # Where colcon looks for packages: the workspace, and the interop tests (tests/ is a package
 # itself, so colcon would not look below it).
-VEER_BASE_PATHS=(. tests/interop tests/fuzz)
+VEER_BASE_PATHS=(. tests/interop tests/fuzz tests/fault_injection)
 
 veer_build() {
   cd "$VEER_ROOT"

@@ -13,6 +13,7 @@
   <test_depend>veer_planner</test_depend>
   <test_depend>veer_dwa</test_depend>
   <test_depend>veer_navigator</test_depend>
+  <test_depend>veer_fault_injection</test_depend>
   <export>
     <build_type>cmake</build_type>
   </export>
