@@ -1,10 +1,12 @@
-"""Faults (issue 9): the controller killed and restarted mid-run, and clean shutdown.
+"""Faults (issue 9): the controller or the localization killed and restarted mid-run, and
+clean shutdown.
 
-The stack is split in two processes (launch/base.launch.yaml: simulator, global costmap,
-planner, navigator; launch/controller.launch.yaml: local costmap and DWA controller), in real
-time on sim time. Timing is asserted only as "within the timeout plus generous slack", in
-sim time read from the messages' stamps.
+The stack is split in processes (launch/base.launch.yaml: simulator, global costmap, planner,
+navigator; launch/controller.launch.yaml: local costmap and DWA controller; with AMCL,
+launch/amcl.launch.yaml), in real time on sim time. Timing is asserted only as "within the
+timeout plus generous slack", in sim time read from the messages' stamps.
 """
+import math
 import os
 import re
 import signal
@@ -21,6 +23,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 WORLD = os.path.join(REPO, "tests", "cli", "worlds", "nav_room.yaml")
 BASE = os.path.join(HERE, "launch", "base.launch.yaml")
 CONTROLLER = os.path.join(HERE, "launch", "controller.launch.yaml")
+AMCL = os.path.join(HERE, "launch", "amcl.launch.yaml")
 CMD_TIMEOUT_S = 0.5   # robot.cmd_timeout_s of the simulator (params/robot_paper.yaml)
 MAX_V, MAX_DEC_V = 0.6, 0.3
 # Braking starts within the cmd_vel timeout and ends v/dec later; slack for a loaded machine.
@@ -91,17 +94,26 @@ def twists(text):
     return out
 
 
-class ControllerProcessFaults(unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        cls.domain = DomainLease()
-        cls.env = cls.domain.env
-        cls.shm_before = shm_files()
-        cls.procs = []
-        cls.base = cls.spawn(["veer", "launch", BASE, "world:=" + WORLD])
-        cls.controller = cls.spawn(["veer", "launch", CONTROLLER])
-        cls.truth = cls.spawn(["veer", "topic", "echo", "/sim/ground_truth", "--no-arr",
-                               "--discovery-timeout", "30"])
+def poses(text):
+    """(sim time s, x, y, yaw) of each echoed nav_msgs/Odometry."""
+    out = []
+    for block in text.split("---"):
+        t = re.search(r"sec: (\d+)\s+nanosec: (\d+)", block)
+        p = re.search(r"position:\s+x: (\S+)\s+y: (\S+)", block)
+        q = re.search(r"orientation:\s+x: \S+\s+y: \S+\s+z: (\S+)\s+w: (\S+)", block)
+        if t and p and q:
+            out.append((int(t.group(1)) + int(t.group(2)) * 1e-9, float(p.group(1)),
+                        float(p.group(2)), 2.0 * math.atan2(float(q.group(1)), float(q.group(2)))))
+    return out
+
+
+def stop_reasons(text):
+    """The stop_reason of each echoed veer_msgs/DwaDiagnostics."""
+    return [m.strip().strip("'\"") for m in re.findall(r"stop_reason: (.*)", text)]
+
+
+class ProcessFaults(unittest.TestCase):
+    """Processes of one test class, the ground truth echoed; no tests of its own."""
 
     @classmethod
     def spawn(cls, args):
@@ -132,6 +144,19 @@ class ControllerProcessFaults(unittest.TestCase):
         self.assertLessEqual(t_stop - t_fault, STOP_WITHIN_S,
                              "%s: stopped %.2f s (sim) after the fault" % (what, t_stop - t_fault))
         return t_stop
+
+
+class ControllerProcessFaults(ProcessFaults):
+    @classmethod
+    def setUpClass(cls):
+        cls.domain = DomainLease()
+        cls.env = cls.domain.env
+        cls.shm_before = shm_files()
+        cls.procs = []
+        cls.base = cls.spawn(["veer", "launch", BASE, "world:=" + WORLD])
+        cls.controller = cls.spawn(["veer", "launch", CONTROLLER])
+        cls.truth = cls.spawn(["veer", "topic", "echo", "/sim/ground_truth", "--no-arr",
+                               "--discovery-timeout", "30"])
 
     def test_1_sigkill_of_the_controller_stops_the_robot_and_a_restart_resumes_the_goal(self):
         goto = self.spawn(["veer", "nav", "goto", *GOAL, "--discovery-timeout", "30",
@@ -181,6 +206,56 @@ class ControllerProcessFaults(unittest.TestCase):
         for p in (self.base, self.controller):
             self.assertNotIn("Segmentation", p.text())
             self.assertNotIn("terminate called", p.text())
+
+
+class LocalizationProcessFaults(ProcessFaults):
+    """AMCL in its own process (base.launch.yaml fake_localization:=false, amcl.launch.yaml,
+    controller.launch.yaml): SIGKILL of AMCL mid-run leaves map -> odom to go stale."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.domain = DomainLease()
+        cls.env = cls.domain.env
+        cls.procs = []
+        cls.base = cls.spawn(["veer", "launch", BASE, "world:=" + WORLD, "fake_localization:=false"])
+        cls.amcl = cls.spawn(["veer", "launch", AMCL, "x:=1.0", "y:=2.0", "yaw:=0.0"])
+        cls.controller = cls.spawn(["veer", "launch", CONTROLLER])
+        cls.truth = cls.spawn(["veer", "topic", "echo", "/sim/ground_truth", "--no-arr",
+                               "--discovery-timeout", "30"])
+        cls.diagnostics = cls.spawn(["veer", "topic", "echo", "/dwa/diagnostics", "--no-arr",
+                                     "--discovery-timeout", "30"])
+        cls.goto = None
+
+    @unittest.expectedFailure  # the controller does not check the age of map -> odom: docs/faults.md
+    def test_1_sigkill_of_amcl_stops_the_robot_on_the_stale_pose(self):
+        type(self).goto = self.spawn(["veer", "nav", "goto", *GOAL, "--discovery-timeout", "30",
+                                      "--timeout", "200"])
+        self.wait_moving()
+        said_before = len(stop_reasons(self.diagnostics.text()))
+        self.amcl.signal_group(signal.SIGKILL)
+        self.amcl.p.wait(timeout=10)
+        t_kill = self.speeds()[-1][0]
+        # Watch for the whole allowance in sim time, then judge.
+        self.assertTrue(wait_for(lambda: self.speeds()[-1][0] > t_kill + STOP_WITHIN_S, timeout=60,
+                                 period=0.2), "sim time stopped")
+        self.assertTrue(any(t_kill < t <= t_kill + STOP_WITHIN_S and abs(v) < 1e-3
+                            for t, v in self.speeds()),
+                        "the robot drove on for %.1f s (sim) after AMCL died" % STOP_WITHIN_S)
+        self.assertTrue(any(stop_reasons(self.diagnostics.text())[said_before:]),
+                        "the controller never said why it stopped")
+
+    def test_2_a_restarted_amcl_resumes_the_goal(self):
+        self.assertIsNotNone(self.goto, "test_1 sent no goal")
+        self.assertIsNone(self.goto.p.poll(), "the goal ended while AMCL was dead: " + self.goto.text())
+        # The new AMCL is told where the robot is (RViz's "2D Pose Estimate").
+        _, x, y, yaw = poses(self.truth.text())[-1]
+        type(self).amcl = self.spawn(["veer", "launch", AMCL, "x:=%.3f" % x, "y:=%.3f" % y,
+                                      "yaw:=%.3f" % yaw])
+        self.assertTrue(wait_for(lambda: self.goto.p.poll() is not None, timeout=200, period=0.5),
+                        "the goal did not end after the restart: " + self.goto.text())
+        self.assertEqual(self.goto.p.returncode, 0, self.goto.text() + self.amcl.text()[-3000:])
+        self.assertIn("succeeded", self.goto.text())
+        self.assertEqual(self.goto.text().count("goal sent"), 1)
 
 
 if __name__ == "__main__":
