@@ -7,10 +7,12 @@ project(veer_fuzz_tests CXX)
 #  - Normal build (gcc, colcon): each harness is linked with harness/driver_main.cpp, which
 #    calls it once per file of its seed corpus, corpus/<harness>/; `colcon test` runs that.
 #  - -DVEER_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++ (by hand, in a build directory of its own):
-#    real fuzzers, -fsanitize=fuzzer,address,undefined. The parser sources are compiled into
-#    each fuzzer (instrumented, and they take precedence over the same symbols of the gcc-built
-#    libraries); the message-handler and fastddsgen harnesses instrument only their own code and
-#    call the gcc-built, uninstrumented component libraries.
+#    real fuzzers, -fsanitize=fuzzer,address,undefined. The sources under test are compiled
+#    into each fuzzer with coverage and the sanitizers (they take precedence over the same
+#    symbols of the gcc-built libraries): the parsers, and for the message-handler harnesses the
+#    components, their libraries and veer_runtime's message path (executor, intra-process
+#    delivery, tf, timers). Only the fastddsgen type support, Fast DDS/CDR and yaml-cpp stay
+#    uninstrumented.
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,6 +28,11 @@ find_package(veer_sim REQUIRED)
 find_package(veer_localization REQUIRED)
 find_package(veer_planner REQUIRED)
 find_package(yaml-cpp REQUIRED)
+if(VEER_FUZZ)
+  find_package(Eigen3 REQUIRED NO_MODULE)
+  find_package(octomap REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+endif()
 
 set(VEER_REPO "${CMAKE_CURRENT_SOURCE_DIR}/../..")
 set(RT "${VEER_REPO}/src/veer_runtime/src")
@@ -37,6 +44,10 @@ if(VEER_FUZZ)
   endif()
   set(VEER_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
     -fno-omit-frame-pointer -g)
+  # The code under test that is not the harness: coverage instrumentation without libFuzzer's
+  # main (it is linked into the fuzzers, which bring it).
+  set(VEER_FUZZ_LIB_FLAGS -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
 endif()
 
 # veer_fuzz_harness(NAME SOURCE [SOURCES parser sources compiled in under VEER_FUZZ]
@@ -83,11 +94,65 @@ veer_fuzz_harness(fuzz_map harness/fuzz_map.cpp
   LIBS veer_localization::veer_localization yaml-cpp)
 veer_fuzz_harness(fuzz_movingai harness/fuzz_movingai.cpp
   SOURCES ${VEER_REPO}/src/veer_planner/src/movingai.cpp LIBS veer_planner::veer_planner)
-# The component libraries are loaded as the container loads them in a stack: by package and
-# class, from the installed component index (AMENT_PREFIX_PATH / CMAKE_PREFIX_PATH).
+# Normal build: the component libraries are loaded as the container loads them in a stack, by
+# package and class from the installed component index (AMENT_PREFIX_PATH / CMAKE_PREFIX_PATH).
+# Under VEER_FUZZ their sources (component, its library, veer_runtime's message path) are
+# compiled into the fuzzer, instrumented; a component compiled in registers itself at start-up,
+# so the container finds it registered and loads no library.
+set(HANDLER_LIBS_costmap "")
+set(HANDLER_LIBS_dwa "")
+set(HANDLER_LIBS_amcl "")
+set(HANDLER_LIBS_navigator "")
+if(VEER_FUZZ)
+  set(SRC "${VEER_REPO}/src")
+  # veer_instrumented(NAME SOURCES... [INCLUDES ...] [LIBS ...]): an object library of sources
+  # under test, built once and linked into every handler fuzzer that needs it.
+  function(veer_instrumented name)
+    cmake_parse_arguments(I "" "" "SOURCES;INCLUDES;LIBS" ${ARGN})
+    add_library(${name} OBJECT ${I_SOURCES})
+    target_compile_options(${name} PRIVATE ${VEER_FUZZ_LIB_FLAGS})
+    # The sources' own headers first (the installed ones come after, from the targets).
+    target_include_directories(${name} PRIVATE ${I_INCLUDES} ${SRC}/veer_runtime/include
+      ${SRC}/veer_core/include)
+    target_link_libraries(${name} PUBLIC ${I_LIBS})
+  endfunction()
+  veer_instrumented(fz_runtime
+    SOURCES ${RT}/executor.cpp ${RT}/intra_process.cpp ${RT}/subscription.cpp
+      ${RT}/publisher.cpp ${RT}/timer.cpp ${RT}/clock.cpp ${RT}/callback_fault.cpp
+      ${RT}/tf.cpp ${RT}/tf_buffer.cpp ${RT}/tf_buffer_time_cache.cpp
+    INCLUDES ${RT} LIBS veer_runtime::veer_runtime)
+  file(GLOB COSTMAP_SOURCES ${SRC}/veer_costmap/src/*.cpp)
+  veer_instrumented(fz_costmap
+    SOURCES ${COSTMAP_SOURCES} ${SRC}/veer_costmap/component/costmap.cpp
+    INCLUDES ${SRC}/veer_costmap/include ${SRC}/veer_costmap/component
+    LIBS veer_runtime::veer_runtime veer_core::veer_core octomap Eigen3::Eigen)
+  file(GLOB DWA_SOURCES ${SRC}/veer_dwa/src/*.cpp)
+  veer_instrumented(fz_dwa
+    SOURCES ${DWA_SOURCES} ${SRC}/veer_dwa/component/dwa_controller.cpp
+    INCLUDES ${SRC}/veer_dwa/include ${SRC}/veer_costmap/include
+    LIBS veer_runtime::veer_runtime veer_core::veer_core octomap Eigen3::Eigen)
+  file(GLOB LOCALIZATION_SOURCES ${SRC}/veer_localization/src/*.cpp)
+  veer_instrumented(fz_localization
+    SOURCES ${LOCALIZATION_SOURCES} ${SRC}/veer_localization/component/amcl.cpp
+    INCLUDES ${SRC}/veer_localization/include ${SRC}/veer_localization/component/include
+    LIBS veer_runtime::veer_runtime Eigen3::Eigen nlohmann_json::nlohmann_json yaml-cpp z)
+  file(GLOB NAVIGATOR_SOURCES ${SRC}/veer_navigator/src/*.cpp)
+  veer_instrumented(fz_navigator
+    SOURCES ${NAVIGATOR_SOURCES} ${SRC}/veer_navigator/component/navigator.cpp
+    INCLUDES ${SRC}/veer_navigator/include ${SRC}/veer_costmap/include
+    LIBS veer_runtime::veer_runtime veer_core::veer_core Eigen3::Eigen)
+  set(HANDLER_LIBS_costmap fz_costmap)
+  set(HANDLER_LIBS_dwa fz_costmap fz_dwa)
+  set(HANDLER_LIBS_amcl fz_localization)
+  set(HANDLER_LIBS_navigator fz_costmap fz_navigator)
+endif()
 foreach(set costmap dwa amcl navigator)
+  set(libs ${HANDLER_LIBS_${set}})
+  if(VEER_FUZZ)
+    list(APPEND libs fz_runtime)
+  endif()
   veer_fuzz_harness(fuzz_${set}_handlers harness/fuzz_handlers.cpp
-    LIBS veer_runtime::veer_runtime DEFS VEER_FUZZ_HANDLER_SET="${set}")
+    INCLUDES ${RT} LIBS ${libs} veer_runtime::veer_runtime DEFS VEER_FUZZ_HANDLER_SET="${set}")
 endforeach()
 
 add_executable(veer_fuzz_seedgen tools/seedgen.cpp)

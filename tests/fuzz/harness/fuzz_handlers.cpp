@@ -4,7 +4,11 @@
 //   [topic selector: 1 byte][10 ms steps after it: 1 byte][length: 2 bytes LE][CDR sample]
 // each sample is deserialized (fastddsgen type support, as from the wire) as the type of the
 // selected input topic; one that does not deserialize is skipped. The component's state lives
-// on from input to input, as it would in a running stack.
+// on from input to input, as it would in a running stack. A handler that throws is caught and
+// logged by the executor (a callback fault; the process runs on), so the harness aborts when the
+// executor's fault count grows: libFuzzer then keeps the input as a crash.
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,6 +26,7 @@
 #include <veer_msgs/msg/navigation_status.hpp>
 #include <veer_msgs/msg/planner_status.hpp>
 
+#include "callback_fault.hpp"  // veer_runtime/src: the executor's count of callback faults
 #include "fuzz_common.hpp"
 #include "handler_topics.hpp"
 #include "veer_runtime/container.hpp"
@@ -107,6 +112,7 @@ Rig& rig() {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   Rig& r = rig();
+  const unsigned long faults = veer::detail::callback_fault_count();
   size_t at = 0;
   while (size - at >= 4) {
     const size_t which = data[at] % r.inputs.size();
@@ -119,6 +125,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     r.inputs[which].publish(bytes);
     r.context->executor().spin_until_idle();
     r.step(steps);
+  }
+  if (veer::detail::callback_fault_count() != faults) {
+    std::fprintf(stderr, "fuzz: a message handler threw (the callback fault logged above)\n");
+    std::abort();
   }
   return 0;
 }
