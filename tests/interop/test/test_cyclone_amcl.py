@@ -9,8 +9,6 @@ map -> odom transform AMCL broadcasts: all three must move to the pose it sent.
 """
 import math
 import os
-import shutil
-import tempfile
 import unittest
 
 import interop_support as s
@@ -35,20 +33,8 @@ def compose(a, b):
 class CycloneInitialPoseMovesAmcl(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.lease = s.DomainLease()
-        cls.env = s.localhost_env(cls.lease.id)
-        cls.tmp = tempfile.mkdtemp(prefix="veer-interop-amcl-")
-        world = s.world_copy(cls.tmp)
-        cls.stack = s.Proc(["veer", "launch",
-                            os.path.join(s.LAUNCH_DIR, "amcl_initialpose.launch.yaml"),
-                            "world:=" + world], cls.env, name="veer launch")
-        cls.addClassCleanup(cls._cleanup)
-
-    @classmethod
-    def _cleanup(cls):
-        cls.stack.stop()
-        cls.lease.release()
-        shutil.rmtree(cls.tmp, ignore_errors=True)
+        s.launch_stack(cls, os.path.join(s.LAUNCH_DIR, "amcl_initialpose.launch.yaml"),
+                       "veer-interop-amcl-")
 
     def near(self, o, pose, what):
         d = math.hypot(o["x"] - pose[0], o["y"] - pose[1])

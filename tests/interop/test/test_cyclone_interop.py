@@ -7,8 +7,7 @@ ros2-interop.md hold independently of Veer's own encoder and tools.
 """
 import math
 import os
-import shutil
-import tempfile
+import time
 import unittest
 
 import interop_support as s
@@ -73,25 +72,13 @@ GOAL = (9.0, 3.0)  # the world's goal, as in the issue's acceptance command
 class CycloneAgainstTheStack(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.lease = s.DomainLease()
-        cls.env = s.localhost_env(cls.lease.id)
-        cls.tmp = tempfile.mkdtemp(prefix="veer-interop-")
-        world = s.world_copy(cls.tmp)
-        cls.stack = s.Proc(["veer", "launch",
-                            os.path.join(s.REPO, "launch-scripts", "paper_case1.launch.yaml"),
-                            "world:=" + world], cls.env, name="veer launch")
+        s.launch_stack(cls, os.path.join(s.REPO, "launch-scripts", "paper_case1.launch.yaml"),
+                       "veer-interop-")
         # /rosout is transient local with a lifespan of 10 s (rcl's profile): listen from the
         # start to see the start-up lines.
         cls.rosout = s.probe_stream(["echo", "/rosout", "rcl_interfaces/msg/Log", "--qos",
                                      "discovery"], cls.env, timeout=300)
-        cls.addClassCleanup(cls._cleanup)
-
-    @classmethod
-    def _cleanup(cls):
-        cls.rosout.stop()
-        cls.stack.stop()
-        cls.lease.release()
-        shutil.rmtree(cls.tmp, ignore_errors=True)
+        cls.addClassCleanup(cls.rosout.stop)
 
     def setUp(self):
         self.assertTrue(self.stack.alive(), "the stack exited:\n" + self.stack.output()[-3000:])
@@ -182,11 +169,23 @@ class CycloneAgainstTheStack(unittest.TestCase):
         self.assertEqual(checked, set(DESIGN_QOS))
 
     def test_gids_are_the_guids_discovery_announces(self):
-        snaps = self.discovery_snapshots(STACK_NODES)
-        stack_gid = next(g for g, snap in snaps.items()
-                         if {n["name"] for n in snap["nodes"]} >= STACK_NODES)
-        listed = {g for n in snaps[stack_gid]["nodes"] for g in n["writers"] + n["readers"]}
-        seen = self.endpoints([("rt/plan", "writer"), ("rt/goal_pose", "reader")], keys=listed)
+        # A node lists its endpoints as it creates them, and a loaded machine can take the
+        # snapshot before the last ones: read both again until the snapshot lists every
+        # endpoint Cyclone discovered for the participant (or the deadline; then the
+        # assertions below say what is missing).
+        deadline = time.monotonic() + 120
+        while True:
+            snaps = self.discovery_snapshots(STACK_NODES | {"navigator"})
+            stack_gid = next(g for g, snap in snaps.items()
+                             if {n["name"] for n in snap["nodes"]} >= STACK_NODES)
+            listed = {g for n in snaps[stack_gid]["nodes"] for g in n["writers"] + n["readers"]}
+            seen = self.endpoints([("rt/plan", "writer"), ("rt/goal_pose", "reader")],
+                                  keys=listed)
+            own = {k for kind in ("writer", "reader") for k, e in seen[kind].items()
+                   if e["participant_key"] == stack_gid and
+                   e["topic"] not in ("ros_discovery_info", "rt/rosout")}
+            if own <= listed or time.monotonic() > deadline:
+                break
         self.assertIn(stack_gid, seen["participant"], "the gid is not the participant's GUID")
         writers = {k for k, e in seen["writer"].items() if e["participant_key"] == stack_gid}
         readers = {k for k, e in seen["reader"].items() if e["participant_key"] == stack_gid}

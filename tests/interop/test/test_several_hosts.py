@@ -11,9 +11,7 @@ the navigator's status to A.
    ends at the goal.
 2. A discovery server in a third namespace, multicast off on every link: the goal is reached.
 """
-import math
 import os
-import re
 import shutil
 import signal
 import subprocess

@@ -9,7 +9,6 @@ after the header, strings as length-with-NUL + bytes + NUL, sequences as a uint3
 arrays bare, nested structs inline. The USER_DATA strings and the GID layout are checked on the
 live stack in test_cyclone_interop.py (and again here for ros_discovery_info's bytes).
 """
-import os
 import struct
 import time
 import unittest
