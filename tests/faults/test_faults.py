@@ -141,6 +141,7 @@ class ProcessFaults(unittest.TestCase):
             return any(t > t_fault and abs(v) < 1e-3 for t, v in s)
         self.assertTrue(wait_for(stopped, timeout=60, period=0.2), what + ": the robot never stopped")
         t_stop = min(t for t, v in self.speeds() if t > t_fault and abs(v) < 1e-3)
+        sys.stderr.write("%s: stopped %.2f s (sim) after the fault\n" % (what, t_stop - t_fault))
         self.assertLessEqual(t_stop - t_fault, STOP_WITHIN_S,
                              "%s: stopped %.2f s (sim) after the fault" % (what, t_stop - t_fault))
         return t_stop
@@ -238,6 +239,9 @@ class LocalizationProcessFaults(ProcessFaults):
         # Watch for the whole allowance in sim time, then judge.
         self.assertTrue(wait_for(lambda: self.speeds()[-1][0] > t_kill + STOP_WITHIN_S, timeout=60,
                                  period=0.2), "sim time stopped")
+        window = [v for t, v in self.speeds() if t_kill < t <= t_kill + STOP_WITHIN_S]
+        sys.stderr.write("after SIGKILL of AMCL: %.2f m/s at the kill, %.2f m/s %.1f s (sim) later\n"
+                         % (window[0], window[-1], STOP_WITHIN_S))
         self.assertTrue(any(t_kill < t <= t_kill + STOP_WITHIN_S and abs(v) < 1e-3
                             for t, v in self.speeds()),
                         "the robot drove on for %.1f s (sim) after AMCL died" % STOP_WITHIN_S)

@@ -13,6 +13,7 @@ import csv
 import json
 import os
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -42,6 +43,9 @@ def run_faults(name, schedules):
     p = subprocess.run(["veer", "scenario", "run", WORLD, "--stack", STACK, "--params", *PARAMS,
                         faults, "--out", out, "--no-report", "--quiet"],
                        capture_output=True, text=True, timeout=400)
+    if not os.path.exists(os.path.join(out, "result.json")):
+        raise AssertionError("veer scenario run ended with status %d and no result.json: %s"
+                             % (p.returncode, p.stderr[-3000:]))
     with open(os.path.join(out, "result.json")) as f:
         result = json.load(f)
     result["stderr"] = p.stderr
@@ -84,6 +88,8 @@ class FaultChecks(unittest.TestCase):
             t_zero = stopped[0]
             # Braking from v0 at dec_v, from the moment the controller stopped commanding.
             self.assertLessEqual(t_zero - start, INPUT_TIMEOUT_S + CONTROL_PERIOD_S + v0 / DEC_V + 0.2)
+            sys.stderr.write("%s at %g s: '%s' after %.2f s, standstill after %.2f s (sim)\n"
+                             % (self.id().split(".")[-1], start, text, t_said - start, t_zero - start))
         else:
             self.assertLess(self.speed_at(end), v0 - 0.1, "the robot did not brake")
         # The data returns: the reason clears within a control cycle or two and it drives on.

@@ -96,37 +96,21 @@ class FaultInjector : public veer::Component {
     }
     fault_state_.resize(schedule_.faults().size());
 
-    auto& n = node();
     for (const auto stream : relayed) {
       switch (stream) {
         case F::Stream::kScan:
-          scan_.pub = n.create_publisher<sensor_msgs::msg::LaserScan>("scan", veer::qos::sensor_data());
-          scan_.sub = n.create_subscription<sensor_msgs::msg::LaserScan>(
-              "scan_in", veer::qos::sensor_data(),
-              [this](const std::shared_ptr<const sensor_msgs::msg::LaserScan>& m) {
-                forward(F::Stream::kScan, scan_, m);
-              });
+          open(stream, scan_, "scan", veer::qos::sensor_data());
           break;
         case F::Stream::kOdom:
-          odom_.pub = n.create_publisher<nav_msgs::msg::Odometry>("odom", veer::qos::default_profile());
-          odom_.sub = n.create_subscription<nav_msgs::msg::Odometry>(
-              "odom_in", veer::qos::default_profile(),
-              [this](const std::shared_ptr<const nav_msgs::msg::Odometry>& m) {
-                forward(F::Stream::kOdom, odom_, m);
-              });
+          open(stream, odom_, "odom", veer::qos::default_profile());
           break;
         case F::Stream::kTf:
-          tf_.pub = n.create_publisher<tf2_msgs::msg::TFMessage>("/tf", veer::qos::tf());
-          tf_.sub = n.create_subscription<tf2_msgs::msg::TFMessage>(
-              "tf_in", veer::qos::tf(),
-              [this](const std::shared_ptr<const tf2_msgs::msg::TFMessage>& m) {
-                forward(F::Stream::kTf, tf_, m);
-              });
+          open(stream, tf_, "/tf", veer::qos::tf());
           break;
       }
     }
     for (const auto& f : schedule_.faults()) {
-      VEER_INFO(n.logger(), "scheduled: " << f.describe()
+      VEER_INFO(node().logger(), "scheduled: " << f.describe()
                                           << (absolute_ ? " (on the clock)" : " (after the first message)"));
     }
   }
@@ -143,6 +127,15 @@ class FaultInjector : public veer::Component {
     bool begun{false}, ended{false};
     uint64_t touched{0};
   };
+
+  // Relays `stream` from <stream>_in to `output`.
+  template <class T>
+  void open(F::Stream stream, Relay<T>& r, const std::string& output, const veer::QoS& qos) {
+    r.pub = node().create_publisher<T>(output, qos);
+    r.sub = node().create_subscription<T>(
+        std::string(F::to_string(stream)) + "_in", qos,
+        [this, stream, &r](const std::shared_ptr<const T>& m) { forward(stream, r, m); });
+  }
 
   // The schedule's time of a message arriving now.
   double schedule_time() {
