@@ -22,6 +22,31 @@ BinKey bin_of(const Pose2D& p) {
           static_cast<int>(std::floor(normalize_angle(p.theta) / (10.0 * M_PI / 180.0)))};
 }
 
+// The usable range of the beams: the configured limits within the scan's own.
+double min_range_of(const AmclConfig& c, const RangeScan& scan) {
+  return c.laser_min_range >= 0.0 ? c.laser_min_range : scan.range_min;
+}
+double max_range_of(const AmclConfig& c, const RangeScan& scan) {
+  return c.laser_max_range >= 0.0 ? std::min(c.laser_max_range, scan.range_max) : scan.range_max;
+}
+
+// Calls f(d) for max_beams evenly spaced usable beams of `scan` from base pose `pose`, with d
+// the distance of the beam's end point to the nearest obstacle.
+template <class F>
+void for_each_end_point(const AmclConfig& c, const LikelihoodField& field, const Pose2D& pose,
+                        const RangeScan& scan, F&& f) {
+  const double lo = min_range_of(c, scan), hi = max_range_of(c, scan);
+  const Pose2D laser = pose * scan.base_from_laser;
+  const std::size_t n = scan.ranges.size();
+  const std::size_t step = std::max<std::size_t>(1, n / static_cast<std::size_t>(c.max_beams));
+  for (std::size_t i = 0; i < n; i += step) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r >= hi || r < lo) continue;
+    const double a = laser.theta + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    f(field.distance(laser.x + r * std::cos(a), laser.y + r * std::sin(a)));
+  }
+}
+
 }  // namespace
 
 std::string AmclConfig::validate() const {
@@ -35,6 +60,9 @@ std::string AmclConfig::validate() const {
         recovery_alpha_fast <= 1.0)) {
     return "recovery alphas must be in [0, 1]";
   }
+  if (!(lost_fit >= 0.0 && lost_fit <= 1.0)) return "lost_fit must be in [0, 1]";
+  if (!(lost_jitter_xy >= 0.0 && lost_jitter_yaw >= 0.0)) return "lost jitter must be >= 0";
+  if (lost_candidates < 0) return "lost_candidates must be >= 0";
   if (max_beams < 2) return "max_beams must be >= 2";
   if (!(sigma_hit > 0.0)) return "sigma_hit must be positive";
   if (!(z_hit >= 0.0 && z_rand >= 0.0 && z_hit + z_rand > 0.0)) {
@@ -83,6 +111,7 @@ void Amcl::initialize(const Pose2D& mean, const Eigen::Matrix3d& covariance) {
     p.weight = 1.0 / config_.max_particles;
   }
   force_next_ = true;
+  lost_ = false;
   w_slow_ = w_fast_ = 0.0;
 }
 
@@ -104,49 +133,51 @@ void Amcl::global_localization() {
     p.weight = 1.0 / config_.max_particles;
   }
   force_next_ = true;
+  lost_ = config_.lost_fit > 0.0;  // nothing known: update on every scan until found
   w_slow_ = w_fast_ = 0.0;
 }
 
 double Amcl::measurement_likelihood(const Pose2D& pose, const RangeScan& scan) const {
-  const double lo = config_.laser_min_range >= 0.0 ? config_.laser_min_range : scan.range_min;
-  const double hi = config_.laser_max_range >= 0.0 ? std::min(config_.laser_max_range, scan.range_max)
-                                                   : scan.range_max;
-  const Pose2D laser = pose * scan.base_from_laser;
-  const std::size_t n = scan.ranges.size();
-  const std::size_t step = std::max<std::size_t>(1, n / static_cast<std::size_t>(config_.max_beams));
+  const double hi = max_range_of(config_, scan);
   double p = 1.0;
-  for (std::size_t i = 0; i < n; i += step) {
-    const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r >= hi || r < lo) continue;
-    const double a = laser.theta + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    const double d = field_->distance(laser.x + r * std::cos(a), laser.y + r * std::sin(a));
+  for_each_end_point(config_, *field_, pose, scan, [&](double d) {
     const double pz = LikelihoodField::beam_likelihood(d, config_.z_hit, config_.z_rand,
                                                        config_.sigma_hit, hi);
     p += pz * pz * pz;
-  }
+  });
   return p;
 }
 
 double Amcl::measurement_log_likelihood(const Pose2D& pose, const RangeScan& scan,
                                         int& beams) const {
-  const double lo = config_.laser_min_range >= 0.0 ? config_.laser_min_range : scan.range_min;
-  const double hi = config_.laser_max_range >= 0.0 ? std::min(config_.laser_max_range, scan.range_max)
-                                                   : scan.range_max;
-  const Pose2D laser = pose * scan.base_from_laser;
-  const std::size_t n = scan.ranges.size();
-  const std::size_t step = std::max<std::size_t>(1, n / static_cast<std::size_t>(config_.max_beams));
+  const double hi = max_range_of(config_, scan);
   double sum = 0.0;
   beams = 0;
-  for (std::size_t i = 0; i < n; i += step) {
-    const double r = scan.ranges[i];
-    if (!std::isfinite(r) || r >= hi || r < lo) continue;
-    const double a = laser.theta + scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    const double d = field_->distance(laser.x + r * std::cos(a), laser.y + r * std::sin(a));
+  for_each_end_point(config_, *field_, pose, scan, [&](double d) {
     sum += std::log(LikelihoodField::beam_likelihood(d, config_.z_hit, config_.z_rand,
                                                      config_.sigma_hit, hi));
     ++beams;
-  }
+  });
   return sum;
+}
+
+double Amcl::fit(const Pose2D& pose, const RangeScan& scan) const {
+  // The hit part z_hit exp(-d^2 / 2 sigma^2) outweighs the random part z_rand / range_max.
+  const double hi = max_range_of(config_, scan);
+  double limit = field_->max_distance();
+  if (config_.z_hit <= 0.0) {
+    limit = 0.0;
+  } else if (config_.z_rand > 0.0) {
+    const double ratio = config_.z_hit * hi / config_.z_rand;
+    limit = ratio > 1.0 ? std::min(limit, config_.sigma_hit * std::sqrt(2.0 * std::log(ratio)))
+                        : 0.0;
+  }
+  int used = 0, fitting = 0;
+  for_each_end_point(config_, *field_, pose, scan, [&](double d) {
+    ++used;
+    if (d < limit) ++fitting;
+  });
+  return used > 0 ? static_cast<double>(fitting) / used : 0.0;
 }
 
 int Amcl::kld_limit(int k) const {
@@ -189,16 +220,24 @@ AmclStep Amcl::update(const Pose2D& odom, const RangeScan& scan, bool force) {
   }
   const bool moved = delta.norm() >= config_.update_min_d ||
                      std::abs(delta.theta) >= config_.update_min_a;
-  if (!moved && !force && !force_next_) return step;
+  if (!moved && !force && !force_next_ && !lost_) return step;
   force_next_ = false;
 
-  // Motion.
+  // Motion; while lost, roughening as well.
   if (delta.norm() > 0.0 || delta.theta != 0.0) {
     for (auto& p : particles_) {
       p.pose = sample_motion(p.pose, *last_update_odom_, odom, config_.noise, rng_);
     }
   }
   last_update_odom_ = odom;
+  if (lost_ && (config_.lost_jitter_xy > 0.0 || config_.lost_jitter_yaw > 0.0)) {
+    std::normal_distribution<double> n01(0.0, 1.0);
+    for (auto& p : particles_) {
+      p.pose.x += config_.lost_jitter_xy * n01(rng_);
+      p.pose.y += config_.lost_jitter_xy * n01(rng_);
+      p.pose.theta = normalize_angle(p.pose.theta + config_.lost_jitter_yaw * n01(rng_));
+    }
+  }
 
   // Measurement. The product model works in logs (its likelihoods underflow); its average
   // for augmented MCL is the per-beam geometric mean, so that the rates see one scale.
@@ -238,20 +277,73 @@ AmclStep Amcl::update(const Pose2D& odom, const RangeScan& scan, bool force) {
     for (auto& p : particles_) p.weight /= total;
   }
   step.updated = true;
-  if (++updates_since_resample_ >= config_.resample_interval) {
+  // Lost? The estimate's fit of the scan; the best particle's sets how many random particles.
+  double reset_share = 0.0;
+  if (config_.lost_fit > 0.0) {
+    const auto best = std::max_element(
+        particles_.begin(), particles_.end(),
+        [](const Particle& a, const Particle& b) { return a.weight < b.weight; });
+    step.best_fit = fit(best->pose, scan);
+    step.fit = fit(estimate().pose, scan);
+    lost_ = step.fit < config_.lost_fit;
+    if (lost_) reset_share = std::max(0.0, 1.0 - step.best_fit / config_.lost_fit);
+  }
+  step.lost = lost_;
+  if (lost_ || ++updates_since_resample_ >= config_.resample_interval) {
     updates_since_resample_ = 0;
-    resample(step);
+    resample(step, reset_share, scan);
   }
   return step;
 }
 
-void Amcl::resample(AmclStep& step) {
+std::vector<Pose2D> Amcl::reset_poses(std::size_t count, const RangeScan& scan) {
+  std::vector<Pose2D> poses;
+  if (count == 0) return poses;
+  const std::size_t pool = static_cast<std::size_t>(std::max(config_.lost_candidates, 0));
+  if (pool <= count) {
+    for (std::size_t i = 0; i < count; ++i) poses.push_back(random_free_pose());
+    return poses;
+  }
+  // The scan's end points in the base frame, a quarter of max_beams of them.
+  const double lo = min_range_of(config_, scan), hi = max_range_of(config_, scan);
+  const std::size_t n = scan.ranges.size();
+  const std::size_t beams = static_cast<std::size_t>(std::max(config_.max_beams / 4, 8));
+  const std::size_t stride = std::max<std::size_t>(1, n / beams);
+  std::vector<std::pair<double, double>> ends;
+  for (std::size_t i = 0; i < n; i += stride) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r >= hi || r < lo) continue;
+    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const Pose2D end = scan.base_from_laser * Pose2D{r * std::cos(a), r * std::sin(a), 0.0};
+    ends.emplace_back(end.x, end.y);
+  }
+  // Score each candidate by the product model's log-likelihood on those beams.
+  std::vector<std::pair<double, Pose2D>> scored(pool);
+  for (auto& [score, pose] : scored) {
+    pose = random_free_pose();
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+    score = 0.0;
+    for (const auto& [ex, ey] : ends) {
+      const double d = field_->distance(pose.x + c * ex - s * ey, pose.y + s * ex + c * ey);
+      score += std::log(LikelihoodField::beam_likelihood(d, config_.z_hit, config_.z_rand,
+                                                         config_.sigma_hit, hi));
+    }
+  }
+  std::nth_element(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(count),
+                   scored.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (std::size_t i = 0; i < count; ++i) poses.push_back(scored[i].second);
+  return poses;
+}
+
+void Amcl::resample(AmclStep& step, double reset_share, const RangeScan& scan) {
   const std::size_t n = particles_.size();
   // Augmented MCL: the share of random particles.
   double w_diff = 0.0;
   if (w_slow_ > 0.0 && config_.recovery_alpha_slow > 0.0 && config_.recovery_alpha_fast > 0.0) {
     w_diff = std::max(0.0, 1.0 - w_fast_ / w_slow_);
   }
+  const bool averages_injected = w_diff > 0.0;
+  w_diff = std::max(w_diff, reset_share);
   // Low-variance (systematic) resampling of max_particles, shuffled so that every prefix is
   // itself a fair sample; KLD-sampling then keeps the shortest prefix whose size reaches the
   // bound for the bins it occupies.
@@ -268,13 +360,20 @@ void Amcl::resample(AmclStep& step) {
     drawn.push_back(particles_[i].pose);
   }
   std::shuffle(drawn.begin(), drawn.end(), rng_);
+  // Random particles, each with probability w_diff: while lost they come from the
+  // measurement (reset_poses, as many as expected), else uniformly from free space.
+  std::vector<Pose2D> fresh;
+  std::size_t used_fresh = 0;
+  if (lost_ && w_diff > 0.0) {
+    fresh = reset_poses(static_cast<std::size_t>(std::ceil(w_diff * m)), scan);
+  }
   std::vector<Particle> next;
   next.reserve(static_cast<std::size_t>(m));
   std::map<BinKey, int> bins;
   for (int k = 0; k < m; ++k) {
     Pose2D p = drawn[static_cast<std::size_t>(k)];
     if (w_diff > 0.0 && unit(rng_) < w_diff) {
-      p = random_free_pose();
+      p = used_fresh < fresh.size() ? fresh[used_fresh++] : random_free_pose();
       ++step.random_particles;
     }
     next.push_back({p, 0.0});
@@ -284,7 +383,7 @@ void Amcl::resample(AmclStep& step) {
   for (auto& p : next) p.weight = 1.0 / static_cast<double>(next.size());
   particles_ = std::move(next);
   // As AMCL: restart the averages after injecting (unless told to keep them going).
-  if (w_diff > 0.0 && config_.recovery_reset_averages) w_slow_ = w_fast_ = 0.0;
+  if (averages_injected && config_.recovery_reset_averages) w_slow_ = w_fast_ = 0.0;
   step.resampled = true;
 }
 

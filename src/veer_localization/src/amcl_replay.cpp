@@ -38,14 +38,30 @@ AmclReplayResult replay_amcl(const CarmenLog& log, const OccupancyMap& map,
       if (options.on_warning) options.on_warning(s.line, step.warning);
     }
     if (step.updated) ++r.updates;
+    if (step.updated && step.lost) ++r.lost_updates;
+    r.fit.push_back(step.fit);
     const Pose2D e = amcl.map_from_odom() * s.odometry;
     r.estimate.push_back(e);
     r.reference.push_back(s.reference);
     r.odometry.push_back(s.odometry);
     r.timestamps.push_back(s.timestamp);
-    sum += std::pow(e.x - s.reference.x, 2) + std::pow(e.y - s.reference.y, 2);
+    const double e2 = std::pow(e.x - s.reference.x, 2) + std::pow(e.y - s.reference.y, 2);
+    sum += e2;
+    if (e2 >= options.localized_within_m * options.localized_within_m) {
+      r.localized_from_scan = -1;
+    } else if (r.localized_from_scan < 0) {
+      r.localized_from_scan = static_cast<long>(i);
+    }
   }
   r.scans = n;
+  if (r.localized_from_scan >= 0) {
+    double tail = 0.0;
+    for (std::size_t i = static_cast<std::size_t>(r.localized_from_scan); i < n; ++i) {
+      tail += std::pow(r.estimate[i].x - r.reference[i].x, 2) +
+              std::pow(r.estimate[i].y - r.reference[i].y, 2);
+    }
+    r.localized_rmse_m = std::sqrt(tail / static_cast<double>(n - r.localized_from_scan));
+  }
   r.unaligned_rmse_m = std::sqrt(sum / static_cast<double>(n));
   r.error = trajectory_error(r.estimate, r.reference);
   return r;

@@ -108,6 +108,108 @@ TEST(Amcl, RecoversAKidnappedRobot) {
   EXPECT_LT(recovered_at, 300);
 }
 
+// Heading error of the pose AMCL would publish now.
+double heading_error_of(const Amcl& amcl, const Pose2D& truth, const Pose2D& odom) {
+  return std::abs(normalize_angle((amcl.map_from_odom() * odom).theta - truth.theta));
+}
+
+// Localized at `truth` after a short drive: the start of the kidnapping tests.
+void localize(Amcl& amcl, const OccupancyMap& map, Pose2D& truth, Pose2D& odom) {
+  amcl.initialize(truth, Eigen::Vector3d(0.01, 0.01, 0.005).asDiagonal());
+  amcl.update(odom, test::scan_at(map, truth));
+  drive(amcl, map, truth, odom, 30, [](int) {});
+}
+
+TEST(Amcl, FitOfTheTruePoseAndOfAWrongOne) {
+  const OccupancyMap map = test::room_map();
+  Amcl amcl(AmclConfig{}, map);
+  const Pose2D truth{3.0, 4.5, 0.3};
+  const RangeScan scan = test::scan_at(map, truth);
+  EXPECT_GT(amcl.fit(truth, scan), 0.97);
+  EXPECT_GT(amcl.fit({3.05, 4.45, 0.3}, scan), 0.9);   // a few centimetres off: still fits
+  EXPECT_LT(amcl.fit({9.5, 5.5, 2.5}, scan), 0.5);     // the other side of the room
+  EXPECT_LT(amcl.fit({3.0, 4.5, 0.3 + M_PI / 2}, scan), 0.5);  // turned
+  RangeScan blind = scan;
+  for (auto& r : blind.ranges) r = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(amcl.fit(truth, blind), 0.0);  // no beam used
+}
+
+// The kidnapped robot does not move at all after being carried off (a controller that finds
+// nothing admissible on the wrong pose): the filter judges itself lost and keeps updating on
+// every scan, with random particles from the measurement, until it has found the robot; then
+// it updates only after travel again.
+TEST(Amcl, RelocalizesAKidnappedRobotStandingStill) {
+  const OccupancyMap map = test::room_map();
+  AmclConfig c;
+  c.seed = 5;
+  Amcl amcl(c, map);
+  Pose2D truth{3.0, 4.5, 0.0}, odom{0, 0, 0};
+  localize(amcl, map, truth, odom);
+  ASSERT_LT(error_of(amcl, truth, odom), 0.15);
+  ASSERT_FALSE(amcl.lost());
+  truth = {9.5, 5.5, 2.5};  // carried to the other side of the room, turned; odometry still
+  const RangeScan scan = test::scan_at(map, truth);
+  const AmclStep first = amcl.update(odom, scan, /*force=*/true);  // as after travel
+  EXPECT_TRUE(first.lost);
+  EXPECT_LT(first.fit, c.lost_fit);
+  EXPECT_GT(first.random_particles, 0);
+  int found_at = -1;
+  for (int i = 0; i < 50 && found_at < 0; ++i) {
+    const AmclStep step = amcl.update(odom, scan);
+    ASSERT_TRUE(step.updated) << "scan " << i << ": a lost filter updates without travel";
+    if (!step.lost) found_at = i;
+  }
+  ASSERT_GE(found_at, 0) << "still lost after 50 scans (5 s at 10 Hz)";
+  EXPECT_LT(error_of(amcl, truth, odom), 0.2);
+  EXPECT_LT(heading_error_of(amcl, truth, odom), 0.2);
+  // Found: standing still again gives no update (no overconfidence from one repeated scan).
+  EXPECT_FALSE(amcl.update(odom, scan).updated);
+  EXPECT_FALSE(amcl.lost());
+}
+
+// The same with the detection off (nav2_amcl's behaviour): no travel, no update, no recovery.
+TEST(Amcl, WithoutLostDetectionAStandingRobotIsNeverFound) {
+  const OccupancyMap map = test::room_map();
+  AmclConfig c;
+  c.seed = 5;
+  c.lost_fit = 0.0;
+  Amcl amcl(c, map);
+  Pose2D truth{3.0, 4.5, 0.0}, odom{0, 0, 0};
+  localize(amcl, map, truth, odom);
+  truth = {9.5, 5.5, 2.5};
+  const RangeScan scan = test::scan_at(map, truth);
+  EXPECT_EQ(amcl.update(odom, scan, true).fit, -1.0);
+  int updates = 0;
+  for (int i = 0; i < 50; ++i) updates += amcl.update(odom, scan).updated ? 1 : 0;
+  EXPECT_EQ(updates, 0);
+  EXPECT_GT(error_of(amcl, truth, odom), 1.0);
+}
+
+// Global localization of a robot that does not move: spread over the map, the filter is lost
+// from the start and searches on every scan. Found while standing, it is as close as the fit
+// tells (sigma_hit 0.2: a beam fits within 0.45 m); driving on, it converges.
+TEST(Amcl, GlobalLocalizationStandingStillThenDriving) {
+  const OccupancyMap map = test::room_map();
+  AmclConfig c;
+  c.seed = 9;
+  c.laser_model = "likelihood_field_product";
+  Amcl amcl(c, map);
+  amcl.global_localization();
+  EXPECT_TRUE(amcl.lost());
+  Pose2D truth{6.5, 2.0, 1.0}, odom{1, 1, 1};
+  const RangeScan scan = test::scan_at(map, truth);
+  int found_at = -1;
+  for (int i = 0; i < 50 && found_at < 0; ++i) {
+    if (!amcl.update(odom, scan).lost) found_at = i;
+  }
+  ASSERT_GE(found_at, 0) << "not found within 50 scans";
+  EXPECT_LT(error_of(amcl, truth, odom), 0.5);
+  EXPECT_LT(heading_error_of(amcl, truth, odom), 0.3);
+  drive(amcl, map, truth, odom, 30, [](int) {});
+  EXPECT_LT(error_of(amcl, truth, odom), 0.15);
+  EXPECT_LT(heading_error_of(amcl, truth, odom), 0.1);
+}
+
 TEST(Amcl, KldBound) {
   const OccupancyMap map = test::room_map();
   Amcl amcl(AmclConfig{}, map);

@@ -1,9 +1,11 @@
 // veer_localization_replay LOG --map MAP.yaml [--out DIR]: AMCL over a CARMEN log in lockstep
-// on a given map; writes DIR/trajectory.csv, DIR/map.pgm + map.yaml, DIR/map.png and
-// DIR/error.json. The filter starts at the log's first reference pose (as an initial pose
-// would be given), or spread over the map with --global.
+// on a given map; writes DIR/trajectory.csv, DIR/fit.csv (the share of fitting beams at each
+// update), DIR/map.pgm + map.yaml, DIR/map.png and DIR/error.json. The filter starts at the
+// log's first reference pose (as an initial pose would be given), or spread over the map with
+// --global.
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "veer_localization/amcl_replay.hpp"
@@ -34,6 +36,10 @@ int main(int argc, char** argv) {
   app.add_option("--alpha", alpha, "alpha1..alpha4 at once (default 0.2 each)");
   app.add_option("--recovery-alpha-slow", c.recovery_alpha_slow, "Augmented MCL slow rate");
   app.add_option("--recovery-alpha-fast", c.recovery_alpha_fast, "Augmented MCL fast rate");
+  app.add_option("--lost-fit", c.lost_fit, "Lost below this share of fitting beams (0: off)");
+  app.add_option("--lost-jitter-xy", c.lost_jitter_xy, "Jitter while lost (m)");
+  app.add_option("--lost-jitter-yaw", c.lost_jitter_yaw, "Jitter while lost (rad)");
+  app.add_option("--lost-candidates", c.lost_candidates, "Candidates of a random particle while lost");
   app.add_option("--max-beams", c.max_beams, "Beams used a scan");
   app.add_option("--laser-model", c.laser_model, "likelihood_field or likelihood_field_product");
   app.add_option("--seed", c.seed, "Random seed");
@@ -56,6 +62,11 @@ int main(int argc, char** argv) {
     const std::string dir = out_dir + "/";
     loc::write_trajectory_csv(dir + "trajectory.csv", r.timestamps, r.estimate, r.reference,
                               r.odometry);
+    {
+      std::ofstream fit(dir + "fit.csv");
+      fit << "scan,fit\n";
+      for (std::size_t i = 0; i < r.fit.size(); ++i) fit << i << "," << r.fit[i] << "\n";
+    }
     loc::save_map(map, dir + "map");
     loc::write_png(loc::render_map(map, r.estimate, r.reference), dir + "map.png");
     nlohmann::json extra;
@@ -66,11 +77,18 @@ int main(int argc, char** argv) {
     extra["warnings"] = r.warnings;
     extra["parse_issues"] = log.issues.size();
     extra["global_start"] = ro.global;
+    extra["lost_updates"] = r.lost_updates;
+    extra["localized_from_scan"] = r.localized_from_scan;
+    extra["localized_rmse_m"] = r.localized_rmse_m;
+    extra["lost_fit"] = c.lost_fit;
+    extra["max_particles"] = c.max_particles;
     extra["laser_model"] = c.laser_model;
     loc::write_error_json(dir + "error.json", r.error, r.scans, extra);
     std::cout << "scans " << r.scans << ", filter updates " << r.updates << ", ATE RMSE "
               << r.error.ate_rmse_m << " m (unaligned " << r.unaligned_rmse_m << " m), RPE "
-              << r.error.rpe_trans_m << " m / " << r.error.rpe_rot_rad << " rad; wrote "
+              << r.error.rpe_trans_m << " m / " << r.error.rpe_rot_rad << " rad; lost after "
+              << r.lost_updates << " updates; within 0.5 m from scan " << r.localized_from_scan
+              << " (then " << r.localized_rmse_m << " m RMS); wrote "
               << out_dir << "\n";
   } catch (const std::exception& e) {
     std::cerr << "veer_localization_replay: " << e.what() << "\n";

@@ -31,6 +31,24 @@ struct AmclConfig {
   /// random particles a drop); false keeps them going (Probabilistic Robotics, table 8.3):
   /// random particles keep coming while the fast average stays below the slow one.
   bool recovery_reset_averages{true};
+  /// Lost-robot detection and sensor resetting (Lenser and Veloso 2000): a beam fits the map
+  /// when, at its end point, the laser model's hit part outweighs its random part (the end
+  /// within sigma_hit sqrt(2 ln(z_hit range_max / z_rand)) of an obstacle, and closer than
+  /// laser_likelihood_max_dist). The filter judges itself lost when its estimate fits
+  /// fewer than this share of the used beams. While lost it updates on every scan, moving or
+  /// not, so that a robot standing still relocalizes, and replaces a share 1 - best / lost_fit
+  /// of the resampled particles by random ones (or augmented MCL's share, if larger), with
+  /// best the share the best particle fits: few while some particle already fits.
+  /// 0 turns it off (nav2_amcl: updates only after travel).
+  double lost_fit{0.8};
+  /// Roughening while lost: Gaussian jitter (m, rad) of every particle at each update, so
+  /// that a standing robot's cloud still explores around its best hypotheses.
+  double lost_jitter_xy{0.05};
+  double lost_jitter_yaw{0.05};
+  /// While lost the random particles are not drawn uniformly but are the best of this many
+  /// uniform poses in free space, scored on the scan with a quarter of max_beams (a proposal
+  /// from the measurement, as in Mixture-MCL, Thrun et al. 2001); 0: uniform.
+  int lost_candidates{20000};
   DiffDriveNoise noise{};          ///< alpha1..alpha4.
   int max_beams{60};               ///< Beams used a scan, evenly spaced.
   /// "likelihood_field": nav2_amcl's, weight 1 + sum of p^3 over the beams (flat: tolerant of
@@ -80,7 +98,10 @@ struct PoseEstimate {
 struct AmclStep {
   bool updated{false};      ///< Motion and measurement applied.
   bool resampled{false};
-  int random_particles{0};  ///< Injected by augmented MCL this update.
+  int random_particles{0};  ///< Injected by augmented MCL or sensor resetting this update.
+  double fit{-1.0};         ///< Share of the used beams the estimate fits (-1: not computed).
+  double best_fit{-1.0};    ///< ... and the best particle.
+  bool lost{false};         ///< The filter judges itself lost (fit < lost_fit) after it.
   std::string warning;      ///< Empty, or why the scan or odometry was not used.
 };
 
@@ -115,14 +136,22 @@ class Amcl {
   /// The product model's log-likelihood: sum of log p over the used beams; `beams` gets
   /// their count.
   double measurement_log_likelihood(const Pose2D& pose, const RangeScan& scan, int& beams) const;
+  /// Share of the used beams of `scan` whose end points fit the map from base pose `pose`
+  /// (see AmclConfig::lost_fit); 0 when no beam is used.
+  double fit(const Pose2D& pose, const RangeScan& scan) const;
+  /// The filter judged itself lost at its last update (or was spread by global_localization).
+  bool lost() const { return lost_; }
   /// The KLD-sampling bound for `k` occupied histogram bins, clamped to [min, max] particles.
   int kld_limit(int k) const;
   double w_slow() const { return w_slow_; }
   double w_fast() const { return w_fast_; }
 
  private:
-  void resample(AmclStep& step);
+  void resample(AmclStep& step, double reset_share, const RangeScan& scan);
   Pose2D random_free_pose();
+  /// `count` poses for sensor resetting: the best of lost_candidates uniform free poses on
+  /// `scan` (or uniform ones when lost_candidates is 0).
+  std::vector<Pose2D> reset_poses(std::size_t count, const RangeScan& scan);
 
   AmclConfig config_;
   std::unique_ptr<LikelihoodField> field_;
@@ -131,6 +160,7 @@ class Amcl {
   std::mt19937 rng_;
   std::optional<Pose2D> last_update_odom_;
   bool force_next_{true};
+  bool lost_{false};
   int updates_since_resample_{0};
   double w_slow_{0.0}, w_fast_{0.0};
 };

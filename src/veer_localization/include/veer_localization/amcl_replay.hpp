@@ -20,6 +20,7 @@ struct AmclReplayOptions {
   bool global{false};        ///< Start with global localization, not at the first pose.
   std::size_t max_scans{0};  ///< 0: all.
   double max_range{30.0};
+  double localized_within_m{0.5};  ///< Bound of AmclReplayResult::localized_from_scan.
   std::function<void(std::size_t line, const std::string& warning)> on_warning;
 };
 
@@ -29,6 +30,12 @@ struct AmclReplayResult {
   TrajectoryError error;
   double unaligned_rmse_m{0.0};  ///< Against the reference without alignment (same frame).
   std::size_t scans{0}, updates{0}, warnings{0};
+  std::size_t lost_updates{0};  ///< Updates after which the filter judged itself lost.
+  std::vector<double> fit;      ///< AmclStep::fit of each scan (-1: no update).
+  /// The first scan from which every estimate is within options.localized_within_m of the
+  /// reference (unaligned), or -1: when a global start found the robot for good.
+  long localized_from_scan{-1};
+  double localized_rmse_m{0.0};  ///< Unaligned RMS error from localized_from_scan on (0: never).
 };
 
 /// Runs a fresh Amcl of `config` on `map` over `log`: initialised at the first scan's
