@@ -49,6 +49,9 @@ int header_int(std::istream& in, const std::string& path, const char* what) {
 
 }  // namespace
 
+// 2^28 pixels (a 256 MB image, 800 m x 800 m at 5 cm): past it the header is wrong.
+constexpr std::size_t kMaxPixels = std::size_t{1} << 28;
+
 GrayImage read_pgm(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MapError(path + ": cannot open the image");
@@ -67,6 +70,11 @@ GrayImage read_pgm(const std::string& path) {
                    ") is not supported");
   }
   const std::size_t n = static_cast<std::size_t>(img.width) * img.height;
+  if (n > kMaxPixels) {
+    throw MapError(path + ": the header says " + std::to_string(img.width) + "x" +
+                   std::to_string(img.height) + " pixels, more than the " +
+                   std::to_string(kMaxPixels) + " a map may have");
+  }
   img.pixels.resize(n);
   if (magic == "P5") {
     in.read(reinterpret_cast<char*>(img.pixels.data()), static_cast<std::streamsize>(n));
@@ -75,6 +83,16 @@ GrayImage read_pgm(const std::string& path) {
                      std::to_string(img.height) + " (" + std::to_string(n) + " bytes) but " +
                      std::to_string(in.gcount()) + " follow");
     }
+    // Anything but white space after the raster: the header does not describe the data.
+    std::size_t extra = 0;
+    for (char ch; in.get(ch);) {
+      if (!std::isspace(static_cast<unsigned char>(ch))) ++extra;
+    }
+    if (extra > 0) {
+      throw MapError(path + ": the header says " + std::to_string(img.width) + "x" +
+                     std::to_string(img.height) + " (" + std::to_string(n) + " bytes) but " +
+                     std::to_string(extra) + " more bytes follow the image");
+    }
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       std::string t;
@@ -82,7 +100,24 @@ GrayImage read_pgm(const std::string& path) {
         throw MapError(path + ": truncated PGM: " + std::to_string(i) + " of " +
                        std::to_string(n) + " pixels");
       }
-      img.pixels[i] = static_cast<uint8_t>(std::clamp(std::atoi(t.c_str()), 0, maxval));
+      std::size_t used = 0;
+      int v = -1;
+      try {
+        v = std::stoi(t, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != t.size() || v < 0 || v > maxval) {
+        throw MapError(path + ": pixel " + std::to_string(i) + " is '" + t.substr(0, 16) +
+                       "', not a value in 0.." + std::to_string(maxval));
+      }
+      img.pixels[i] = static_cast<uint8_t>(v);
+    }
+    std::string more;
+    if (next_token(in, more)) {
+      throw MapError(path + ": the header says " + std::to_string(img.width) + "x" +
+                     std::to_string(img.height) + " (" + std::to_string(n) +
+                     " pixels) but more values follow ('" + more.substr(0, 16) + "')");
     }
   }
   if (maxval != 255) {

@@ -98,6 +98,31 @@ TEST(MapIo, ClearErrors) {
   EXPECT_NE(truncated.find("truncated"), std::string::npos) << truncated;
   EXPECT_NE(truncated.find("10x10"), std::string::npos) << truncated;
 
+  // The image does not match its header: more data than it says, a bad or out-of-range
+  // ASCII pixel, a size past any map.
+  std::ofstream(d / "long.pgm", std::ios::binary) << "P5\n2 2\n255\n" << std::string(8, 'x');
+  std::ofstream(d / "long.yaml") << "image: long.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  const std::string too_long = error_of((d / "long.yaml").string());
+  EXPECT_NE(too_long.find("2x2 (4 bytes) but 4 more bytes follow"), std::string::npos) << too_long;
+  std::ofstream(d / "ascii.pgm") << "P2\n2 2\n255\n0 254 300 0\n";
+  std::ofstream(d / "ascii.yaml") << "image: ascii.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  const std::string range = error_of((d / "ascii.yaml").string());
+  EXPECT_NE(range.find("pixel 2 is '300'"), std::string::npos) << range;
+  std::ofstream(d / "word.pgm") << "P2\n2 1\n255\n0 grey\n";
+  std::ofstream(d / "word.yaml") << "image: word.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  EXPECT_NE(error_of((d / "word.yaml").string()).find("pixel 1 is 'grey'"), std::string::npos);
+  std::ofstream(d / "extra.pgm") << "P2\n2 1\n255\n0 254 7\n";
+  std::ofstream(d / "extra.yaml") << "image: extra.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  EXPECT_NE(error_of((d / "extra.yaml").string()).find("more values follow ('7')"),
+            std::string::npos);
+  std::ofstream(d / "huge.pgm", std::ios::binary) << "P5\n100000 100000\n255\n";
+  std::ofstream(d / "huge.yaml") << "image: huge.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  EXPECT_NE(error_of((d / "huge.yaml").string()).find("more than the"), std::string::npos);
+  // A trailing newline after a binary raster is fine.
+  std::ofstream(d / "nl.pgm", std::ios::binary) << "P5\n2 1\n255\n" << std::string(2, '\xfe') << "\n";
+  std::ofstream(d / "nl.yaml") << "image: nl.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n";
+  EXPECT_EQ(load_map((d / "nl.yaml").string()).width, 2);
+
   write_pgm(GrayImage{2, 2, {0, 0, 0, 0}}, (d / "ok.pgm").string());
   std::ofstream(d / "nores.yaml") << "image: ok.pgm\norigin: [0, 0, 0]\n";
   EXPECT_NE(error_of((d / "nores.yaml").string()).find("no 'resolution'"), std::string::npos);
