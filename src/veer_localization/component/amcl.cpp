@@ -4,7 +4,7 @@
 //   subscribes scan (sensor_msgs/LaserScan, sensor data), map (nav_msgs/OccupancyGrid,
 //              transient local), initialpose (geometry_msgs/PoseWithCovarianceStamped, as
 //              RViz sends it), global_localization (std_msgs/Empty: spread the particles over
-//              the map's free space), tf
+//              the map's free space; also global_localization_on_start), tf
 //   publishes  amcl_pose (geometry_msgs/PoseWithCovarianceStamped, reliable, transient local),
 //              particle_cloud (geometry_msgs/PoseArray), tf (global_frame_id -> odom_frame_id)
 // Parameters: declared in the constructor, one line each, defaults as nav2_amcl's (but for
@@ -46,6 +46,10 @@ class Amcl : public veer::Component {
     c.recovery_alpha_slow = p.declare<double>("recovery_alpha_slow", 0.001, "Slow likelihood average rate (0: no recovery).", unit);
     c.recovery_alpha_fast = p.declare<double>("recovery_alpha_fast", 0.1, "Fast likelihood average rate (0: no recovery).", unit);
     c.recovery_reset_averages = p.declare<bool>("recovery_reset_averages", true, "Restart the likelihood averages after injecting random particles (nav2_amcl); false: keep injecting while lost.");
+    c.lost_fit = p.declare<double>("lost_fit", 0.8, "Lost when the estimate fits fewer than this share of the beams: then update on every scan and inject random particles (0: off, nav2_amcl).", unit);
+    c.lost_jitter_xy = p.declare<double>("lost_jitter_xy", 0.05, "Jitter of the particles at each update while lost (m).", FloatingPointRange{0.0, 10.0});
+    c.lost_jitter_yaw = p.declare<double>("lost_jitter_yaw", 0.05, "Jitter of the particles at each update while lost (rad).", FloatingPointRange{0.0, 3.2});
+    c.lost_candidates = static_cast<int>(p.declare<int64_t>("lost_candidates", 20000, "While lost, random particles are the best of this many uniform poses on the scan (0: uniform).", IntegerRange{0, 10000000}));
     c.noise.alpha1 = p.declare<double>("alpha1", 0.2, "Rotation noise from rotation.", FloatingPointRange{0.0, 10.0});
     c.noise.alpha2 = p.declare<double>("alpha2", 0.2, "Rotation noise from translation.", FloatingPointRange{0.0, 10.0});
     c.noise.alpha3 = p.declare<double>("alpha3", 0.2, "Translation noise from translation.", FloatingPointRange{0.0, 10.0});
@@ -66,6 +70,7 @@ class Amcl : public veer::Component {
     tf_broadcast_ = p.declare<bool>("tf_broadcast", true, "Publish global_frame_id -> odom_frame_id.");
     tolerance_ = veer::Duration::from_seconds(p.declare<double>("transform_tolerance", 1.0, "Future-dating of the published transform (s).", FloatingPointRange{0.0, 100.0}));
     const bool set_initial = p.declare<bool>("set_initial_pose", false, "Start from initial_pose.* instead of waiting for /initialpose.");
+    global_on_start_ = p.declare<bool>("global_localization_on_start", false, "With no initial pose, spread the particles over the map when it arrives (as a global localization request).");
     const double ix = p.declare<double>("initial_pose.x", 0.0, "Initial x (m).", FloatingPointRange{-1e6, 1e6});
     const double iy = p.declare<double>("initial_pose.y", 0.0, "Initial y (m).", FloatingPointRange{-1e6, 1e6});
     const double iyaw = p.declare<double>("initial_pose.yaw", 0.0, "Initial heading (rad).", FloatingPointRange{-10.0, 10.0});
@@ -119,6 +124,9 @@ class Amcl : public veer::Component {
     if (pending_initial_) {
       filter_->initialize(*pending_initial_, initial_cov_);
       pending_initial_.reset();
+    } else if (global_on_start_ && filter_->particles().empty()) {
+      filter_->global_localization();
+      VEER_INFO(node().logger(), "global localization on start: particles over the whole map");
     }
   }
 
@@ -164,10 +172,25 @@ class Amcl : public veer::Component {
     scan.range_max = m.range_max();
     const loc::AmclStep step = filter_->update(odom, scan);
     if (!step.warning.empty()) warn(step.warning);
+    if (step.updated) report_lost(step);
     if (step.updated) publish_estimate(stamp);
     if (tf_broadcast_ && have_estimate_) {
       broadcaster_->send(loc::ros::to_transform(global_frame_, odom_frame_, map_from_odom_,
                                                 stamp + tolerance_));
+    }
+  }
+
+  // Says when the filter judges itself lost and when it has found itself again.
+  void report_lost(const loc::AmclStep& step) {
+    if (step.lost == was_lost_) return;
+    was_lost_ = step.lost;
+    if (step.lost) {
+      VEER_WARN(node().logger(), "localization lost: the estimate fits "
+                                     << step.fit << " of the beams (lost_fit " << config_.lost_fit
+                                     << "): updating on every scan, injecting random particles");
+    } else {
+      VEER_INFO(node().logger(), "localized again: the estimate fits " << step.fit
+                                                                              << " of the beams");
     }
   }
 
@@ -202,12 +225,14 @@ class Amcl : public veer::Component {
   loc::AmclConfig config_;
   std::string global_frame_, odom_frame_, base_frame_;
   bool tf_broadcast_{true};
+  bool global_on_start_{false};
   veer::Duration tolerance_{};
   Eigen::Matrix3d initial_cov_;
   std::optional<loc::Pose2D> pending_initial_;
   std::unique_ptr<loc::Amcl> filter_;
   loc::Pose2D map_from_odom_{};
   bool have_estimate_{false};
+  bool was_lost_{false};
   std::optional<veer::Time> last_warn_;
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <nav_msgs/msg/occupancy_grid.hpp>
 #include <sensor_msgs/msg/laser_scan.hpp>
+#include <std_msgs/msg/empty.hpp>
 #include <thread>
 
 #include "synthetic_world.hpp"
@@ -171,6 +172,92 @@ TEST(AmclComponent, LocalizesFromInitialPose) {
   EXPECT_NEAR(mfo.x, map_from_odom_true.x, 0.2);
   EXPECT_NEAR(mfo.y, map_from_odom_true.y, 0.2);
   EXPECT_NEAR(normalize_angle(mfo.theta - map_from_odom_true.theta), 0.0, 0.1);
+}
+
+// Global localization on request (std_msgs/Empty on global_localization): the particles
+// spread over the map, and the robot, standing still, is found again from its scans alone.
+TEST(AmclComponent, GlobalLocalizationOnRequestFindsAStandingRobot) {
+  veer::testing::DomainLease domain;
+  auto ctx = veer::Context::create();
+  auto io_ctx = veer::Context::create();
+  const Pose2D truth{6.5, 2.0, 1.0};
+  auto amcl = make("veer_localization::Amcl", ctx, "amcl",
+                   {"seed:=3", "laser_model_type:=likelihood_field_product",
+                    "set_initial_pose:=true", "initial_pose.x:=6.5", "initial_pose.y:=2.0",
+                    "initial_pose.yaw:=1.0"});
+  veer::testing::Spinner spin(*ctx);
+  veer::Node io(io_ctx, veer::testing::node_options("io"));
+  Latest<PoseWithCovarianceStamped> pose;
+  std::mutex spread_mutex;
+  double widest = 0.0;  // the largest x extent of a particle cloud since the request
+  int64_t spread_ns = -1;  // stamp of the first cloud spread over the room
+  bool requested = false;
+  auto ns_of = [](const auto& header) {
+    return int64_t{header.stamp().sec()} * 1000000000 + header.stamp().nanosec();
+  };
+  auto pose_sub = io.create_subscription<PoseWithCovarianceStamped>(
+      "/amcl_pose", veer::qos::default_profile().transient_local(),
+      [&](const std::shared_ptr<const PoseWithCovarianceStamped>& m) { pose.set(m); });
+  auto cloud_sub = io.create_subscription<geometry_msgs::msg::PoseArray>(
+      "/particle_cloud", veer::qos::default_profile(),
+      [&](const std::shared_ptr<const geometry_msgs::msg::PoseArray>& m) {
+        double lo = 1e9, hi = -1e9;
+        for (const auto& p : m->poses()) {
+          lo = std::min(lo, p.position().x());
+          hi = std::max(hi, p.position().x());
+        }
+        std::lock_guard<std::mutex> lock(spread_mutex);
+        if (requested) widest = std::max(widest, hi - lo);
+        if (widest > 5.0 && spread_ns < 0) spread_ns = ns_of(m->header());
+      });
+  const OccupancyMap map = test::room_map();
+  auto map_pub = io.create_publisher<OccupancyGrid>("/map", veer::qos::map());
+  auto global_pub = io.create_publisher<std_msgs::msg::Empty>("/global_localization",
+                                                              veer::qos::default_profile());
+  auto scan_pub = io.create_publisher<sensor_msgs::msg::LaserScan>("/scan", veer::qos::sensor_data());
+  veer::TransformBroadcaster tf(io);
+  veer::StaticTransformBroadcaster tf_static(io);
+  veer::testing::Spinner io_spin(*io_ctx);
+  tf_static.send(ros::to_transform("base_link", "laser", {0, 0, 0}, veer::Time{}));
+  map_pub->publish(ros::to_grid_msg(map, veer::Time::from_seconds(1.0), "map"));
+  const Pose2D odom{1.0, -1.0, 0.5};  // the robot never moves
+  const RangeScan scan = test::scan_at(map, truth);
+  // amcl_pose near the truth, stamped at or after `since_ns`.
+  auto near_truth = [&](int64_t since_ns) {
+    const auto p = pose.get();
+    if (!p || ns_of(p->header()) < since_ns) return false;
+    const Pose2D e = ros::pose_of(p->pose().pose());
+    return std::hypot(e.x - truth.x, e.y - truth.y) < 0.2 &&
+           std::abs(normalize_angle(e.theta - truth.theta)) < 0.2;
+  };
+  // Scans at about 20 Hz; the request once the filter has the robot, repeated until the cloud
+  // spreads (the subscription may still be matching).
+  bool found_again = false;
+  int requests = 0;
+  for (int i = 0; i < 600 && !found_again; ++i) {
+    const veer::Time t = veer::Time::from_seconds(10.0 + 0.05 * i);
+    tf.send(ros::to_transform("odom", "base_link", odom, t));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    scan_pub->publish(to_scan_msg(scan, t));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    int64_t since = -1;
+    {
+      std::lock_guard<std::mutex> lock(spread_mutex);
+      since = spread_ns;
+      if (!requested && near_truth(0)) requested = true;
+    }
+    if (requested && since < 0 && i % 10 == 0) {
+      global_pub->publish(std_msgs::msg::Empty{});
+      ++requests;
+    }
+    if (since >= 0) found_again = near_truth(since);
+  }
+  ASSERT_GT(requests, 0) << "AMCL never localized from its initial pose";
+  {
+    std::lock_guard<std::mutex> lock(spread_mutex);
+    ASSERT_GT(widest, 5.0) << "the request did not spread the particles";
+  }
+  EXPECT_TRUE(found_again) << "the standing robot was not found again within 30 s";
 }
 
 }  // namespace
