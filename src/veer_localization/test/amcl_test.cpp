@@ -81,15 +81,25 @@ TEST(Amcl, GlobalLocalization) {
   EXPECT_LT(err, 0.15);
 }
 
+// Heading error of the pose AMCL would publish now.
+double heading_error_of(const Amcl& amcl, const Pose2D& truth, const Pose2D& odom) {
+  return std::abs(normalize_angle((amcl.map_from_odom() * odom).theta - truth.theta));
+}
+
+// Localized at `truth` after a short drive: the start of the kidnapping tests.
+void localize(Amcl& amcl, const OccupancyMap& map, Pose2D& truth, Pose2D& odom) {
+  amcl.initialize(truth, Eigen::Vector3d(0.01, 0.01, 0.005).asDiagonal());
+  amcl.update(odom, test::scan_at(map, truth));
+  drive(amcl, map, truth, odom, 30, [](int) {});
+}
+
 TEST(Amcl, RecoversAKidnappedRobot) {
   const OccupancyMap map = test::room_map();
   AmclConfig c;
   c.seed = 11;
   Amcl amcl(c, map);
   Pose2D truth{3.0, 4.5, 0.0}, odom{0, 0, 0};
-  amcl.initialize(truth, Eigen::Vector3d(0.01, 0.01, 0.005).asDiagonal());
-  amcl.update(odom, test::scan_at(map, truth));
-  drive(amcl, map, truth, odom, 30, [](int) {});
+  localize(amcl, map, truth, odom);
   ASSERT_LT(error_of(amcl, truth, odom), 0.15);
   // Kidnap: the robot is carried to the other side of the room; odometry knows nothing.
   truth = {9.5, 5.5, 2.5};
@@ -106,18 +116,6 @@ TEST(Amcl, RecoversAKidnappedRobot) {
   EXPECT_GT(injected, 0) << "augmented MCL never injected random particles";
   EXPECT_GE(recovered_at, 0) << "not recovered after 400 steps (40 m)";
   EXPECT_LT(recovered_at, 300);
-}
-
-// Heading error of the pose AMCL would publish now.
-double heading_error_of(const Amcl& amcl, const Pose2D& truth, const Pose2D& odom) {
-  return std::abs(normalize_angle((amcl.map_from_odom() * odom).theta - truth.theta));
-}
-
-// Localized at `truth` after a short drive: the start of the kidnapping tests.
-void localize(Amcl& amcl, const OccupancyMap& map, Pose2D& truth, Pose2D& odom) {
-  amcl.initialize(truth, Eigen::Vector3d(0.01, 0.01, 0.005).asDiagonal());
-  amcl.update(odom, test::scan_at(map, truth));
-  drive(amcl, map, truth, odom, 30, [](int) {});
 }
 
 TEST(Amcl, FitOfTheTruePoseAndOfAWrongOne) {
