@@ -12,6 +12,7 @@ Timing is in sim time, from trajectory.csv (ground truth) and the recorder's sta
 import csv
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -53,6 +54,7 @@ def run_faults(name, schedules):
         rows = [(float(r["t"]), float(r["v"]), float(r["v_cmd"])) for r in csv.DictReader(f)]
     with open(status) as f:
         events = [json.loads(line) for line in f]
+    shutil.rmtree(out)
     return result, rows, events
 
 
