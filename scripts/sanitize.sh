@@ -4,12 +4,14 @@
 # (docs/sanitizers.md). Any sanitizer report fails the run: UBSan aborts at the first report
 # (-fno-sanitize-recover=undefined, halt_on_error=1), ASan at its first error, and because a
 # report in a child process of a system test (a `veer launch` the test stops) does not always
-# reach the test's verdict, every report is also written to log-asan/reports/ and the script
+# reach the test's verdict, every report is also written to log-asan/reports-<time>/ and the script
 # fails if any is there.
 #
 #   scripts/sanitize.sh            build, then test
 #   scripts/sanitize.sh build      build only
 #   scripts/sanitize.sh test       test only (after a build)
+#   VEER_SANITIZE_PACKAGES='veer_runtime veer_costmap' scripts/sanitize.sh test
+#                                  the tests of some packages only
 #   VEER_SANITIZE_CTEST_ARGS='-R cdr' scripts/sanitize.sh test    a subset of the tests
 #
 # Long (more than an hour on 2 cores): run it under `nice -n 10`.
@@ -22,7 +24,7 @@ what="${1:-all}"
 BUILD_BASE=build-asan
 INSTALL_BASE=install-asan
 LOG_BASE=log-asan
-REPORTS="$VEER_ROOT/$LOG_BASE/reports"
+REPORTS="$VEER_ROOT/$LOG_BASE/reports-$(date +%Y%m%d-%H%M%S)"  # one directory a test run
 SAN="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
 if [ "$what" = all ] || [ "$what" = build ]; then
@@ -38,21 +40,29 @@ if [ "$what" = all ] || [ "$what" = build ]; then
 fi
 
 if [ "$what" = all ] || [ "$what" = test ]; then
-  rm -rf "$REPORTS"
   mkdir -p "$REPORTS"
-  set +u
-  # shellcheck disable=SC1091
-  source "$VEER_ROOT/$INSTALL_BASE/setup.bash"
-  set -u
+  # colcon writes setup.bash when the whole build is done; before that (the tests of the
+  # packages built so far) colcon test sets up each package's dependencies by itself.
+  if [ -f "$VEER_ROOT/$INSTALL_BASE/setup.bash" ]; then
+    set +u
+    # shellcheck disable=SC1091
+    source "$VEER_ROOT/$INSTALL_BASE/setup.bash"
+    set -u
+  fi
   # halt_on_error: the first report ends the process with a failure status. Leaks are checked
   # at exit (detect_leaks=1), with the suppressions of scripts/lsan.supp (each one explained
   # there). log_path: every report is also a file in $REPORTS (<name>.<pid>).
   export ASAN_OPTIONS="halt_on_error=1:abort_on_error=0:exitcode=86:detect_leaks=1:detect_stack_use_after_return=0:check_initialization_order=1:log_path=$REPORTS/asan"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87:log_path=$REPORTS/ubsan"
   export LSAN_OPTIONS="suppressions=$VEER_ROOT/scripts/lsan.supp:print_suppressions=0"
+  select=()
+  if [ -n "${VEER_SANITIZE_PACKAGES:-}" ]; then
+    # shellcheck disable=SC2206
+    select=(--packages-select ${VEER_SANITIZE_PACKAGES})
+  fi
   set +e
   # shellcheck disable=SC2086
-  colcon --log-base "$LOG_BASE" test --base-paths "${VEER_BASE_PATHS[@]}" \
+  colcon --log-base "$LOG_BASE" test --base-paths "${VEER_BASE_PATHS[@]}" "${select[@]}" \
     --build-base "$BUILD_BASE" --install-base "$INSTALL_BASE" \
     --test-result-base "$BUILD_BASE" --parallel-workers 1 \
     --event-handlers console_cohesion+ --ctest-args --output-on-failure -j1 \
