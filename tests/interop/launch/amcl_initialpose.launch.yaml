@@ -42,3 +42,7 @@ launch:
               value: $(var start_y)
             - name: initial_pose.yaw
               value: $(var start_yaw)
+            # No lost-robot detection (nav2_amcl's behaviour): AMCL stays at the wrong pose
+            # until it is told otherwise, instead of finding the robot by itself.
+            - name: lost_fit
+              value: 0.0
