@@ -141,13 +141,15 @@ class ScanFaults(FaultChecks):
 
 
 class OdometryAndTfFaults(FaultChecks):
-    """Odometry that stops, tf that stops, tf whose stamps stop moving (3 s each)."""
+    """Odometry that stops, tf that stops, tf whose stamps stop moving, and a component whose
+    callback throws (the injector on the scan; VEER_ON_EXCEPTION unset), 3 s each."""
 
     @classmethod
     def setUpClass(cls):
         cls.result, cls.rows, cls.events = run_faults("odom_tf", {"fault_injector": {
-            "faults": {"topic": ["odom", "tf", "tf"], "mode": ["drop", "drop", "stale_stamp"],
-                       "start_s": [4.0, 11.0, 18.0], "duration_s": [3.0, 3.0, 3.0]}}})
+            "faults": {"topic": ["odom", "tf", "tf", "scan"],
+                       "mode": ["drop", "drop", "stale_stamp", "throw"],
+                       "start_s": [4.0, 11.0, 18.0, 25.0], "duration_s": [3.0, 3.0, 3.0, 3.0]}}})
 
     def test_a_odometry_that_stops_stops_the_robot(self):
         self.check_stop_and_resume(4.0, 3.0, "no odometry for 0.5")
@@ -158,7 +160,15 @@ class OdometryAndTfFaults(FaultChecks):
     def test_c_tf_with_stale_stamps_stops_the_robot(self):
         self.check_stop_and_resume(18.0, 3.0, "the robot's pose is stale")
 
-    def test_d_the_robot_reaches_the_goal(self):
+    def test_d_a_callback_that_throws_is_reported_and_the_rest_runs_on(self):
+        # The injector's scan callback throws: the runtime names the node, the callback and
+        # the exception; every other component runs on, and the controller stops on the
+        # scans that no longer come.
+        self.check_stop_and_resume(25.0, 3.0, "no scan for 0.5")
+        self.assertIn("callback fault in node 'fault_injector': the subscription on '/scan_in' "
+                      "threw: fault 3 injected (scan: throw from 25 s for 3 s)", self.result["stderr"])
+
+    def test_e_the_robot_reaches_the_goal(self):
         self.check_reached_the_goal()
 
 

@@ -16,7 +16,7 @@
 // Parameters (declared in the constructor):
 //   relay              streams to relay: scan, odom, tf
 //   faults.topic       the faulted stream of each fault (parallel lists, entry i = fault i)
-//   faults.mode        drop | all_inf | all_nan (scan only) | freeze | stale_stamp
+//   faults.mode        drop | all_inf | all_nan (scan only) | freeze | stale_stamp | throw
 //   faults.start_s     when it begins
 //   faults.duration_s  how long it lasts
 //   absolute_times     start_s on the node's clock (sim time: since the simulation started)
@@ -29,6 +29,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -63,7 +64,7 @@ class FaultInjector : public veer::Component {
     const auto topics = p.declare<std::vector<std::string>>(
         "faults.topic", {}, "The faulted stream of each fault: scan, odom or tf.");
     const auto modes = p.declare<std::vector<std::string>>(
-        "faults.mode", {}, "What each fault does: drop, all_inf, all_nan, freeze, stale_stamp.");
+        "faults.mode", {}, "What each fault does: drop, all_inf, all_nan, freeze, stale_stamp, throw.");
     const auto starts = p.declare<std::vector<double>>("faults.start_s", {},
                                                        "When each fault begins (s).");
     const auto durations = p.declare<std::vector<double>>("faults.duration_s", {},
@@ -174,13 +175,19 @@ class FaultInjector : public veer::Component {
       return;
     }
     const F::Mode mode = schedule_.faults()[*index].mode;
+    ++fault_state_[*index].touched;
+    if (mode == F::Mode::kThrow) {
+      // The runtime reports it (node, callback, this text) and, with VEER_ON_EXCEPTION=exit,
+      // ends the process: a component's bug, made to order.
+      throw std::runtime_error("fault " + std::to_string(*index) + " injected (" +
+                               schedule_.faults()[*index].describe() + ")");
+    }
     std::optional<T> out;
     if constexpr (std::is_same_v<T, tf2_msgs::msg::TFMessage>) {
       out = fault_tf(*m, mode);
     } else {
       out = fault_message(*m, r.last, mode);
     }
-    ++fault_state_[*index].touched;
     if (out) r.pub->publish(*out);
   }
 
@@ -189,6 +196,7 @@ class FaultInjector : public veer::Component {
   static std::optional<T> fault_message(const T& m, const std::shared_ptr<const T>& last, F::Mode mode) {
     switch (mode) {
       case F::Mode::kDrop:
+      case F::Mode::kThrow:  // thrown before
         return std::nullopt;
       case F::Mode::kFreeze:
         if (!last) return std::nullopt;
@@ -234,7 +242,7 @@ class FaultInjector : public veer::Component {
         continue;
       }
       const auto last = last_tf_.find(t.child_frame_id());
-      if (mode == F::Mode::kDrop || last == last_tf_.end()) continue;
+      if (mode == F::Mode::kDrop || mode == F::Mode::kThrow || last == last_tf_.end()) continue;
       if (mode == F::Mode::kFreeze) {
         out.transforms().push_back(last->second);
       } else {

@@ -15,7 +15,8 @@ constexpr ModeName kModes[] = {{Mode::kDrop, "drop"},
                                {Mode::kAllInf, "all_inf"},
                                {Mode::kAllNan, "all_nan"},
                                {Mode::kFreeze, "freeze"},
-                               {Mode::kStaleStamp, "stale_stamp"}};
+                               {Mode::kStaleStamp, "stale_stamp"},
+                               {Mode::kThrow, "throw"}};
 struct StreamName {
   Stream stream;
   const char* name;
@@ -39,7 +40,7 @@ Mode parse_mode(const std::string& text) {
     if (text == m.name) return m.mode;
   }
   throw std::invalid_argument("unknown mode '" + text +
-                              "' (expected drop, all_inf, all_nan, freeze or stale_stamp)");
+                              "' (expected drop, all_inf, all_nan, freeze, stale_stamp or throw)");
 }
 
 const char* to_string(Mode mode) {

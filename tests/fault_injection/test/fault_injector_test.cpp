@@ -50,8 +50,8 @@ TEST(FaultSchedule, RejectsBadEntriesNamingThem) {
   EXPECT_EQ(schedule_error({"lidar"}, {"drop"}, {1}, {1}),
             "faults.topic[0]: unknown stream 'lidar' (expected scan, odom or tf)");
   EXPECT_EQ(schedule_error({"scan"}, {"explode"}, {1}, {1}),
-            "faults.mode[0]: unknown mode 'explode' (expected drop, all_inf, all_nan, freeze or "
-            "stale_stamp)");
+            "faults.mode[0]: unknown mode 'explode' (expected drop, all_inf, all_nan, freeze, "
+            "stale_stamp or throw)");
   EXPECT_EQ(schedule_error({"odom"}, {"all_nan"}, {1}, {1}),
             "faults.mode[0]: 'all_nan' is for the scan only, not for odom");
   EXPECT_EQ(schedule_error({"scan"}, {"drop"}, {-1}, {1}), "faults.start_s[0]: -1 is not a time >= 0");
@@ -199,6 +199,16 @@ TEST(FaultInjector, DroppedTransformsLeaveTheOthersAndTimesCountFromTheFirstMess
     EXPECT_EQ(rig.tfs[i].transforms()[0].child_frame_id(), "odom");
   }
   EXPECT_TRUE(rig.scans.empty());  // not relayed
+}
+
+TEST(FaultInjector, AThrowFaultThrowsFromTheCallbackAndTheRestRunsOn) {
+  // VEER_ON_EXCEPTION unset: the runtime reports the fault and abandons the callback.
+  Rig rig({"faults.topic:=[odom]", "faults.mode:=[throw]", "faults.start_s:=[1.0]",
+           "faults.duration_s:=[0.5]"});
+  for (int i = 0; i < 20; ++i) rig.feed(0.1 * i, 1.0);
+  EXPECT_EQ(rig.odoms.size(), 15u);  // 1.0 .. 1.4 threw
+  EXPECT_EQ(rig.scans.size(), 20u);
+  EXPECT_EQ(rig.tfs.size(), 20u);
 }
 
 TEST(FaultInjector, RefusesABadScheduleNamingTheComponentAndTheEntry) {

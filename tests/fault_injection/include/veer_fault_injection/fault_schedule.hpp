@@ -17,12 +17,13 @@ enum class Mode {
   kAllNan,      ///< LaserScan only: every range is NaN (a blind laser)
   kFreeze,      ///< the last message before the fault, again for every new one (a stuck driver)
   kStaleStamp,  ///< the data flows on, its stamp held at the last one before the fault
+  kThrow,       ///< the injector's callback throws (a component's bug), nothing goes out
 };
 
 /// The streams the injector relays.
 enum class Stream { kScan, kOdom, kTf };
 
-/// "drop", "all_inf", "all_nan", "freeze", "stale_stamp"; throws std::invalid_argument naming
+/// "drop", "all_inf", "all_nan", "freeze", "stale_stamp", "throw"; throws std::invalid_argument naming
 /// the value and the choices.
 Mode parse_mode(const std::string& text);
 const char* to_string(Mode mode);
