@@ -24,6 +24,7 @@ WORLD = os.path.join(REPO, "tests", "cli", "worlds", "nav_room.yaml")
 BASE = os.path.join(HERE, "launch", "base.launch.yaml")
 CONTROLLER = os.path.join(HERE, "launch", "controller.launch.yaml")
 AMCL = os.path.join(HERE, "launch", "amcl.launch.yaml")
+CONTROLLER_THROWS = os.path.join(HERE, "launch", "controller_throws.launch.yaml")
 CMD_TIMEOUT_S = 0.5   # robot.cmd_timeout_s of the simulator (params/robot_paper.yaml)
 MAX_V, MAX_DEC_V = 0.6, 0.3
 # Braking starts within the cmd_vel timeout and ends v/dec later; slack for a loaded machine.
@@ -180,7 +181,31 @@ class ControllerProcessFaults(ProcessFaults):
         t_restart_moving = [t for t, v in self.speeds() if t > t_kill and v > 0.1]
         self.assertTrue(t_restart_moving, "the robot never drove again after the restart")
 
-    def test_2_sigint_and_sigterm_shut_down_cleanly_with_a_zero_command(self):
+    def test_2_a_throwing_callback_under_exit_ends_the_process_and_the_base_brakes(self):
+        # The controller's process with a fault injector whose scan callback throws 8 s after
+        # its first scan; VEER_ON_EXCEPTION=exit: the process ends with status 70 at once.
+        self.controller.signal_group(signal.SIGINT)
+        self.controller.p.wait(timeout=30)
+        throwing = Proc(["veer", "launch", CONTROLLER_THROWS], dict(self.env, VEER_ON_EXCEPTION="exit"))
+        self.procs.append(throwing)
+        goto = self.spawn(["veer", "nav", "goto", "1.0", "1.0", "--discovery-timeout", "30",
+                           "--timeout", "200"])
+        self.wait_moving()
+        self.assertTrue(wait_for(lambda: throwing.p.poll() is not None, timeout=60, period=0.2),
+                        "the throwing controller did not exit: " + throwing.text()[-3000:])
+        t_exit = self.speeds()[-1][0]
+        self.assertEqual(throwing.p.returncode, 70, throwing.text()[-3000:])
+        self.assertIn("callback fault in node 'fault_injector': the subscription on '/scan' threw: "
+                      "fault 0 injected", throwing.text())
+        self.assertIn("FATAL", throwing.text())
+        self.assert_stops_after(t_exit, "after the controller's process exited on a callback fault")
+        # A supervisor's restart: the goal, sent once, resumes.
+        type(self).controller = self.spawn(["veer", "launch", CONTROLLER])
+        self.assertTrue(wait_for(lambda: goto.p.poll() is not None, timeout=200, period=0.5),
+                        "the goal did not end after the restart: " + goto.text())
+        self.assertEqual(goto.p.returncode, 0, goto.text() + self.controller.text()[-3000:])
+
+    def test_3_sigint_and_sigterm_shut_down_cleanly_with_a_zero_command(self):
         goto = self.spawn(["veer", "nav", "goto", "1.5", "2.5", "--discovery-timeout", "30",
                            "--timeout", "200"])
         cmd = self.spawn(["veer", "topic", "echo", "/cmd_vel", "geometry_msgs/msg/Twist"])
