@@ -36,17 +36,20 @@ run_one() {
   mkdir -p "$dir/corpus" "$dir/tmp"
   cp "$corpus_root/$(corpus_of "$h")"/* "$dir/corpus/"
   # The harnesses write scratch files to TMPDIR (fuzz_common.hpp).
+  local start
+  start=$(date +%s)
   (cd "$dir" && TMPDIR="$dir/tmp" "$build/$h" -max_total_time="$seconds" -timeout=10 \
      -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 -artifact_prefix="$dir/" \
      "$dir/corpus" > "$dir/log" 2>&1)
   echo $? > "$dir/rc"
+  echo $(( $(date +%s) - start )) > "$dir/seconds"
 }
 
 summary() {
   local h="$1" dir="$work/$1" rc execs done cov ft corp rss outcome
   rc=$(cat "$dir/rc" 2>/dev/null || echo "?")
-  execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$dir/log" | awk '{print $2}')
-  rss=$(grep -o 'stat::peak_rss_mb: [0-9]*' "$dir/log" | awk '{print $2}')
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$dir/log" | awk '{print $2}')
+  rss=$(grep -o 'stat::peak_rss_mb: *[0-9]*' "$dir/log" | awk '{print $2}')
   done=$(grep -E '^#[0-9]+' "$dir/log" | tail -n 1)
   cov=$(echo "$done" | grep -o 'cov: [0-9]*' | awk '{print $2}')
   ft=$(echo "$done" | grep -o 'ft: [0-9]*' | awk '{print $2}')
@@ -59,7 +62,7 @@ summary() {
   local faults
   faults=$(grep -c 'callback fault' "$dir/log")
   printf '%s\t%ss\texecs %s\tcov %s\tft %s\tcorpus %s\trss %s MB\tcallback faults %s\t%s\n' \
-    "$h" "$seconds" "${execs:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "${rss:-?}" "$faults" \
+    "$h" "$(cat "$dir/seconds" 2>/dev/null || echo "?")" "${execs:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" "${rss:-?}" "$faults" \
     "$outcome"
 }
 
