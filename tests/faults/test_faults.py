@@ -252,7 +252,6 @@ class LocalizationProcessFaults(ProcessFaults):
                                      "--discovery-timeout", "30"])
         cls.goto = None
 
-    @unittest.expectedFailure  # the controller does not check the age of map -> odom: docs/faults.md
     def test_1_sigkill_of_amcl_stops_the_robot_on_the_stale_pose(self):
         type(self).goto = self.spawn(["veer", "nav", "goto", *GOAL, "--discovery-timeout", "30",
                                       "--timeout", "200"])
@@ -261,17 +260,12 @@ class LocalizationProcessFaults(ProcessFaults):
         self.amcl.signal_group(signal.SIGKILL)
         self.amcl.p.wait(timeout=10)
         t_kill = self.speeds()[-1][0]
-        # Watch for the whole allowance in sim time, then judge.
-        self.assertTrue(wait_for(lambda: self.speeds()[-1][0] > t_kill + STOP_WITHIN_S, timeout=60,
-                                 period=0.2), "sim time stopped")
-        window = [v for t, v in self.speeds() if t_kill < t <= t_kill + STOP_WITHIN_S]
-        sys.stderr.write("after SIGKILL of AMCL: %.2f m/s at the kill, %.2f m/s %.1f s (sim) later\n"
-                         % (window[0], window[-1], STOP_WITHIN_S))
-        self.assertTrue(any(t_kill < t <= t_kill + STOP_WITHIN_S and abs(v) < 1e-3
-                            for t, v in self.speeds()),
-                        "the robot drove on for %.1f s (sim) after AMCL died" % STOP_WITHIN_S)
-        self.assertTrue(any(stop_reasons(self.diagnostics.text())[said_before:]),
-                        "the controller never said why it stopped")
+        self.assert_stops_after(t_kill, "after SIGKILL of AMCL")
+        self.assertTrue(wait_for(lambda: any("is stale" in r for r in
+                                             stop_reasons(self.diagnostics.text())[said_before:]),
+                                 timeout=30, period=0.2),
+                        "the controller never said why it stopped: %s"
+                        % stop_reasons(self.diagnostics.text())[said_before:][-5:])
 
     def test_2_a_restarted_amcl_resumes_the_goal(self):
         self.assertIsNotNone(self.goto, "test_1 sent no goal")

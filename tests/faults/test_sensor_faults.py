@@ -172,30 +172,30 @@ class OdometryAndTfFaults(FaultChecks):
         self.check_reached_the_goal()
 
 
-class KnownGaps(FaultChecks):
-    """Faults the controller does not see today (reported; docs/faults.md): map -> odom alone
-    going stale (what a dead AMCL leaves), and a local costmap that gets no scans while the
-    controller does. Each test asserts the right behaviour and is an expected failure until the
-    controller checks those ages; a fix makes it an unexpected success, which fails the run, so
-    the decorator goes when the gap closes."""
+class StaleLocalizationAndCostmap(FaultChecks):
+    """map -> odom alone going stale (what a dead AMCL or SLAM leaves), a local costmap that
+    gets no scans while the controller does, and a frozen laser (the same scan again and
+    again, stamp and all), 3 s each."""
 
     @classmethod
     def setUpClass(cls):
-        cls.result, cls.rows, cls.events = run_faults("gaps", {
+        cls.result, cls.rows, cls.events = run_faults("stale", {
             "fault_injector": {"tf_child_frames": ["odom"], "faults": {
-                "topic": ["tf"], "mode": ["drop"], "start_s": [4.0], "duration_s": [3.0]}},
+                "topic": ["tf", "scan"], "mode": ["drop", "freeze"], "start_s": [4.0, 18.0],
+                "duration_s": [3.0, 3.0]}},
             "costmap_fault_injector": {"faults": {
                 "topic": ["scan"], "mode": ["drop"], "start_s": [11.0], "duration_s": [3.0]}}})
 
-    @unittest.expectedFailure
     def test_a_a_stale_map_to_odom_stops_the_robot(self):
-        self.check_stop_and_resume(4.0, 3.0, "stale")
+        self.check_stop_and_resume(4.0, 3.0, "the transform from 'map' to 'odom' is stale")
 
-    @unittest.expectedFailure
     def test_b_a_local_costmap_without_scans_stops_the_robot(self):
-        self.check_stop_and_resume(11.0, 3.0, "costmap")
+        self.check_stop_and_resume(11.0, 3.0, "the local costmap '/local_costmap' has had no scan")
 
-    def test_c_the_robot_reaches_the_goal(self):
+    def test_c_a_frozen_laser_stops_the_robot(self):
+        self.check_stop_and_resume(18.0, 3.0, "the local costmap '/local_costmap' has had no scan")
+
+    def test_d_the_robot_reaches_the_goal(self):
         self.check_reached_the_goal()
 
 
