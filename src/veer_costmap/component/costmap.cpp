@@ -274,6 +274,7 @@ void Costmap::on_scan(const sensor_msgs::msg::LaserScan& msg) {
     warn_throttled("scan-insert", "rejected scan on " + topic + ": " + e.what());
     return;
   }
+  cm::CostmapRegistry::instance().observed(node().fqn(), stamp.ns);
   if (update_on_scan_) apply_update();
 }
 

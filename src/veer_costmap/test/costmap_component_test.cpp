@@ -174,6 +174,9 @@ TEST(CostmapComponent, LocalWindowFromScansAndTf) {
   EXPECT_EQ(view->frame_id(), "odom");
   EXPECT_EQ(view->cost_at(x, y), veer::core::kLethalObstacle);
   ASSERT_NE(veer::costmap::CostmapRegistry::instance().find_footprint("/local_costmap"), nullptr);
+  // Its freshness: the stamp of the newest scan it took in.
+  const int64_t scan_ns = veer::Time::from_seconds(t0 + 0.05).ns;
+  EXPECT_EQ(veer::costmap::CostmapRegistry::instance().last_observation("/local_costmap"), scan_ns);
 
   // Bad scans: warned about on /rosout with the topic and the reason; the costmap stays.
   LaserScan short_scan = scan_msg(t0 + 0.05, 0.5f);
@@ -193,6 +196,8 @@ TEST(CostmapComponent, LocalWindowFromScansAndTf) {
   view = veer::costmap::CostmapRegistry::instance().find("/local_costmap");
   EXPECT_EQ(view->cost_at(x, y), veer::core::kLethalObstacle);
   EXPECT_EQ(view->cost_at(x - 0.5, y), veer::core::kFreeSpace) << "no 0.5 m scan got in";
+  EXPECT_EQ(veer::costmap::CostmapRegistry::instance().last_observation("/local_costmap"), scan_ns)
+      << "a rejected scan does not freshen the costmap";
 
   // Clearing through Nav2's service.
   auto client = io.create_client<nav2_msgs::srv::ClearEntireCostmap>(

@@ -154,6 +154,17 @@ class DwaController : public veer::Component {
     c.predict_moving_obstacles =
         p.declare<bool>("predict_moving_obstacles", false,
                         "Check arcs against moving obstacles' predicted positions.");
+    c.moving_margin = p.declare<double>(
+        "moving_margin", c.moving_margin,
+        "With prediction: added to each mover's radius when arcs are checked against it (m).",
+        FloatingPointRange{0.0, 10.0});
+    mask_lag_ = p.declare<double>(
+        "moving_mask_lag", mask_lag_,
+        "With prediction: the costmap cells a mover swept over this long are not static (s).",
+        FloatingPointRange{0.0, 10.0});
+    mask_margin_ = p.declare<double>(
+        "moving_mask_margin", mask_margin_,
+        "With prediction: and those within this of its disc (m).", FloatingPointRange{0.0, 10.0});
     lookahead_ = p.declare<double>("lookahead", 1.0, "Look-ahead distance on the global plan (m).",
                                    pos(100));
     xy_tolerance_ = p.declare<double>("xy_goal_tolerance", 0.2, "Stops within this of the goal (m).",
@@ -462,6 +473,13 @@ class DwaController : public veer::Component {
     }
     const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
     if (!view || view->empty()) return stop("no local costmap '" + costmap_name_ + "'");
+    // A costmap fed by sensors is only as fresh as its newest scan.
+    if (const auto seen = veer::costmap::CostmapRegistry::instance().last_observation(costmap_name_)) {
+      if (age(veer::Time{*seen}) > input_timeout_s_) {
+        return stop("the local costmap '" + costmap_name_ + "' has had no scan for " +
+                    std::to_string(input_timeout_s_) + " s");
+      }
+    }
     if (!dwa_) {
       // The footprint is the costmap's (padding included), so both agree on the robot.
       const auto footprint = veer::costmap::CostmapRegistry::instance().find_footprint(costmap_name_);
@@ -478,6 +496,13 @@ class DwaController : public veer::Component {
       return stop(std::string("no transform: ") + e.what());
     }
     if ((now - robot.stamp).seconds() > input_timeout_s_) return stop("the robot's pose is stale");
+    // The goal's frame (map) reaches the costmap's (odom) through the localization: when that
+    // link stops coming (AMCL or SLAM gone), the plan and goal drift off the world. A chain
+    // that is all static has stamp 0 and never goes stale.
+    if (goal_tf.stamp != veer::Time{0} && (now - goal_tf.stamp).seconds() > input_timeout_s_) {
+      return stop("the transform from '" + goal_frame_ + "' to '" + frame +
+                  "' is stale (no localization for " + std::to_string(input_timeout_s_) + " s)");
+    }
     const veer::dwa::Pose2 pose{robot.transform.translation().x(), robot.transform.translation().y(),
                                 veer::yaw_of(robot.transform)};
     // The goal and the look-ahead point in the costmap's frame.
@@ -506,17 +531,21 @@ class DwaController : public veer::Component {
       }
     }
     const auto t0 = std::chrono::steady_clock::now();
-    field_.update(*view, dwa_->field_max_distance(view->resolution()));
-    // Slow down so as to stop at the goal.
-    const double v_goal = std::sqrt(2.0 * config_.dec_v * std::max(0.0, to_goal - 0.5 * xy_tolerance_));
-    const bool want_markers = markers_every_ > 0 && (cycles_ % markers_every_) == 0;
-    std::vector<veer::dwa::Candidate> all;
     std::vector<veer::dwa::MovingObstacle> moving;
     if (config_.predict_moving_obstacles && tracks_frame_ == frame) {
       for (const auto& tr : tracker_->moving(now.seconds())) {
         moving.push_back({tr.position, tr.velocity, tr.radius});
       }
     }
+    // With prediction the movers are checked where they will be, not in the cells the
+    // costmap holds for them now.
+    const veer::core::CostmapView static_view =
+        veer::dwa::without_moving_obstacles(*view, moving, mask_lag_, mask_margin_, masked_);
+    field_.update(static_view, dwa_->field_max_distance(view->resolution()));
+    // Slow down so as to stop at the goal.
+    const double v_goal = std::sqrt(2.0 * config_.dec_v * std::max(0.0, to_goal - 0.5 * xy_tolerance_));
+    const bool want_markers = markers_every_ > 0 && (cycles_ % markers_every_) == 0;
+    std::vector<veer::dwa::Candidate> all;
     const auto r = dwa_->compute(pose, odom_v_, odom_w_, target, field_, moving, v_goal,
                                  want_markers ? &all : nullptr);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -655,6 +684,8 @@ class DwaController : public veer::Component {
   std::unique_ptr<veer::dwa::Dwa> dwa_;
   std::shared_ptr<const veer::core::Footprint> footprint_;
   veer::dwa::DistanceField field_;
+  double mask_lag_{0.5}, mask_margin_{0.1};
+  std::vector<uint8_t> masked_;  // the local costmap without the movers' cells
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;
   std::optional<veer::Time> last_odom_, last_scan_, last_warn_;

@@ -71,6 +71,8 @@ void DwaConfig::validate() const {
   require(finite_positive(dist_cap), "dist_cap", "must be positive");
   require(std::isfinite(prediction_time) && prediction_time >= 0.0, "prediction_time",
           "must not be negative");
+  require(std::isfinite(moving_margin) && moving_margin >= 0.0, "moving_margin",
+          "must not be negative");
   require(std::isfinite(moving_safety_time) && moving_safety_time >= 0.0, "moving_safety_time",
           "must not be negative");
 }
@@ -190,6 +192,8 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   // w k sim_dt, once per w (by incremental rotation) for all the v that share it. A pose at
   // any step is then a few products, and the search jumps straight to the next step at which
   // some disc's distance must be looked up.
+  const int predict_steps =
+      std::min(3 * steps_, static_cast<int>(std::ceil(c.prediction_time / c.sim_dt - 1e-9)));
   const int max_horizon = 3 * steps_;
   const size_t stride = static_cast<size_t>(max_horizon) + 1;
   std::vector<double> rot_c_all(stride * ws.size()), rot_s_all(rot_c_all.size());
@@ -223,6 +227,8 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       if (speed * c.sim_dt > 0.0) {
         horizon = std::clamp(static_cast<int>(std::ceil(cap / (speed * c.sim_dt))), steps_, max_horizon);
       }
+      // Movers are checked over the whole prediction horizon, a robot turning on the spot too.
+      if (predict) horizon = std::max(horizon, predict_steps);
       double steps_per_metre[kMaxDiscs];
       for (size_t i = 0; i < n_discs; ++i) {
         const double per_step = (speed + std::abs(w) * disc_norm[i]) * c.sim_dt;
@@ -287,11 +293,11 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
           bool hit_mover = false;
           for (const MovingObstacle& m : moving) {
             const Eigen::Vector2d p = m.position + m.velocity * t;
-            for (size_t i = 0; i < n_discs && !hit; ++i) {
+            for (size_t i = 0; i < n_discs && !hit_mover; ++i) {
               const Eigen::Vector2d& o = discs_.centres[i];
               const double dx = x + ch * o.x() - sh * o.y() - p.x();
               const double dy = y + sh * o.x() + ch * o.y() - p.y();
-              hit_mover = std::hypot(dx, dy) <= discs_.radii[i] + m.radius;
+              hit_mover = std::hypot(dx, dy) <= discs_.radii[i] + m.radius + c.moving_margin;
             }
             if (hit_mover) break;
           }
@@ -335,13 +341,29 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
     }
   }
 
-  // Normalize over the admissible candidates and pick the best (the first of equals).
+  // With prediction, the admissible arcs that meet no mover within prediction_time come
+  // first: when there are any, only they are scored (an arc that meets a mover later than
+  // moving_safety_time is admissible, but never preferred to one that keeps clear of all).
   DwaResult r;
   r.candidates = static_cast<int>(candidates.size());
-  double max_h = 0.0, max_d = 0.0, max_vel = 0.0;
+  bool clear_of_movers = false;
   for (const Candidate& k : candidates) {
     if (!k.admissible) continue;
     ++r.admissible;
+    if (!std::isfinite(k.mover_collision_time)) clear_of_movers = true;
+  }
+  if (clear_of_movers) {
+    for (Candidate& k : candidates) {
+      if (k.admissible && std::isfinite(k.mover_collision_time)) {
+        k.admissible = false;
+        k.deferred = true;
+      }
+    }
+  }
+  // Normalize over the admissible candidates and pick the best (the first of equals).
+  double max_h = 0.0, max_d = 0.0, max_vel = 0.0;
+  for (const Candidate& k : candidates) {
+    if (!k.admissible) continue;
     max_h = std::max(max_h, k.heading);
     max_d = std::max(max_d, k.dist);
     max_vel = std::max(max_vel, k.v);
@@ -392,6 +414,38 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   }
   if (all) *all = std::move(candidates);
   return r;
+}
+
+core::CostmapView without_moving_obstacles(const core::CostmapView& view,
+                                           const std::vector<MovingObstacle>& moving, double lag,
+                                           double margin, std::vector<uint8_t>& buffer) {
+  if (view.empty() || moving.empty()) return view;
+  const core::GridGeometry& g = view.geometry();
+  buffer.assign(view.data(), view.data() + g.cell_count());
+  for (const MovingObstacle& m : moving) {
+    // The capsule from where the mover was `lag` seconds ago to where it is now.
+    const Eigen::Vector2d b = m.position, a = m.position - m.velocity * lag;
+    const double reach = m.radius + margin;
+    const Eigen::Vector2d lo = a.cwiseMin(b).array() - reach, hi = a.cwiseMax(b).array() + reach;
+    const auto cell = [&](double w, double o, int n) {
+      if (!std::isfinite(w)) return w > 0.0 ? n - 1 : 0;
+      return static_cast<int>(std::clamp(std::floor((w - o) / g.resolution), 0.0, n - 1.0));
+    };
+    const int x0 = cell(lo.x(), g.origin.x(), g.size_x), x1 = cell(hi.x(), g.origin.x(), g.size_x);
+    const int y0 = cell(lo.y(), g.origin.y(), g.size_y), y1 = cell(hi.y(), g.origin.y(), g.size_y);
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    for (int my = y0; my <= y1; ++my) {
+      for (int mx = x0; mx <= x1; ++mx) {
+        uint8_t& cost = buffer[g.index(mx, my)];
+        if (cost != core::kLethalObstacle) continue;
+        const Eigen::Vector2d p = g.map_to_world(mx, my);
+        const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+        if ((p - (a + u * ab)).norm() <= reach) cost = core::kFreeSpace;
+      }
+    }
+  }
+  return core::CostmapView(g, view.frame_id(), buffer.data());
 }
 
 DwaResult Dwa::compute(const Pose2& pose, double v0, double w0, const Eigen::Vector2d& target,

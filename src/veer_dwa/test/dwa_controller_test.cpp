@@ -73,7 +73,12 @@ struct Rig {
         scan->publish(s);
         veer::StampedTransform a{t, "map", "odom", Eigen::Isometry3d::Identity()};
         veer::StampedTransform b{t, "odom", "base_link", Eigen::Isometry3d::Identity()};
-        tf->send({a, b});
+        if (localized) {
+          tf->send({a, b});
+        } else {
+          tf->send(b);
+        }
+        if (costmap_sees) veer::costmap::CostmapRegistry::instance().observed("/test_costmap", t.ns);
       }
       context->executor().spin_until_idle();
     }
@@ -103,6 +108,8 @@ struct Rig {
   int commands{0};
   double last_v{-1.0};
   float scan_range{5.0f};  // every beam of the fed scans
+  bool localized{true};      // map -> odom is fed
+  bool costmap_sees{false};  // the costmap reports taking in each scan
   std::string reason;
 };
 
@@ -154,6 +161,44 @@ TEST(DwaController, AScanOfOnlyInfOrNaNIsNoScanAndStopsTheRobotUntilValidScansRe
     EXPECT_GT(rig.last_v, 0.0);
     EXPECT_EQ(rig.reason, "");
   }
+}
+
+TEST(DwaController, AStaleLocalizationStopsTheRobotUntilItReturns) {
+  // AMCL or SLAM gone: map -> odom stops while odometry, scans and the costmap go on.
+  Rig rig;
+  rig.offer_costmap();
+  send_goal(rig, 2.0);
+  rig.advance(0.5, true);
+  ASSERT_GT(rig.last_v, 0.0);
+  rig.localized = false;
+  rig.advance(0.4, true);
+  EXPECT_GT(rig.last_v, 0.0) << "younger than input_timeout_s (0.5 s): " << rig.reason;
+  rig.advance(0.4, true);
+  EXPECT_EQ(rig.last_v, 0.0);
+  EXPECT_NE(rig.reason.find("'map' to 'odom' is stale"), std::string::npos) << rig.reason;
+  rig.localized = true;
+  rig.advance(0.5, true);
+  EXPECT_GT(rig.last_v, 0.0);
+  EXPECT_EQ(rig.reason, "");
+}
+
+TEST(DwaController, ALocalCostmapWithoutScansStopsTheRobotUntilTheyReturn) {
+  // The controller gets scans, the costmap does not (its sensor, or its subscription, gone):
+  // its obstacles are as old as its last scan.
+  Rig rig;
+  rig.offer_costmap();
+  rig.costmap_sees = true;
+  send_goal(rig, 2.0);
+  rig.advance(0.5, true);
+  ASSERT_GT(rig.last_v, 0.0);
+  rig.costmap_sees = false;
+  rig.advance(0.8, true);
+  EXPECT_EQ(rig.last_v, 0.0);
+  EXPECT_NE(rig.reason.find("has had no scan"), std::string::npos) << rig.reason;
+  rig.costmap_sees = true;
+  rig.advance(0.5, true);
+  EXPECT_GT(rig.last_v, 0.0);
+  EXPECT_EQ(rig.reason, "");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -305,6 +306,90 @@ TEST(Dwa, ItGetsOutOfTheWayOfAMoverThatEveryArcMeets) {
   // Without prediction the same window has admissible arcs (the mover is not in the costmap).
   c.predict_moving_obstacles = false;
   EXPECT_TRUE(Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.3, 0.0, {3.0, 0.0}, field, rushing).found);
+}
+
+TEST(Dwa, EveryDiscOfTheFootprintMeetsAMover) {
+  // The paper's footprint is covered by several discs along its length; a mover that only the
+  // front disc reaches (it crosses just ahead of the nose as the robot stands) is a collision.
+  DwaConfig c = paper_config();
+  c.predict_moving_obstacles = true;
+  c.v_samples = 1;
+  c.w_samples = 1;
+  const Dwa dwa(c, kPaperFootprint);
+  ASSERT_GT(dwa.discs().centres.size(), 1u);
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  const DistanceField field(map.view(), 2.0);
+  const double front = dwa.discs().centres.front().x() > dwa.discs().centres.back().x()
+                           ? dwa.discs().centres.front().x()
+                           : dwa.discs().centres.back().x();
+  // Standing still; a small disc passes across x = front, 1 m to the left and closing at 0.5 m/s.
+  const std::vector<MovingObstacle> crossing{{{front, 1.0}, {0.0, -0.5}, 0.05}};
+  std::vector<Candidate> all;
+  dwa.compute({0, 0, 0}, 0.0, 0.0, {3.0, 0.0}, field, crossing, 0.0, &all);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_TRUE(std::isfinite(all[0].mover_collision_time));
+  EXPECT_NEAR(all[0].mover_collision_time, 1.5, 0.25);
+}
+
+TEST(Dwa, AnArcClearOfEveryMoverIsPreferred) {
+  // A mover crosses the robot's line 2 m ahead, reaching it in about 2.5 s: driving on at
+  // speed meets it later than moving_safety_time (admissible), but slower arcs keep clear of
+  // it for the whole prediction, and are taken instead of the faster, better-heading one.
+  DwaConfig c = paper_config();
+  c.predict_moving_obstacles = true;
+  c.acc_v = 20.0;  // a window that spans every velocity: slow and turning arcs are offered
+  c.acc_w = 40.0;
+  TestMap map(200, 200, 0.05, -5.0, -5.0);
+  const DistanceField field(map.view(), 4.0);
+  const std::vector<MovingObstacle> crossing{{{1.6, 1.2}, {0.0, -0.5}, 0.25}};
+  std::vector<Candidate> all;
+  const DwaResult r = Dwa(c, kPaperFootprint)
+                          .compute({0, 0, 0}, 0.5, 0.0, {4.0, 0.0}, field, crossing, std::nullopt, &all);
+  ASSERT_TRUE(r.found);
+  EXPECT_FALSE(std::isfinite(r.best.mover_collision_time)) << "the chosen arc meets the mover";
+  int deferred = 0;
+  for (const auto& k : all) {
+    if (k.deferred) {
+      ++deferred;
+      EXPECT_FALSE(k.admissible);
+      EXPECT_TRUE(std::isfinite(k.mover_collision_time));
+      EXPECT_GE(k.mover_collision_time, c.moving_safety_time);
+    }
+  }
+  EXPECT_GT(deferred, 0) << "some admissible arcs do meet the mover: the test sees nothing";
+  // Without the mover, the robot keeps its speed and line.
+  const DwaResult free = Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.5, 0.0, {4.0, 0.0}, field);
+  EXPECT_GT(free.v, r.v);
+}
+
+TEST(WithoutMovingObstacles, FreesTheCellsAMoverExplainsAndNoOthers) {
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  map.box(0.9, -0.1, 1.1, 0.1);    // the mover's cells now
+  map.box(0.5, -0.1, 0.7, 0.1);    // the trail of where it was 0.5 s ago (moving +x at 0.8 m/s)
+  map.box(-1.1, -0.1, -0.9, 0.1);  // a static post
+  const size_t lethal_before =
+      std::count(map.costs.begin(), map.costs.end(), core::kLethalObstacle);
+  map.costs[map.geometry.index(99, 99)] = core::kNoInformation;
+  const std::vector<MovingObstacle> moving{{{1.0, 0.0}, {0.8, 0.0}, 0.15}};
+  std::vector<uint8_t> buffer;
+  const core::CostmapView v = without_moving_obstacles(map.view(), moving, 0.5, 0.05, buffer);
+  ASSERT_EQ(v.geometry(), map.geometry);
+  EXPECT_EQ(v.cost_at(1.0, 0.0), core::kFreeSpace);
+  EXPECT_EQ(v.cost_at(0.6, 0.0), core::kFreeSpace) << "the trail";
+  EXPECT_EQ(v.cost_at(-1.0, 0.0), core::kLethalObstacle) << "the static post";
+  EXPECT_EQ(v.cost(99, 99), core::kNoInformation);
+  EXPECT_EQ(map.view().cost_at(1.0, 0.0), core::kLethalObstacle) << "the input is not touched";
+  size_t lethal_after = 0;
+  for (int my = 0; my < v.size_y(); ++my)
+    for (int mx = 0; mx < v.size_x(); ++mx) lethal_after += v.cost(mx, my) == core::kLethalObstacle;
+  EXPECT_LT(lethal_after, lethal_before);
+  EXPECT_GT(lethal_after, 0u);
+  // No movers: the same view back, no copy.
+  EXPECT_EQ(without_moving_obstacles(map.view(), {}, 0.5, 0.05, buffer).data(), map.costs.data());
+  // A mover far off the grid frees nothing.
+  const std::vector<MovingObstacle> far{{{50.0, 50.0}, {1.0, 0.0}, 0.2}};
+  const core::CostmapView f = without_moving_obstacles(map.view(), far, 0.5, 0.05, buffer);
+  EXPECT_EQ(f.cost_at(1.0, 0.0), core::kLethalObstacle);
 }
 
 TEST(DwaConfig, RejectsBadValuesByName) {

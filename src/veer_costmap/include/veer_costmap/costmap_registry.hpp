@@ -10,9 +10,11 @@
 // (libveer_costmap.so is loaded once a process, so every component sees the same registry).
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,12 @@ class CostmapRegistry {
   std::shared_ptr<const core::CostmapView> find(const std::string& costmap_fqn) const;
   /// The footprint offered with it, or nullptr.
   std::shared_ptr<const core::Footprint> find_footprint(const std::string& costmap_fqn) const;
+  /// Records that the costmap took in sensor data stamped `stamp_ns` (nanoseconds of its
+  /// clock), whether or not that changed a cell: what tells a reader the map is fresh.
+  void observed(const std::string& costmap_fqn, int64_t stamp_ns);
+  /// The stamp of the newest sensor data the costmap took in; empty before any, and for a
+  /// costmap without sensors. Thread-safe.
+  std::optional<int64_t> last_observation(const std::string& costmap_fqn) const;
   /// Withdraws the costmap (its component is going away); readers keep what they hold.
   void remove(const std::string& costmap_fqn);
   /// The names on offer, sorted.
@@ -43,6 +51,7 @@ class CostmapRegistry {
   struct Entry {
     std::shared_ptr<const core::CostmapView> view;
     std::shared_ptr<const core::Footprint> footprint;
+    std::optional<int64_t> observed;
   };
   mutable std::mutex mutex_;
   std::map<std::string, Entry> entries_;

@@ -65,6 +65,7 @@ struct DwaConfig {
   /// inadmissible (braking does not help against something that comes at the robot); when
   /// that leaves nothing, the robot evades: the arc that meets the mover latest.
   double moving_safety_time{1.5};
+  double moving_margin{0.0};  ///< m, added to every mover's radius in the checks
   // Moving obstacles: their predicted positions enter dist in space-time.
   bool predict_moving_obstacles{false};
 
@@ -82,6 +83,15 @@ struct MovingObstacle {
   Eigen::Vector2d velocity{0.0, 0.0};
   double radius{0.0};
 };
+
+/// The costmap with the lethal cells that the moving obstacles explain set free, in `buffer`
+/// (which the returned view points into): the cells within `margin` of the capsule each mover
+/// swept over the last `lag` seconds (its current disc, and the trail a costmap fed by older
+/// scans still holds). With prediction on, the controller checks the movers at their
+/// predicted positions instead of their current cells. Unknown cells stay unknown.
+core::CostmapView without_moving_obstacles(const core::CostmapView& view,
+                                           const std::vector<MovingObstacle>& moving, double lag,
+                                           double margin, std::vector<uint8_t>& buffer);
 
 /// The discs that cover a footprint: their centres in base_link and radii. A disc footprint
 /// is one disc; a polygon is covered by discs along its longer axis of its bounding box, each
@@ -104,6 +114,9 @@ struct Candidate {
   double heading{0.0};            ///< in [0, 1]
   /// When the first collision of the arc is with a moving obstacle's prediction: its time.
   double mover_collision_time{std::numeric_limits<double>::infinity()};
+  /// Admissible, but set aside (and counted inadmissible) because other admissible arcs meet
+  /// no mover within prediction_time.
+  bool deferred{false};
   double score{0.0};              ///< G, normalized; 0 when inadmissible
   Pose2 end;                      ///< the last pose before any collision
 };
