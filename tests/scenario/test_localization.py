@@ -1,5 +1,6 @@
 """AMCL and SLAM in the simulator, the stack driving on the pose they give (issue 7,
-"Simulation"): localization error against the ground truth, a kidnapped robot, a SLAM run."""
+"Simulation"): localization error against the ground truth, kidnapped robots, global
+localization from a uniform spread, a SLAM run."""
 import math
 import os
 import sys
@@ -14,6 +15,20 @@ LOCALIZATION_KEYS = ["localization_rmse_m", "localization_max_m", "localization_
                      "localization_max_yaw_rad", "kidnap_recovery_s"]
 
 
+def found_at(rows, since=0.0):
+    """The first time from `since` on after which every row's estimate is within 0.2 m and
+    0.2 rad of the truth (the runner's kidnap_recovery_s bound), or None."""
+    t_found = None
+    for row, (e, ey) in zip(rows, pose_errors(rows)):
+        if float(row["t"]) < since:
+            continue
+        if e < 0.2 and ey < 0.2:
+            t_found = float(row["t"]) if t_found is None else t_found
+        else:
+            t_found = None
+    return t_found
+
+
 def pose_errors(rows):
     return [(math.hypot(float(r["x_est"]) - float(r["x"]), float(r["y_est"]) - float(r["y"])),
              abs(math.remainder(float(r["yaw_est"]) - float(r["yaw"]), 2 * math.pi)))
@@ -21,14 +36,41 @@ def pose_errors(rows):
 
 
 class LocalizationTest(ScenarioBase):
-    def paper_case_1(self, *args):
-        world_file = os.path.join(PAPER, "paper_case1.yaml")
+    def paper_case(self, case, *args, stack=AMCL):
+        world_file = os.path.join(PAPER, "paper_case%d.yaml" % case)
         if not os.path.exists(world_file):
             self.skipTest("no shared scenarios at " + PAPER)
         params = [os.path.join(REPO, "params", "robot_paper.yaml"),
-                  os.path.join(REPO, "params", "paper_case1.yaml")]
-        return self.run_world(world_file, "--stack", AMCL, "--params", *params, *args,
+                  os.path.join(REPO, "params", "paper_case%d.yaml" % case)]
+        return self.run_world(world_file, "--stack", stack, "--params", *params, *args,
                               timeout=300)
+
+    def paper_case_1(self, *args):
+        return self.paper_case(1, *args)
+
+    def global_stack(self):
+        """scenario_amcl.launch.yaml with AMCL given no start pose: global localization when
+        the map arrives."""
+        with open(AMCL) as f:
+            text = f.read()
+        text = text.replace("$(dirname)/../params", os.path.join(REPO, "params"))
+        amcl_params = """          name: amcl
+          param:
+            - from: $(var robot_params)
+            - name: set_initial_pose
+              value: false
+            - name: global_localization_on_start
+              value: true
+"""
+        before = """          name: amcl
+          param:
+            - from: $(var robot_params)
+"""
+        self.assertIn(before, text)
+        path = os.path.join(self.tmp.name, "scenario_amcl_global.launch.yaml")
+        with open(path, "w") as f:
+            f.write(text.replace(before, amcl_params))
+        return path
 
     def test_amcl_from_the_known_start_meets_the_target_on_paper_case_1(self):
         proc, r, out = self.paper_case_1()
@@ -65,6 +107,35 @@ class LocalizationTest(ScenarioBase):
         for e, ey in pose_errors([row for row in after if float(row["t"]) >= t_rec - 1e-6]):
             self.assertLess(e, 0.2)
             self.assertLess(ey, 0.2)
+
+    def test_a_robot_kidnapped_2_5_m_recovers_within_10_s(self):
+        # At 8 s the robot, near (4.2, 4.0), is carried 2.5 m down to (4.2, 1.5) and turned.
+        # Before the lost-robot detection it never recovered: driving on the wrong pose the
+        # stack steered into a dead end and stopped, and AMCL got no travel to update on. Now
+        # AMCL judges itself lost and updates on every scan (a robot that stands still is in
+        # amcl_test's RelocalizesAKidnappedRobotStandingStill).
+        proc, r, out = self.paper_case_1("--kidnap", "8,4.2,1.5,0.5")
+        self.assertAlmostEqual(r["kidnap"]["teleported_at_s"], 8.0, delta=0.011)
+        self.assertIn("localization lost", proc.stderr)
+        self.assertIn("localized again", proc.stderr)
+        self.assertIsNotNone(r["kidnap_recovery_s"], "never recovered: " + proc.stderr[-2000:])
+        self.assertLess(r["kidnap_recovery_s"], 10.0)
+        rows = self.read_trajectory(out)
+        self.assertAlmostEqual(found_at(rows, 8.0) - 8.0, r["kidnap_recovery_s"], delta=1e-6)
+
+    def test_global_localization_finds_the_robot_and_the_goal(self):
+        # No start pose: the particles spread over the room's free space when the map comes.
+        # Paper case 3, not case 1: there the start (1, 3, 0) and the goal (9, 3) are each
+        # other's mirror image in the rectangular room, and the mirrored pose fits 0.96 of the
+        # beams (docs/localization.md).
+        proc, r, out = self.paper_case(3, stack=self.global_stack())
+        self.assertIn("global localization on start", proc.stderr)
+        self.assertIn("localization lost", proc.stderr)
+        rows = self.read_trajectory(out)
+        t = found_at(rows)
+        self.assertIsNotNone(t, "never found: " + proc.stderr[-2000:])
+        self.assertLess(t, 10.0)
+        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
 
     def test_a_refused_kidnapping_is_an_error(self):
         proc, r, _ = self.paper_case_1("--kidnap", "1,3.0,3.1,0.0")  # into the post at (3, 3.1)

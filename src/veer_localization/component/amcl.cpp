@@ -47,6 +47,7 @@ class Amcl : public veer::Component {
     c.recovery_alpha_fast = p.declare<double>("recovery_alpha_fast", 0.1, "Fast likelihood average rate (0: no recovery).", unit);
     c.recovery_reset_averages = p.declare<bool>("recovery_reset_averages", true, "Restart the likelihood averages after injecting random particles (nav2_amcl); false: keep injecting while lost.");
     c.lost_fit = p.declare<double>("lost_fit", 0.8, "Lost when the estimate fits fewer than this share of the beams: then update on every scan and inject random particles (0: off, nav2_amcl).", unit);
+    c.found_fit = p.declare<double>("found_fit", 0.95, "Lost, found again when the estimate fits at least this share of the beams.", unit);
     c.lost_jitter_xy = p.declare<double>("lost_jitter_xy", 0.05, "Jitter of the particles at each update while lost (m).", FloatingPointRange{0.0, 10.0});
     c.lost_jitter_yaw = p.declare<double>("lost_jitter_yaw", 0.05, "Jitter of the particles at each update while lost (rad).", FloatingPointRange{0.0, 3.2});
     c.lost_candidates = static_cast<int>(p.declare<int64_t>("lost_candidates", 20000, "While lost, random particles are the best of this many uniform poses on the scan (0: uniform).", IntegerRange{0, 10000000}));

@@ -61,6 +61,7 @@ std::string AmclConfig::validate() const {
     return "recovery alphas must be in [0, 1]";
   }
   if (!(lost_fit >= 0.0 && lost_fit <= 1.0)) return "lost_fit must be in [0, 1]";
+  if (!(found_fit >= lost_fit && found_fit <= 1.0)) return "need lost_fit <= found_fit <= 1";
   if (!(lost_jitter_xy >= 0.0 && lost_jitter_yaw >= 0.0)) return "lost jitter must be >= 0";
   if (lost_candidates < 0) return "lost_candidates must be >= 0";
   if (max_beams < 2) return "max_beams must be >= 2";
@@ -285,8 +286,8 @@ AmclStep Amcl::update(const Pose2D& odom, const RangeScan& scan, bool force) {
         [](const Particle& a, const Particle& b) { return a.weight < b.weight; });
     step.best_fit = fit(best->pose, scan);
     step.fit = fit(estimate().pose, scan);
-    lost_ = step.fit < config_.lost_fit;
-    if (lost_) reset_share = std::max(0.0, 1.0 - step.best_fit / config_.lost_fit);
+    lost_ = step.fit < (lost_ ? config_.found_fit : config_.lost_fit);
+    if (lost_) reset_share = std::max(0.0, 1.0 - step.best_fit / config_.found_fit);
   }
   step.lost = lost_;
   if (lost_ || ++updates_since_resample_ >= config_.resample_interval) {

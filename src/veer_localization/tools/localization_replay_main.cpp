@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--recovery-alpha-slow", c.recovery_alpha_slow, "Augmented MCL slow rate");
   app.add_option("--recovery-alpha-fast", c.recovery_alpha_fast, "Augmented MCL fast rate");
   app.add_option("--lost-fit", c.lost_fit, "Lost below this share of fitting beams (0: off)");
+  app.add_option("--found-fit", c.found_fit, "Lost, found again at this share of fitting beams");
   app.add_option("--lost-jitter-xy", c.lost_jitter_xy, "Jitter while lost (m)");
   app.add_option("--lost-jitter-yaw", c.lost_jitter_yaw, "Jitter while lost (rad)");
   app.add_option("--lost-candidates", c.lost_candidates, "Candidates of a random particle while lost");

@@ -34,13 +34,16 @@ struct AmclConfig {
   /// Lost-robot detection and sensor resetting (Lenser and Veloso 2000): a beam fits the map
   /// when, at its end point, the laser model's hit part outweighs its random part (the end
   /// within sigma_hit sqrt(2 ln(z_hit range_max / z_rand)) of an obstacle, and closer than
-  /// laser_likelihood_max_dist). The filter judges itself lost when its estimate fits
-  /// fewer than this share of the used beams. While lost it updates on every scan, moving or
-  /// not, so that a robot standing still relocalizes, and replaces a share 1 - best / lost_fit
-  /// of the resampled particles by random ones (or augmented MCL's share, if larger), with
-  /// best the share the best particle fits: few while some particle already fits.
-  /// 0 turns it off (nav2_amcl: updates only after travel).
+  /// laser_likelihood_max_dist). The filter judges itself lost when its estimate fits fewer
+  /// than lost_fit of the used beams, and found again when it fits at least found_fit (a
+  /// hysteresis: a wrong pose in a symmetric place may fit 0.8 of the beams, the right one
+  /// all of them). While lost it updates on every scan, moving or not, so that a robot
+  /// standing still relocalizes, and replaces a share 1 - best / found_fit of the resampled
+  /// particles by random ones (or augmented MCL's share, if larger), with best the share the
+  /// best particle fits: few while some particle already fits. lost_fit 0 turns it off
+  /// (nav2_amcl: updates only after travel).
   double lost_fit{0.8};
+  double found_fit{0.95};
   /// Roughening while lost: Gaussian jitter (m, rad) of every particle at each update, so
   /// that a standing robot's cloud still explores around its best hypotheses.
   double lost_jitter_xy{0.05};
