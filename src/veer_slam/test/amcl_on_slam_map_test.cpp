@@ -28,8 +28,10 @@ TEST(AmclOnIntel, ProductModelTracksTheLog) {
   ro.max_scans = 200;
   const auto r = loc::replay_amcl(log, map, c, ro);
   EXPECT_LT(r.unaligned_rmse_m, 0.15);
-  // Nav2's flat sum-of-cubes model loses track on this log (scans ~0.55 m and 0.3 rad apart).
+  // Nav2's flat sum-of-cubes model loses track on this log (scans ~0.55 m and 0.3 rad apart);
+  // nav2_amcl has no lost-robot detection.
   loc::AmclConfig nav2;
+  nav2.lost_fit = 0.0;
   const auto flat = loc::replay_amcl(log, map, nav2, ro);
   EXPECT_GT(flat.unaligned_rmse_m, r.unaligned_rmse_m);
 }
