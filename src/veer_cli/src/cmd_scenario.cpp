@@ -58,6 +58,39 @@ void add_scenario_commands(CLI::App& root, int& rc) {
     rc = run_scenario(o);
   });
 
+  static SoakOptions ko;
+  static int64_t soak_seed = 0;
+  auto* soak = scenario->add_subcommand(
+      "soak", "One robot, goal after goal (the world's goal, then its start, ...) in lockstep, "
+              "with VmRSS and VmHWM sampled: soak.json. A collision is counted and the robot set "
+              "down at the start. Exit status 0 when VmRSS grew no more than the tolerance "
+              "after the warm-up, 3 when it grew more.");
+  soak->add_option("world", ko.world, "World file (one robot).")->required();
+  soak->add_option("--goals", ko.goals, "Goals in a row.")->capture_default_str()->check(
+      CLI::Range(1, 10000000));
+  soak->add_option("--sample-every", ko.sample_every, "A memory sample every N goals.")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000000));
+  soak->add_option("--warmup", ko.warmup,
+                   "Goals before the reference sample of the growth check.")
+      ->capture_default_str();
+  soak->add_option("--rss-tolerance-mib", ko.rss_tolerance_mib,
+                   "Largest VmRSS growth after the warm-up (MiB).")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  soak->add_option("--params", ko.params, "Parameter file(s) for every component.");
+  soak->add_option("--out", ko.out_dir, "Output folder (default: veer_runs/<world name>_soak).");
+  auto* soak_seed_opt = soak->add_option("--seed", soak_seed, "Seed of the simulated noise.");
+  soak->add_option("--stack", ko.stack, "Stack launch file (default: the whole stack).");
+  soak->add_flag("--quiet", ko.quiet, "Print nothing but errors.");
+  soak->callback([soak_seed_opt, &rc] {
+    if (*soak_seed_opt) {
+      if (soak_seed < 0) throw CLI::ValidationError("--seed", "must not be negative");
+      ko.seed = soak_seed;
+    }
+    rc = run_soak(ko);
+  });
+
   static SuiteOptions so;
   static int64_t suite_seed = 0;
   auto* suite = scenario->add_subcommand(

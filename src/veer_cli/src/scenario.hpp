@@ -54,6 +54,37 @@ struct ScenarioOptions {
 /// a bad world, parameter or launch file throws veer::Error (exit status 1 in main).
 int run_scenario(const ScenarioOptions& options);
 
+struct StackFiles;
+/// A fleet world (`robots:`): one simulator holds every robot, each robot gets the stack's
+/// other components in its namespace; over DDS (--dds) each robot's stack is a participant
+/// of its own and the sim and runner another, their samples going over UDPv4 loopback, and
+/// every DDS sample is counted (written against taken). Writes DIR/NAME/result.json and
+/// trajectory.csv per robot and DIR/result.json for the whole; exit status 0 when every
+/// robot reached its goal (and, over DDS, no reliable sample was lost), 3 otherwise.
+int run_fleet(const ScenarioOptions& options, const StackFiles& files);
+
+struct SoakOptions {
+  std::string world;
+  int goals{1000};
+  /// Memory samples every this many goals (and at the start and the end).
+  int sample_every{100};
+  /// Goals before the reference sample of the growth check.
+  int warmup{100};
+  /// Largest allowed growth of VmRSS after the warm-up (MiB).
+  double rss_tolerance_mib{8.0};
+  std::vector<std::string> params;
+  std::string out_dir;
+  std::optional<int64_t> seed;
+  std::string stack;
+  bool quiet{false};
+};
+
+/// `veer scenario soak`: one robot, goal after goal (the world's goal, then its start, and so
+/// on) in lockstep, with VmRSS and VmHWM sampled; writes DIR/soak.json. A collision is
+/// counted and the robot set down at the start. Exit status 0 when every goal was run and
+/// VmRSS grew no more than the tolerance after the warm-up, 3 when it grew more.
+int run_soak(const SoakOptions& options);
+
 struct SuiteOptions {
   std::string worlds;  // A folder (its *.yaml) or a glob pattern.
   std::string out_dir;

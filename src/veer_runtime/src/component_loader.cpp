@@ -141,6 +141,14 @@ std::unique_ptr<Component> ComponentLoader::create(const std::string& package,
                                                    const ComponentOptions& options) {
   if (ComponentRegistry::instance().find(class_name) == nullptr) {
     load_library(find(package, class_name).library);
+  } else {
+    // Registered by a library that another loader opened (another container of this
+    // process): open it too, so that the class outlives that loader (dlopen counts).
+    try {
+      load_library(find(package, class_name).library);
+    } catch (const Error&) {
+      // Registered by the program itself, or its package not indexed: nothing to hold.
+    }
   }
   return create_registered(class_name, options);
 }

@@ -3,6 +3,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -98,6 +99,14 @@ ContextOptions ContextOptions::from_environment() {
   const std::string enclave_override = trim(env_or_empty("ROS_SECURITY_ENCLAVE_OVERRIDE"));
   if (!enclave_override.empty()) o.enclave = enclave_override;
   return o;
+}
+
+void set_fastdds_intraprocess(bool enabled) {
+  eprosima::fastrtps::LibrarySettingsAttributes settings =
+      eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings();
+  settings.intraprocess_delivery =
+      enabled ? eprosima::fastrtps::INTRAPROCESS_FULL : eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
 }
 
 void configure_transports(const ContextOptions& options, dds::DomainParticipantQos& pqos) {

@@ -7,6 +7,7 @@
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include "veer_runtime/delivery_stats.hpp"
 #include "veer_runtime/detail/guid.hpp"
 #include "veer_runtime/detail/serialized_type.hpp"
 #include "veer_runtime/error.hpp"
@@ -21,8 +22,13 @@ namespace dds = eprosima::fastdds::dds;
 class PublisherBase::Listener : public dds::DataWriterListener {
  public:
   explicit Listener(PublisherBase& owner) : owner_(owner) {}
-  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& s) override {
+  void on_publication_matched(dds::DataWriter* writer,
+                              const dds::PublicationMatchedStatus& s) override {
     const Gid reader = detail::to_gid(s.last_subscription_handle);
+    if (s.current_count_change != 0 && writer != nullptr) {
+      DeliveryStats::instance().writer_matched(detail::to_gid(writer->guid()), reader,
+                                               s.current_count_change > 0);
+    }
     std::lock_guard<std::mutex> lock(owner_.matched_mutex_);
     if (s.current_count_change > 0) {
       owner_.matched_readers_.insert(reader);
@@ -56,6 +62,7 @@ PublisherBase::PublisherBase(Node& node, const std::string& topic, const std::st
       throw Error("cannot create a DDS writer for topic '" + topic_ + "' (" + dds_type_ + ")");
     }
     gid_ = detail::to_gid(writer_->guid());
+    DeliveryStats::instance().add_writer(gid_, topic_, dds_type_, qos_);
     if (intra_) context_->intra_process().add_writer(gid_);
     context_->graph().add_endpoint(node_fqn_, gid_, true);
   }
@@ -67,6 +74,7 @@ PublisherBase::~PublisherBase() {
   if (writer_ != nullptr) {
     context_->graph().remove_endpoint(node_fqn_, gid_);
     writer_->set_listener(nullptr);
+    DeliveryStats::instance().remove_writer(gid_);
     context_->dds_publisher()->delete_datawriter(writer_);
     if (intra_) context_->intra_process().remove_writer(gid_);
   }
@@ -121,8 +129,8 @@ void PublisherBase::publish_erased(const std::shared_ptr<const void>& msg, const
     sample.typed = typed;
     sample.typed_support = support;
     // A reliable write fails only when the history stays full past max_blocking_time; the
-    // sample is then dropped, as a best-effort one would be.
-    writer_->write(&sample);
+    // sample is then dropped, as a best-effort one would be (DeliveryStats counts it).
+    DeliveryStats::instance().written(gid_, writer_->write(&sample));
   }
 }
 
@@ -132,7 +140,7 @@ void PublisherBase::publish_raw(const std::vector<uint8_t>& cdr) {
   detail::OutgoingSample sample;
   sample.raw = cdr.data();
   sample.raw_size = cdr.size();
-  writer_->write(&sample);
+  DeliveryStats::instance().written(gid_, writer_->write(&sample));
 }
 
 bool PublisherBase::wait_for_acknowledgments(std::chrono::milliseconds timeout) {

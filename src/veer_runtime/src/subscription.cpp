@@ -10,6 +10,7 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include "veer_runtime/delivery_stats.hpp"
 #include "veer_runtime/detail/guid.hpp"
 #include "veer_runtime/detail/serialized_type.hpp"
 #include "veer_runtime/error.hpp"
@@ -24,9 +25,18 @@ namespace dds = eprosima::fastdds::dds;
 class SubscriptionBase::Listener : public dds::DataReaderListener {
  public:
   explicit Listener(SubscriptionBase& owner) : owner_(owner) {}
-  void on_data_available(dds::DataReader*) override { owner_.schedule_dds_drain(); }
-  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& s) override {
+  void on_data_available(dds::DataReader*) override {
+    owner_.schedule_dds_drain();
+    DeliveryStats::instance().arrived();
+  }
+  void on_subscription_matched(dds::DataReader* reader,
+                               const dds::SubscriptionMatchedStatus& s) override {
     owner_.matched_publishers_.store(s.current_count);
+    if (s.current_count_change != 0 && reader != nullptr) {
+      DeliveryStats::instance().reader_matched(detail::to_gid(reader->guid()),
+                                               detail::to_gid(s.last_publication_handle),
+                                               s.current_count_change > 0);
+    }
   }
 
  private:
@@ -64,6 +74,7 @@ void SubscriptionBase::start() {
       throw Error("cannot create a DDS reader for topic '" + topic_ + "' (" + dds_type_ + ")");
     }
     gid_ = detail::to_gid(reader_->guid());
+    DeliveryStats::instance().add_reader(gid_, topic_, dds_type_, qos_);
     if (intra_) context_->intra_process().add_reader(gid_);
     context_->graph().add_endpoint(node_fqn_, gid_, false);
   }
@@ -82,6 +93,7 @@ SubscriptionBase::~SubscriptionBase() {
   if (reader_ != nullptr) {
     context_->graph().remove_endpoint(node_fqn_, gid_);
     reader_->set_listener(nullptr);
+    DeliveryStats::instance().remove_reader(gid_);
     context_->dds_subscriber()->delete_datareader(reader_);
     if (intra_) context_->intra_process().remove_reader(gid_);
   }
@@ -115,6 +127,8 @@ void SubscriptionBase::drain_dds() {
     MessageInfo mi;
     mi.publisher_gid = detail::to_gid(info.sample_identity.writer_guid());
     mi.source_timestamp = Time{info.source_timestamp.to_ns()};
+    DeliveryStats::instance().taken(gid_, mi.publisher_gid,
+                                    info.sample_identity.sequence_number().to64long());
     // Samples of this process's typed writers were already delivered intra-process.
     if (intra_ && context_->intra_process().is_intra_writer(mi.publisher_gid)) continue;
     try {

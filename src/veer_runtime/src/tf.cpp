@@ -42,8 +42,10 @@ StampedTransform from_msg(const geometry_msgs::msg::TransformStamped& m) {
   return t;
 }
 
-TransformBroadcaster::TransformBroadcaster(Node& node)
-    : publisher_(node.create_publisher<tf2_msgs::msg::TFMessage>("/tf", qos::tf())) {}
+TransformBroadcaster::TransformBroadcaster(Node& node) : TransformBroadcaster(node, "/tf") {}
+
+TransformBroadcaster::TransformBroadcaster(Node& node, const std::string& topic)
+    : publisher_(node.create_publisher<tf2_msgs::msg::TFMessage>(topic, qos::tf())) {}
 
 void TransformBroadcaster::send(const StampedTransform& transform) { send(std::vector{transform}); }
 
@@ -54,7 +56,10 @@ void TransformBroadcaster::send(const std::vector<StampedTransform>& transforms)
 }
 
 StaticTransformBroadcaster::StaticTransformBroadcaster(Node& node)
-    : publisher_(node.create_publisher<tf2_msgs::msg::TFMessage>("/tf_static", qos::tf_static())) {}
+    : StaticTransformBroadcaster(node, "/tf_static") {}
+
+StaticTransformBroadcaster::StaticTransformBroadcaster(Node& node, const std::string& topic)
+    : publisher_(node.create_publisher<tf2_msgs::msg::TFMessage>(topic, qos::tf_static())) {}
 
 void StaticTransformBroadcaster::send(const StampedTransform& transform) {
   auto m = to_msg(transform);
@@ -70,12 +75,17 @@ void StaticTransformBroadcaster::send(const StampedTransform& transform) {
 }
 
 TransformListener::TransformListener(Node& node, TransformBuffer& buffer)
+    : TransformListener(node, buffer, "/tf", "/tf_static") {}
+
+TransformListener::TransformListener(Node& node, TransformBuffer& buffer,
+                                     const std::string& tf_topic,
+                                     const std::string& tf_static_topic)
     : node_(node), buffer_(buffer) {
   tf_ = node.create_subscription<tf2_msgs::msg::TFMessage>(
-      "/tf", qos::tf(),
+      tf_topic, qos::tf(),
       [this](const tf2_msgs::msg::TFMessage& m, const MessageInfo& i) { add(m, false, i); });
   tf_static_ = node.create_subscription<tf2_msgs::msg::TFMessage>(
-      "/tf_static", qos::tf_static(),
+      tf_static_topic, qos::tf_static(),
       [this](const tf2_msgs::msg::TFMessage& m, const MessageInfo& i) { add(m, true, i); });
 }
 

@@ -61,6 +61,29 @@ TEST(ComponentLoader, FindsClassesThroughTheIndexAndLoadsThem) {
   EXPECT_DOUBLE_EQ(talker->node().parameters().get_as<double>("rate_hz"), 10.0);
 }
 
+TEST(ComponentLoader, AClassOutlivesTheLoaderThatOpenedItsLibrary) {
+  // Two containers of one process (a fleet's stacks): the first loader opens the library,
+  // the second finds the class registered; the first going must not unload it.
+  FakePrefix prefix;
+  ComponentOptions options;
+  options.context = no_dds();
+  options.node.name = "talker";
+  auto first_loader = std::make_unique<ComponentLoader>(std::vector<std::string>{prefix.root.string()});
+  auto first = first_loader->create("veer_runtime", "veer_demo::Talker", options);
+  ComponentLoader second_loader({prefix.root.string()});
+  options.node.name = "talker2";
+  auto second = second_loader.create("veer_runtime", "veer_demo::Talker", options);
+  first.reset();
+  first_loader.reset();
+  // Still registered and mapped: a third instance, and the second's destructor, run its code.
+  EXPECT_NE(ComponentRegistry::instance().find("veer_demo::Talker"), nullptr);
+  options.node.name = "talker3";
+  auto third = second_loader.create("veer_runtime", "veer_demo::Talker", options);
+  EXPECT_DOUBLE_EQ(third->node().parameters().get_as<double>("rate_hz"), 10.0);
+  second.reset();
+  third.reset();
+}
+
 TEST(ComponentLoader, UnknownPackageClassOrLibraryAreClearErrors) {
   FakePrefix prefix;
   ComponentLoader loader({prefix.root.string()});

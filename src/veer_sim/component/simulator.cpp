@@ -69,88 +69,132 @@ Simulator::Simulator(const veer::ComponentOptions& options) : veer::Component(op
   } catch (const veer::sim::WorldError& e) {
     throw veer::ConfigError(e.file(), e.line(), e.key(), e.reason());
   }
+  fleet_ = !world.robots.empty();
+  const size_t n = fleet_ ? world.robots.size() : 1;
+  robots_.resize(n);
   try {
-    sim_ = std::make_unique<veer::sim::Simulation>(std::move(world), config_);
+    for (size_t i = 0; i < n; ++i) {
+      Robot& r = robots_[i];
+      if (fleet_) {
+        r.name = world.robots[i].name;
+        r.prefix = r.name + "/";
+        // Each robot its own seed streams, so that one robot's noise is not another's.
+        veer::sim::SimulationConfig c = config_;
+        c.seed = config_.seed + i;
+        r.sim = std::make_unique<veer::sim::Simulation>(world.for_robot(i), c);
+      } else {
+        r.sim = std::make_unique<veer::sim::Simulation>(world, config_);
+      }
+    }
   } catch (const std::invalid_argument& e) {
     throw veer::ConfigError(node().fqn() + ": " + e.what());
   }
+  share_footprints();
 
   // The simulator is the clock of the run.
   auto time_source = node().context().time_source();
   time_source->set_active(true);
   time_source->set_sim_time(veer::Time{0});
 
-  auto& n = node();
-  clock_pub_ = n.create_publisher<rosgraph_msgs::msg::Clock>("/clock", veer::qos::clock());
-  odom_pub_ = n.create_publisher<nav_msgs::msg::Odometry>("odom", veer::qos::default_profile());
-  truth_pub_ =
-      n.create_publisher<nav_msgs::msg::Odometry>("sim/ground_truth", veer::qos::default_profile());
-  scan_pub_ = n.create_publisher<sensor_msgs::msg::LaserScan>("scan", veer::qos::sensor_data());
-  obstacles_pub_ = n.create_publisher<visualization_msgs::msg::MarkerArray>(
-      "sim/obstacles", veer::qos::default_profile());
-  status_pub_ = n.create_publisher<veer_msgs::msg::SimulationStatus>(
-      "sim/status", veer::QoS{}.transient_local().keep_last(1));
-  tf_ = std::make_unique<veer::TransformBroadcaster>(n);
-  tf_static_ = std::make_unique<veer::StaticTransformBroadcaster>(n);
+  clock_pub_ = node().create_publisher<rosgraph_msgs::msg::Clock>("/clock", veer::qos::clock());
+  for (size_t i = 0; i < n; ++i) create_endpoints(robots_[i]);
 
-  const bool stamped = n.parameters().get_as<bool>("cmd_vel_stamped");
-  if (stamped) {
-    cmd_stamped_sub_ = n.create_subscription<geometry_msgs::msg::TwistStamped>(
-        "cmd_vel", veer::qos::default_profile(),
-        [this](const geometry_msgs::msg::TwistStamped& m) {
-          on_command(m.twist().linear().x(), m.twist().angular().z());
-        });
-  } else {
-    cmd_sub_ = n.create_subscription<geometry_msgs::msg::Twist>(
-        "cmd_vel", veer::qos::default_profile(),
-        [this](const geometry_msgs::msg::Twist& m) { on_command(m.linear().x(), m.angular().z()); });
-  }
-  nav_status_sub_ = n.create_subscription<veer_msgs::msg::NavigationStatus>(
-      "navigation/status", veer::qos::default_profile(),
-      [this](const veer_msgs::msg::NavigationStatus& m) {
-        namespace C = veer_msgs::msg::NavigationStatus_Constants;
-        if (m.state() == C::REJECTED) {
-          // A refused goal ends the run only when it is the world's own goal.
-          const auto& g = sim_->world().goal;
-          const auto& q = m.goal().pose().position();
-          if (!(std::hypot(q.x() - g.x, q.y() - g.y) <= g.xy_tolerance)) return;
-          sim_->abort("the navigator refused the world's goal: " + m.reason());
-          publish_status();
-          return;
-        }
-        if (m.state() != C::ABORTED) return;
-        sim_->abort(m.reason().empty() ? "the navigator aborted" : "the navigator aborted: " +
-                                                                        m.reason());
-        publish_status();
-      });
+  const auto& w = robots_.front().sim->world();
+  VEER_INFO(node().logger(), "world '" << w.name << "' from " << world_file_ << ": "
+                                       << w.obstacles.size() << " obstacles, "
+                                       << w.dynamic_obstacles.size() << " moving, "
+                                       << (fleet_ ? std::to_string(n) + " robots"
+                                                  : "goal (" + std::to_string(w.goal.x) + ", " +
+                                                        std::to_string(w.goal.y) + ")")
+                                       << ", " << (lockstep_ ? "lockstep" : "real time"));
 
-  teleport_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
-      "sim/teleport", veer::qos::default_profile(),
-      [this](const geometry_msgs::msg::PoseStamped& m) { on_teleport(m); });
-
-  VEER_INFO(n.logger(), "world '" << sim_->world().name << "' from " << world_file_ << ": "
-                                  << sim_->world().obstacles.size() << " obstacles, "
-                                  << sim_->world().dynamic_obstacles.size() << " moving, goal ("
-                                  << sim_->world().goal.x << ", " << sim_->world().goal.y
-                                  << "), " << (lockstep_ ? "lockstep" : "real time"));
-
-  if (publish_map_) {
-    map_pub_ = n.create_publisher<nav_msgs::msg::OccupancyGrid>("map", veer::qos::map());
-    publish_map();
-  }
-  publish_static_transforms();
   publish_clock();
-  publish_due(sim_->poll_due());
-  publish_obstacles();
-  publish_status();
+  for (auto& r : robots_) {
+    if (publish_map_) publish_map(r);
+    publish_static_transforms(r);
+    publish_due(r, r.sim->poll_due());
+    publish_obstacles(r);
+    publish_status(r);
+  }
 
   if (!lockstep_) {
     const double period_s = 1.0 / (config_.physics_rate_hz * real_time_factor_);
     wall_start_ = veer::Clock::steady_now();
-    wall_timer_ = n.create_wall_timer(veer::Duration::from_seconds(period_s), [this] {
+    wall_timer_ = node().create_wall_timer(veer::Duration::from_seconds(period_s), [this] {
       on_wall_tick();
     });
   }
+}
+
+void Simulator::create_endpoints(Robot& r) {
+  auto& n = node();
+  const std::string& p = r.prefix;
+  Robot* rp = &r;  // robots_ is sized once, before any endpoint exists.
+  r.odom_pub = n.create_publisher<nav_msgs::msg::Odometry>(p + "odom", veer::qos::default_profile());
+  r.truth_pub = n.create_publisher<nav_msgs::msg::Odometry>(p + "sim/ground_truth",
+                                                            veer::qos::default_profile());
+  r.scan_pub = n.create_publisher<sensor_msgs::msg::LaserScan>(p + "scan", veer::qos::sensor_data());
+  r.obstacles_pub = n.create_publisher<visualization_msgs::msg::MarkerArray>(
+      p + "sim/obstacles", veer::qos::default_profile());
+  r.status_pub = n.create_publisher<veer_msgs::msg::SimulationStatus>(
+      p + "sim/status", veer::QoS{}.transient_local().keep_last(1));
+  // Outside a fleet /tf and /tf_static; in one, each robot's own tree on NAME/tf, as Nav2's
+  // namespaced robots remap them.
+  r.tf = fleet_ ? std::make_unique<veer::TransformBroadcaster>(n, p + "tf")
+                : std::make_unique<veer::TransformBroadcaster>(n);
+  r.tf_static = fleet_ ? std::make_unique<veer::StaticTransformBroadcaster>(n, p + "tf_static")
+                       : std::make_unique<veer::StaticTransformBroadcaster>(n);
+  if (stamped_) {
+    r.cmd_stamped_sub = n.create_subscription<geometry_msgs::msg::TwistStamped>(
+        p + "cmd_vel", veer::qos::default_profile(),
+        [this, rp](const geometry_msgs::msg::TwistStamped& m) {
+          on_command(*rp, m.twist().linear().x(), m.twist().angular().z());
+        });
+  } else {
+    r.cmd_sub = n.create_subscription<geometry_msgs::msg::Twist>(
+        p + "cmd_vel", veer::qos::default_profile(), [this, rp](const geometry_msgs::msg::Twist& m) {
+          on_command(*rp, m.linear().x(), m.angular().z());
+        });
+  }
+  r.nav_status_sub = n.create_subscription<veer_msgs::msg::NavigationStatus>(
+      p + "navigation/status", veer::qos::default_profile(),
+      [this, rp](const veer_msgs::msg::NavigationStatus& m) { on_navigation_status(*rp, m); });
+  r.teleport_sub = n.create_subscription<geometry_msgs::msg::PoseStamped>(
+      p + "sim/teleport", veer::qos::default_profile(),
+      [this, rp](const geometry_msgs::msg::PoseStamped& m) { on_teleport(*rp, m); });
+  if (publish_map_) {
+    r.map_pub = n.create_publisher<nav_msgs::msg::OccupancyGrid>(p + "map", veer::qos::map());
+  }
+}
+
+void Simulator::share_footprints() {
+  if (!fleet_) return;
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    std::vector<veer::sim::Polygon> others;
+    std::vector<std::string> names;
+    for (size_t j = 0; j < robots_.size(); ++j) {
+      if (j == i) continue;
+      others.push_back(robots_[j].sim->robot().footprint());
+      names.push_back(robots_[j].name);
+    }
+    robots_[i].sim->set_other_robots(std::move(others), std::move(names));
+  }
+}
+
+void Simulator::on_navigation_status(Robot& r, const veer_msgs::msg::NavigationStatus& m) {
+  namespace C = veer_msgs::msg::NavigationStatus_Constants;
+  if (m.state() == C::REJECTED) {
+    // A refused goal ends the run only when it is the world's own goal.
+    const auto& g = r.sim->world().goal;
+    const auto& q = m.goal().pose().position();
+    if (!(std::hypot(q.x() - g.x, q.y() - g.y) <= g.xy_tolerance)) return;
+    r.sim->abort("the navigator refused the world's goal: " + m.reason());
+    publish_status(r);
+    return;
+  }
+  if (m.state() != C::ABORTED) return;
+  r.sim->abort(m.reason().empty() ? "the navigator aborted" : "the navigator aborted: " + m.reason());
+  publish_status(r);
 }
 
 void Simulator::declare_parameters() {
@@ -179,7 +223,7 @@ void Simulator::declare_parameters() {
   odom_frame_ = p.declare<std::string>("odom_frame", "odom", "The odometry frame.");
   base_frame_ = p.declare<std::string>("base_frame", "base_link", "The robot's frame.");
   laser_frame_ = p.declare<std::string>("laser_frame", "laser", "The laser's frame.");
-  p.declare<bool>("cmd_vel_stamped", false, "Read cmd_vel as TwistStamped instead of Twist.");
+  stamped_ = p.declare<bool>("cmd_vel_stamped", false, "Read cmd_vel as TwistStamped instead of Twist.");
   obstacles_period_s_ = 1.0 / p.declare<double>("obstacles_rate_hz", 2.0,
                                                  "Rate of sim/obstacles markers.", positive(100.0));
   publish_map_ = p.declare<bool>(
@@ -269,54 +313,99 @@ void Simulator::declare_parameters() {
       FloatingPointRange{0.0, 0.99});
 }
 
-void Simulator::on_command(double v, double w) {
+void Simulator::on_command(Robot& r, double v, double w) {
   if (!std::isfinite(v) || !std::isfinite(w)) {
-    VEER_WARN(node().logger(), "cmd_vel: ignoring a non-finite command (v " << v << ", w " << w
-                                                                           << ")");
+    VEER_WARN(node().logger(), r.prefix << "cmd_vel: ignoring a non-finite command (v " << v
+                                        << ", w " << w << ")");
     return;
   }
-  received_v_ = v;
-  received_w_ = w;
-  sim_->set_command(v, w);
+  r.received_v = v;
+  r.received_w = w;
+  r.sim->set_command(v, w);
 }
 
-void Simulator::on_teleport(const geometry_msgs::msg::PoseStamped& m) {
+void Simulator::on_teleport(Robot& r, const geometry_msgs::msg::PoseStamped& m) {
   const std::string& frame = m.header().frame_id();
   if (!frame.empty() && frame != map_frame_) {
-    VEER_WARN(node().logger(), "sim/teleport: refused: the pose is in frame '"
-                                   << frame << "', expected '" << map_frame_ << "'");
+    VEER_WARN(node().logger(), r.prefix << "sim/teleport: refused: the pose is in frame '"
+                                        << frame << "', expected '" << map_frame_ << "'");
     return;
   }
   const auto& q = m.pose().orientation();
   const double yaw =
       std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-  teleport(Pose2D{m.pose().position().x(), m.pose().position().y(), yaw});
+  teleport(r, Pose2D{m.pose().position().x(), m.pose().position().y(), yaw}, nullptr);
 }
 
 bool Simulator::teleport(const Pose2D& pose, std::string* why) {
+  return teleport(robots_.front(), pose, why);
+}
+
+bool Simulator::teleport(Robot& r, const Pose2D& pose, std::string* why) {
   std::string reason;
-  if (!sim_->teleport(pose, &reason)) {
-    VEER_WARN(node().logger(), "sim/teleport: refused: " << reason);
+  if (!r.sim->teleport(pose, &reason)) {
+    VEER_WARN(node().logger(), r.prefix << "sim/teleport: refused: " << reason);
     if (why) *why = reason;
     return false;
   }
-  VEER_INFO(node().logger(), "sim/teleport: the robot was kidnapped to (" << pose.x << ", "
-                                 << pose.y << ", yaw " << pose.yaw << ") at " << sim_->time()
-                                 << " s; odometry does not know");
+  VEER_INFO(node().logger(), r.prefix << "sim/teleport: the robot was kidnapped to (" << pose.x
+                                      << ", " << pose.y << ", yaw " << pose.yaw << ") at "
+                                      << r.sim->time() << " s; odometry does not know");
+  share_footprints();
   if (why) why->clear();
-  publish_status();
+  publish_status(r);
+  return true;
+}
+
+bool Simulator::set_goal(size_t i, const veer::sim::Goal& goal, double time_limit_s,
+                         std::string* why) {
+  Robot& r = robots_.at(i);
+  std::string reason;
+  if (!r.sim->set_goal(goal, time_limit_s, &reason)) {
+    if (why) *why = reason;
+    return false;
+  }
+  r.last_outcome = r.sim->outcome();
+  publish_status(r);
+  if (why) why->clear();
+  return true;
+}
+
+bool Simulator::recover(size_t i, const Pose2D& pose, std::string* why) {
+  Robot& r = robots_.at(i);
+  if (!r.sim->recover(pose, why)) return false;
+  r.last_outcome = r.sim->outcome();
+  share_footprints();
+  publish_status(r);
   return true;
 }
 
 bool Simulator::step() {
-  if (sim_->finished()) return false;
-  const auto events = sim_->step();
-  node().context().time_source()->set_sim_time(veer::Time{sim_->time_ns()});
+  bool running = false;
+  for (const auto& r : robots_) running = running || !r.sim->finished();
+  if (!running) return false;
+  ++steps_;
+  time_ns_ = steps_ * robots_.front().sim->step_ns();
+  // Every robot moves first, then each is checked against the others where they are now.
+  for (auto& r : robots_) r.sim->advance();
+  if (fleet_) {
+    share_footprints();
+  } else {
+    robots_.front().sim->set_other_robots({}, {});
+  }
+  node().context().time_source()->set_sim_time(veer::Time{time_ns_});
   publish_clock();
-  publish_due(events);
-  if (sim_->time() + 1e-9 >= next_obstacles_t_) publish_obstacles();
-  if (sim_->outcome() != last_outcome_ || sim_->time() + 1e-9 >= next_status_t_) publish_status();
-  return !sim_->finished();
+  running = false;
+  for (auto& r : robots_) {
+    const bool was_running = r.last_outcome == Outcome::Running;
+    if (!was_running && r.sim->finished()) continue;  // A finished robot stands and is quiet.
+    publish_due(r, r.sim->poll_due());
+    const double t = r.sim->time();
+    if (t + 1e-9 >= r.next_obstacles_t) publish_obstacles(r);
+    if (r.sim->outcome() != r.last_outcome || t + 1e-9 >= r.next_status_t) publish_status(r);
+    running = running || !r.sim->finished();
+  }
+  return running;
 }
 
 void Simulator::on_wall_tick() {
@@ -333,22 +422,22 @@ void Simulator::on_wall_tick() {
   if (wall_steps_ < target) wall_steps_ = target;  // Give up on the backlog.
 }
 
-void Simulator::publish_due(const veer::sim::StepEvents& events) {
-  if (events.odometry) publish_odometry();
-  if (events.scan) publish_scan();
+void Simulator::publish_due(Robot& r, const veer::sim::StepEvents& events) {
+  if (events.odometry) publish_odometry(r);
+  if (events.scan) publish_scan(r);
 }
 
 void Simulator::publish_clock() {
   rosgraph_msgs::msg::Clock m;
-  const veer::Time t{sim_->time_ns()};
+  const veer::Time t{time_ns_};
   m.clock().sec(t.sec());
   m.clock().nanosec(t.nanosec());
   clock_pub_->publish(m);
 }
 
-void Simulator::publish_odometry() {
-  const veer::Time t{sim_->time_ns()};
-  const auto& odo = sim_->odometry();
+void Simulator::publish_odometry(Robot& r) {
+  const veer::Time t{r.sim->time_ns()};
+  const auto& odo = r.sim->odometry();
   nav_msgs::msg::Odometry m;
   fill_odometry(m, t, odom_frame_, base_frame_, odo.pose(), odo.v(), odo.w());
   // A diagonal covariance from the noise model: small but never zero, as robot bases report.
@@ -363,12 +452,12 @@ void Simulator::publish_odometry() {
   twist_cov[35] = sw * sw;
   m.pose().covariance(pose_cov);
   m.twist().covariance(twist_cov);
-  odom_pub_->publish(m);
+  r.odom_pub->publish(m);
 
   std::vector<veer::StampedTransform> tfs;
   tfs.push_back(planar_transform(t, odom_frame_, base_frame_, odo.pose().x, odo.pose().y, 0.0,
                                  odo.pose().yaw));
-  const Pose2D& truth = sim_->ground_truth();
+  const Pose2D& truth = r.sim->ground_truth();
   if (fake_localization_) {
     // map -> odom = map -> base_link (truth) * (odom -> base_link)^-1.
     const Eigen::Isometry3d map_base =
@@ -380,16 +469,16 @@ void Simulator::publish_odometry() {
     map_odom.transform = map_base * tfs.front().transform.inverse();
     tfs.push_back(map_odom);
   }
-  tf_->send(tfs);
+  r.tf->send(tfs);
 
   nav_msgs::msg::Odometry gt;
-  fill_odometry(gt, t, map_frame_, base_frame_, truth, sim_->robot().v(), sim_->robot().w());
-  truth_pub_->publish(gt);
+  fill_odometry(gt, t, map_frame_, base_frame_, truth, r.sim->robot().v(), r.sim->robot().w());
+  r.truth_pub->publish(gt);
 }
 
-void Simulator::publish_scan() {
-  const veer::Time t{sim_->time_ns()};
-  const auto scan = sim_->scan();
+void Simulator::publish_scan(Robot& r) {
+  const veer::Time t{r.sim->time_ns()};
+  const auto scan = r.sim->scan();
   const auto& c = config_.laser;
   sensor_msgs::msg::LaserScan m;
   veer::set_header(m.header(), t, laser_frame_);
@@ -402,20 +491,20 @@ void Simulator::publish_scan() {
   m.range_min(static_cast<float>(c.range_min));
   m.range_max(static_cast<float>(c.range_max));
   m.ranges(scan.ranges);
-  scan_pub_->publish(m);
+  r.scan_pub->publish(m);
 }
 
-void Simulator::publish_static_transforms() {
+void Simulator::publish_static_transforms(Robot& r) {
   const auto& mount = config_.laser.mount;
-  tf_static_->send(planar_transform(veer::Time{0}, base_frame_, laser_frame_, mount.x(), mount.y(),
+  r.tf_static->send(planar_transform(veer::Time{0}, base_frame_, laser_frame_, mount.x(), mount.y(),
                                     laser_z_, mount.z()));
 }
 
-void Simulator::publish_obstacles() {
-  next_obstacles_t_ = sim_->time() + obstacles_period_s_;
+void Simulator::publish_obstacles(Robot& r) {
+  r.next_obstacles_t = r.sim->time() + obstacles_period_s_;
   using visualization_msgs::msg::Marker;
   namespace K = visualization_msgs::msg::Marker_Constants;
-  const veer::Time t{sim_->time_ns()};
+  const veer::Time t{r.sim->time_ns()};
   visualization_msgs::msg::MarkerArray array;
   int id = 0;
   auto add_shape = [&](const veer::sim::Shape& shape, const std::string& ns, float r, float g,
@@ -453,21 +542,21 @@ void Simulator::publish_obstacles() {
     }
     array.markers().push_back(m);
   };
-  for (const auto& s : sim_->index().static_shapes()) add_shape(s, "static", 0.5f, 0.5f, 0.5f);
-  for (const auto& s : sim_->index().moving_shapes()) add_shape(s, "moving", 0.9f, 0.4f, 0.1f);
-  obstacles_pub_->publish(array);
+  for (const auto& s : r.sim->index().static_shapes()) add_shape(s, "static", 0.5f, 0.5f, 0.5f);
+  for (const auto& s : r.sim->index().moving_shapes()) add_shape(s, "moving", 0.9f, 0.4f, 0.1f);
+  r.obstacles_pub->publish(array);
 }
 
-void Simulator::publish_map() {
+void Simulator::publish_map(Robot& r) {
   // The world's bounds, or the box of its shapes, start and goal with a margin.
-  const auto& w = sim_->world();
+  const auto& w = r.sim->world();
   veer::sim::Bounds b;
   if (w.bounds) {
     b = *w.bounds;
   } else {
     b = {std::min(w.start.x, w.goal.x), std::min(w.start.y, w.goal.y),
          std::max(w.start.x, w.goal.x), std::max(w.start.y, w.goal.y)};
-    for (const auto& s : sim_->index().static_shapes()) {
+    for (const auto& s : r.sim->index().static_shapes()) {
       const auto sb = veer::sim::bounding_box(s);
       b = {std::min(b.xmin, sb.xmin), std::min(b.ymin, sb.ymin), std::max(b.xmax, sb.xmax),
            std::max(b.ymax, sb.ymax)};
@@ -487,7 +576,7 @@ void Simulator::publish_map() {
   // boxes at round coordinates) the same way on every side: with `<=` alone rounding made the
   // cell beyond such an edge occupied on some sides and not on others, which shifted the map
   // by half a cell against the world (AMCL on it was 2 cm off in x and y).
-  const veer::sim::ObstacleIndex statics(sim_->index().static_shapes(), 0.5);
+  const veer::sim::ObstacleIndex statics(r.sim->index().static_shapes(), 0.5);
   std::vector<int8_t> data(static_cast<size_t>(nx) * ny, 0);
   for (int my = 0; my < ny; ++my) {
     for (int mx = 0; mx < nx; ++mx) {
@@ -496,7 +585,7 @@ void Simulator::publish_map() {
     }
   }
   nav_msgs::msg::OccupancyGrid m;
-  veer::set_header(m.header(), veer::Time{sim_->time_ns()}, map_frame_);
+  veer::set_header(m.header(), veer::Time{r.sim->time_ns()}, map_frame_);
   m.info().resolution(static_cast<float>(res));
   m.info().width(static_cast<uint32_t>(nx));
   m.info().height(static_cast<uint32_t>(ny));
@@ -504,33 +593,33 @@ void Simulator::publish_map() {
   m.info().origin().position().y(b.ymin);
   m.info().origin().orientation().w(1.0);
   m.data(data);
-  map_pub_->publish(m);
+  r.map_pub->publish(m);
 }
 
-void Simulator::publish_status() {
-  next_status_t_ = sim_->time() + 1.0;
-  if (sim_->outcome() != last_outcome_) {
-    if (sim_->outcome() == Outcome::Succeeded) {
-      VEER_INFO(node().logger(), "run ended at " << sim_->time() << " s: "
-                                                 << veer::sim::to_string(sim_->outcome()) << ": "
-                                                 << sim_->outcome_reason());
+void Simulator::publish_status(Robot& r) {
+  r.next_status_t = r.sim->time() + 1.0;
+  if (r.sim->outcome() != r.last_outcome) {
+    if (r.sim->outcome() == Outcome::Succeeded) {
+      VEER_INFO(node().logger(), r.prefix << "run ended at " << r.sim->time() << " s: "
+                                                 << veer::sim::to_string(r.sim->outcome()) << ": "
+                                                 << r.sim->outcome_reason());
     } else {
-      VEER_WARN(node().logger(), "run ended at " << sim_->time() << " s: "
-                                                 << veer::sim::to_string(sim_->outcome()) << ": "
-                                                 << sim_->outcome_reason());
+      VEER_WARN(node().logger(), r.prefix << "run ended at " << r.sim->time() << " s: "
+                                                 << veer::sim::to_string(r.sim->outcome()) << ": "
+                                                 << r.sim->outcome_reason());
     }
-    last_outcome_ = sim_->outcome();
+    r.last_outcome = r.sim->outcome();
   }
   veer_msgs::msg::SimulationStatus m;
-  veer::set_header(m.header(), veer::Time{sim_->time_ns()}, map_frame_);
-  m.world(sim_->world().name);
-  m.outcome(status_code(sim_->outcome()));
-  m.reason(sim_->outcome_reason());
-  m.distance_to_goal(sim_->distance_to_goal());
-  m.clearance(sim_->clearance());
-  m.min_clearance(sim_->min_clearance());
-  m.path_length(sim_->path_length());
-  status_pub_->publish(m);
+  veer::set_header(m.header(), veer::Time{r.sim->time_ns()}, map_frame_);
+  m.world(r.sim->world().name);
+  m.outcome(status_code(r.sim->outcome()));
+  m.reason(r.sim->outcome_reason());
+  m.distance_to_goal(r.sim->distance_to_goal());
+  m.clearance(r.sim->clearance());
+  m.min_clearance(r.sim->min_clearance());
+  m.path_length(r.sim->path_length());
+  r.status_pub->publish(m);
 }
 
 }  // namespace veer_sim

@@ -21,6 +21,11 @@
 // Parameters: see declare_parameters() in simulator.cpp, one line each; params/robot_paper.yaml
 // and params/robot_barn.yaml hold the two robots.
 //
+// A fleet world (`robots:`, docs/simulator.md) holds several robots in one world: each is a
+// Simulation of its own that sees the others (laser) and collides with them, and has its own
+// topics under its name, the Nav2 way: robot1/cmd_vel, robot1/odom, robot1/scan, robot1/tf,
+// robot1/tf_static, robot1/map, robot1/sim/status, ... (/clock stays one).
+//
 // Time: the simulator is the source of sim time. It sets the process's time source and
 // publishes /clock; the other components run with use_sim_time. With lockstep: false a wall
 // timer steps the world at physics_rate_hz * real_time_factor; with lockstep: true nothing
@@ -29,6 +34,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <geometry_msgs/msg/twist.hpp>
@@ -55,33 +61,74 @@ class Simulator : public veer::Component {
 
   /// One physics step and everything it makes due (the lockstep runner's call). Returns
   /// false once the run has ended.
+  /// false once the run has ended (every robot's, in a fleet).
   bool step();
 
-  const veer::sim::Simulation& simulation() const { return *sim_; }
+  /// The first robot's (the only one's, outside a fleet).
+  const veer::sim::Simulation& simulation() const { return *robots_.front().sim; }
+  /// Robots: 1, or the fleet's; their names ("" outside a fleet) and simulations.
+  size_t robot_count() const { return robots_.size(); }
+  bool fleet() const { return fleet_; }
+  const std::string& robot_name(size_t i) const { return robots_.at(i).name; }
+  const veer::sim::Simulation& simulation(size_t i) const { return *robots_.at(i).sim; }
+  /// Sim time of the world (a fleet's keeps running when some robots are done).
+  int64_t time_ns() const { return time_ns_; }
   /// Kidnaps the robot to `pose` in the map frame (what sim/teleport does): false, with a
   /// warning logged and the reason in *why, when the simulation refuses it.
   bool teleport(const veer::sim::Pose2D& pose, std::string* why = nullptr);
+  /// The next goal of robot `i` (veer scenario soak): see Simulation::set_goal.
+  bool set_goal(size_t i, const veer::sim::Goal& goal, double time_limit_s,
+                std::string* why = nullptr);
+  /// Robot `i` after a collision, set down at `pose` (veer scenario soak): Simulation::recover.
+  bool recover(size_t i, const veer::sim::Pose2D& pose, std::string* why = nullptr);
   bool lockstep() const { return lockstep_; }
   /// The last cmd_vel as received, before the base clips it (zero before the first).
-  double received_v() const { return received_v_; }
-  double received_w() const { return received_w_; }
+  double received_v(size_t i = 0) const { return robots_.at(i).received_v; }
+  double received_w(size_t i = 0) const { return robots_.at(i).received_w; }
   /// The frames it publishes.
   const std::string& map_frame() const { return map_frame_; }
   const std::string& odom_frame() const { return odom_frame_; }
   const std::string& base_frame() const { return base_frame_; }
 
  private:
+  // One robot: its simulation, topics and bookkeeping.
+  struct Robot {
+    std::string name;    // "" outside a fleet
+    std::string prefix;  // "" or "NAME/", before every topic name
+    std::unique_ptr<veer::sim::Simulation> sim;
+    std::shared_ptr<veer::Publisher<nav_msgs::msg::Odometry>> odom_pub, truth_pub;
+    std::shared_ptr<veer::Publisher<sensor_msgs::msg::LaserScan>> scan_pub;
+    std::shared_ptr<veer::Publisher<visualization_msgs::msg::MarkerArray>> obstacles_pub;
+    std::shared_ptr<veer::Publisher<veer_msgs::msg::SimulationStatus>> status_pub;
+    std::shared_ptr<veer::Publisher<nav_msgs::msg::OccupancyGrid>> map_pub;
+    std::unique_ptr<veer::TransformBroadcaster> tf;
+    std::unique_ptr<veer::StaticTransformBroadcaster> tf_static;
+    std::shared_ptr<veer::Subscription<geometry_msgs::msg::Twist>> cmd_sub;
+    std::shared_ptr<veer::Subscription<geometry_msgs::msg::TwistStamped>> cmd_stamped_sub;
+    std::shared_ptr<veer::Subscription<veer_msgs::msg::NavigationStatus>> nav_status_sub;
+    std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> teleport_sub;
+    double received_v{0.0};
+    double received_w{0.0};
+    double next_obstacles_t{0.0};
+    double next_status_t{0.0};
+    veer::sim::Outcome last_outcome{veer::sim::Outcome::Running};
+  };
+
   void declare_parameters();
-  void on_command(double v, double w);
-  void on_teleport(const geometry_msgs::msg::PoseStamped& m);
-  void publish_due(const veer::sim::StepEvents& events);
+  void create_endpoints(Robot& r);
+  void share_footprints();
+  void on_command(Robot& r, double v, double w);
+  void on_navigation_status(Robot& r, const veer_msgs::msg::NavigationStatus& m);
+  void on_teleport(Robot& r, const geometry_msgs::msg::PoseStamped& m);
+  bool teleport(Robot& r, const veer::sim::Pose2D& pose, std::string* why);
+  void publish_due(Robot& r, const veer::sim::StepEvents& events);
   void publish_clock();
-  void publish_odometry();
-  void publish_scan();
-  void publish_static_transforms();
-  void publish_obstacles();
-  void publish_status();
-  void publish_map();
+  void publish_odometry(Robot& r);
+  void publish_scan(Robot& r);
+  void publish_static_transforms(Robot& r);
+  void publish_obstacles(Robot& r);
+  void publish_status(Robot& r);
+  void publish_map(Robot& r);
   void on_wall_tick();
 
   // Parameters.
@@ -94,30 +141,17 @@ class Simulator : public veer::Component {
   double obstacles_period_s_{0.5};
   bool publish_map_{false};
   double map_resolution_{0.05};
+  bool stamped_{false};
 
-  std::unique_ptr<veer::sim::Simulation> sim_;
   veer::sim::SimulationConfig config_;
+  bool fleet_{false};
+  std::vector<Robot> robots_;
+  int64_t time_ns_{0};
+  int64_t steps_{0};
 
   std::shared_ptr<veer::Publisher<rosgraph_msgs::msg::Clock>> clock_pub_;
-  std::shared_ptr<veer::Publisher<nav_msgs::msg::Odometry>> odom_pub_;
-  std::shared_ptr<veer::Publisher<nav_msgs::msg::Odometry>> truth_pub_;
-  std::shared_ptr<veer::Publisher<sensor_msgs::msg::LaserScan>> scan_pub_;
-  std::shared_ptr<veer::Publisher<visualization_msgs::msg::MarkerArray>> obstacles_pub_;
-  std::shared_ptr<veer::Publisher<veer_msgs::msg::SimulationStatus>> status_pub_;
-  std::shared_ptr<veer::Publisher<nav_msgs::msg::OccupancyGrid>> map_pub_;
-  std::unique_ptr<veer::TransformBroadcaster> tf_;
-  std::unique_ptr<veer::StaticTransformBroadcaster> tf_static_;
-  std::shared_ptr<veer::Subscription<geometry_msgs::msg::Twist>> cmd_sub_;
-  std::shared_ptr<veer::Subscription<geometry_msgs::msg::TwistStamped>> cmd_stamped_sub_;
-  std::shared_ptr<veer::Subscription<veer_msgs::msg::NavigationStatus>> nav_status_sub_;
-  std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> teleport_sub_;
   std::shared_ptr<veer::Timer> wall_timer_;
 
-  double received_v_{0.0};
-  double received_w_{0.0};
-  double next_obstacles_t_{0.0};
-  double next_status_t_{0.0};
-  veer::sim::Outcome last_outcome_{veer::sim::Outcome::Running};
   // Realtime pacing: the steady time at which sim time was zero, in sim-time units.
   veer::Time wall_start_{};
   int64_t wall_steps_{0};

@@ -86,6 +86,7 @@ Simulation::Simulation(World world, SimulationConfig config)
       laser_rng_(stream(config_.seed, 1)),
       odometry_rng_(stream(config_.seed, 2)) {
   step_ns_ = static_cast<int64_t>(std::llround(1e9 / config_.physics_rate_hz));
+  deadline_s_ = world_.time_limit_s;
   index_.set_moving(world_, 0.0);
   clearance_ = index_.clearance(robot_.footprint());
   min_clearance_ = clearance_;
@@ -116,6 +117,13 @@ StepEvents Simulation::poll_due() {
 
 StepEvents Simulation::step() {
   if (finished()) return {};
+  advance();
+  refresh();
+  return poll_due();
+}
+
+void Simulation::advance() {
+  if (finished()) return;
   const double t0 = time();
   const double dt = static_cast<double>(step_ns_) * 1e-9;
   const Pose2D before = robot_.pose();
@@ -126,11 +134,51 @@ StepEvents Simulation::step() {
   path_length_ += std::hypot(robot_.pose().x - before.x, robot_.pose().y - before.y);
   abs_v_integral_ += std::abs(robot_.v()) * dt;
   max_speed_ = std::max(max_speed_, std::abs(robot_.v()));
+}
+
+void Simulation::refresh() {
+  if (finished()) return;
   index_.set_moving(world_, time());
+  if (!others_.empty()) {
+    std::vector<Shape> moving = index_.moving_shapes();
+    moving.insert(moving.end(), others_.begin(), others_.end());
+    index_.set_moving_shapes(std::move(moving));
+  }
   clearance_ = index_.clearance(robot_.footprint());
   min_clearance_ = std::min(min_clearance_, clearance_);
   check_outcome();
-  return poll_due();
+}
+
+void Simulation::set_other_robots(std::vector<Polygon> footprints, std::vector<std::string> names) {
+  if (names.size() != footprints.size()) {
+    throw std::invalid_argument("set_other_robots: " + std::to_string(footprints.size()) +
+                                " footprints but " + std::to_string(names.size()) + " names");
+  }
+  others_ = std::move(footprints);
+  other_names_ = std::move(names);
+  refresh();
+}
+
+bool Simulation::set_goal(const Goal& goal, double time_limit_s, std::string* why) {
+  auto refuse = [why](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  if (outcome_ == Outcome::Collided) return refuse("the robot collided: " + outcome_reason_);
+  if (!std::isfinite(goal.x) || !std::isfinite(goal.y) || !(goal.xy_tolerance > 0.0)) {
+    return refuse("the goal is not finite or its tolerance not positive");
+  }
+  if (!std::isfinite(time_limit_s) || time_limit_s <= 0.0) {
+    return refuse("the time limit must be positive");
+  }
+  world_.goal = goal;
+  deadline_s_ = time() + time_limit_s;
+  outcome_ = Outcome::Running;
+  outcome_reason_.clear();
+  ++goals_set_;
+  check_outcome();
+  if (why) why->clear();
+  return true;
 }
 
 Scan Simulation::scan() { return laser_.scan(index_, robot_.pose(), laser_rng_); }
@@ -139,14 +187,21 @@ double Simulation::distance_to_goal() const {
   return std::hypot(robot_.pose().x - world_.goal.x, robot_.pose().y - world_.goal.y);
 }
 
+std::string Simulation::describe_contact(const ObstacleIndex::Contact& c) const {
+  if (!c.moving) return describe_static(world_, c.index);
+  const int dynamic = static_cast<int>(world_.dynamic_obstacles.size());
+  if (c.index >= dynamic && c.index - dynamic < static_cast<int>(other_names_.size())) {
+    return "robot " + other_names_[c.index - dynamic];
+  }
+  return "moving obstacle " + std::to_string(c.index);
+}
+
 void Simulation::check_outcome() {
   if (finished()) return;
   if (const auto c = index_.contact(robot_.footprint())) {
     ++collisions_;
     std::ostringstream why;
-    why << "the footprint touched "
-        << (c->moving ? "moving obstacle " + std::to_string(c->index)
-                      : describe_static(world_, c->index))
+    why << "the footprint touched " << describe_contact(*c)
         << " at (" << robot_.pose().x << ", " << robot_.pose().y << ")";
     finish(Outcome::Collided, why.str());
     return;
@@ -160,7 +215,7 @@ void Simulation::check_outcome() {
     finish(Outcome::Succeeded, "the robot reached the goal");
     return;
   }
-  if (time() >= world_.time_limit_s) {
+  if (time() >= deadline_s_) {
     std::ostringstream why;
     why << "the time limit of " << world_.time_limit_s << " s passed "
         << distance_to_goal() << " m from the goal";
@@ -190,9 +245,7 @@ bool Simulation::teleport(const Pose2D& pose, std::string* why) {
   }
   const Pose2D target{pose.x, pose.y, wrap_angle(pose.yaw)};
   if (const auto c = index_.contact(config_.robot.footprint_at(target))) {
-    return refuse("the footprint at " + where.str() + " would touch " +
-                  (c->moving ? "moving obstacle " + std::to_string(c->index)
-                             : describe_static(world_, c->index)));
+    return refuse("the footprint at " + where.str() + " would touch " + describe_contact(*c));
   }
   // Set down at rest; the command in force stays (the controller's next one replaces it).
   const double cmd_v = robot_.command_v(), cmd_w = robot_.command_w();
@@ -205,6 +258,19 @@ bool Simulation::teleport(const Pose2D& pose, std::string* why) {
   min_clearance_ = std::min(min_clearance_, clearance_);
   check_outcome();
   if (why) why->clear();
+  return true;
+}
+
+bool Simulation::recover(const Pose2D& pose, std::string* why) {
+  if (outcome_ != Outcome::Collided) {
+    if (why) *why = "the robot has not collided (" + std::string(to_string(outcome_)) + ")";
+    return false;
+  }
+  outcome_ = Outcome::Running;
+  if (!teleport(pose, why)) {
+    outcome_ = Outcome::Collided;
+    return false;
+  }
   return true;
 }
 

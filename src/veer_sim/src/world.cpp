@@ -7,6 +7,14 @@ std::variant<Circle, Polygon> DynamicObstacle::shape_at(const Eigen::Vector2d& c
   return make_rectangle(center, width, height, 0.0);
 }
 
+World World::for_robot(size_t i) const {
+  World w = *this;
+  w.robots.clear();
+  w.start = robots.at(i).start;
+  w.goal = robots.at(i).goal;
+  return w;
+}
+
 std::vector<Polygon> World::wall_polygons() const {
   if (!walls || !bounds) return {};
   const Bounds& b = *bounds;

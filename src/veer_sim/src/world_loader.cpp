@@ -1,5 +1,6 @@
 #include "veer_sim/world_loader.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -137,8 +138,12 @@ class Reader {
     return b;
   }
 
-  void robot(const YAML::Node& node, int owner_line, World& world) const {
-    check_map(node, "robot", owner_line, {"profile", "start"});
+  void robot(const YAML::Node& node, int owner_line, World& world, bool fleet) const {
+    if (fleet) {
+      check_map(node, "robot", owner_line, {"profile"});
+    } else {
+      check_map(node, "robot", owner_line, {"profile", "start"});
+    }
     if (const YAML::Node profile = node["profile"]) {
       world.robot_profile = text(profile, "robot.profile");
       if (world.robot_profile != "paper" && world.robot_profile != "barn") {
@@ -146,22 +151,47 @@ class Reader {
              "unknown profile '" + world.robot_profile + "' (paper or barn)");
       }
     }
-    const YAML::Node start = require(node, "robot", "start", owner_line);
-    const int start_line = key_line(node, "start");
-    check_map(start, "robot.start", start_line, {"x", "y", "yaw"});
-    world.start = {number(require(start, "robot.start", "x", start_line), "robot.start.x"),
-                   number(require(start, "robot.start", "y", start_line), "robot.start.y"),
-                   number(require(start, "robot.start", "yaw", start_line), "robot.start.yaw")};
+    if (fleet) return;
+    world.start = pose(require(node, "robot", "start", owner_line), "robot.start",
+                       key_line(node, "start"));
   }
 
-  Goal goal(const YAML::Node& node, int owner_line) const {
-    check_map(node, "goal", owner_line, {"x", "y", "yaw", "xy_tolerance", "yaw_tolerance"});
+  Pose2D pose(const YAML::Node& start, const std::string& path, int start_line) const {
+    check_map(start, path, start_line, {"x", "y", "yaw"});
+    return {number(require(start, path, "x", start_line), join(path, "x")),
+            number(require(start, path, "y", start_line), join(path, "y")),
+            number(require(start, path, "yaw", start_line), join(path, "yaw"))};
+  }
+
+  // One entry of `robots:`: name, start, goal. The name becomes a namespace, so it must be
+  // a valid ROS name token.
+  RobotEntry robot_entry(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsMap()) fail(line_of(node), path, "expected a map");
+    check_map(node, path, 0, {"name", "start", "goal"});
+    RobotEntry r;
+    r.line = line_of(node);
+    const YAML::Node name = require(node, path, "name");
+    r.name = text(name, join(path, "name"));
+    bool ok = !r.name.empty() && !std::isdigit(static_cast<unsigned char>(r.name[0]));
+    for (char c : r.name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+    if (!ok) {
+      fail(line_of(name), join(path, "name"),
+           "'" + r.name + "' is not a namespace name (letters, digits and '_', not starting "
+           "with a digit)");
+    }
+    r.start = pose(require(node, path, "start"), join(path, "start"), key_line(node, "start"));
+    r.goal = goal(require(node, path, "goal"), key_line(node, "goal"), join(path, "goal"));
+    return r;
+  }
+
+  Goal goal(const YAML::Node& node, int owner_line, const std::string& path = "goal") const {
+    check_map(node, path, owner_line, {"x", "y", "yaw", "xy_tolerance", "yaw_tolerance"});
     Goal g;
-    g.x = number(require(node, "goal", "x", owner_line), "goal.x");
-    g.y = number(require(node, "goal", "y", owner_line), "goal.y");
-    if (node["yaw"]) g.yaw = number(node, "goal", "yaw");
-    if (node["xy_tolerance"]) g.xy_tolerance = positive(node, "goal", "xy_tolerance");
-    if (node["yaw_tolerance"]) g.yaw_tolerance = positive(node, "goal", "yaw_tolerance");
+    g.x = number(require(node, path, "x", owner_line), join(path, "x"));
+    g.y = number(require(node, path, "y", owner_line), join(path, "y"));
+    if (node["yaw"]) g.yaw = number(node, path, "yaw");
+    if (node["xy_tolerance"]) g.xy_tolerance = positive(node, path, "xy_tolerance");
+    if (node["yaw_tolerance"]) g.yaw_tolerance = positive(node, path, "yaw_tolerance");
     return g;
   }
 
@@ -257,7 +287,7 @@ class Reader {
     if (!root.IsMap()) fail(line_of(root, 1), "", "expected a map of world keys");
     check_map(root, "", 1,
               {"name", "frame", "bounds", "walls", "robot", "goal", "limits",
-               "reference_path_length", "obstacles", "dynamic_obstacles"});
+               "reference_path_length", "obstacles", "dynamic_obstacles", "robots"});
     World w;
     w.source_file = file_;
     w.name = text(require(root, "", "name"), "name");
@@ -270,8 +300,35 @@ class Reader {
       w.walls = boolean(walls, "walls");
       if (w.walls && !w.bounds) fail(line_of(walls), "walls", "walls need bounds");
     }
-    robot(require(root, "", "robot"), key_line(root, "robot"), w);
-    w.goal = goal(require(root, "", "goal"), key_line(root, "goal"));
+    // A fleet world (`robots:`) gives each robot its start and goal; `robot:` then holds
+    // only the profile, and there is no top-level goal.
+    const YAML::Node fleet = root["robots"];
+    if (fleet) {
+      if (root["goal"]) {
+        fail(key_line(root, "goal"), "goal", "a world with robots: gives each robot its goal");
+      }
+      if (root["robot"] && root["robot"]["start"]) {
+        fail(key_line(root["robot"], "start"), "robot.start",
+             "a world with robots: gives each robot its start");
+      }
+      if (root["robot"]) robot(root["robot"], key_line(root, "robot"), w, true);
+      w.robots = list<RobotEntry>(fleet, "robots",
+          [this](const YAML::Node& n, const std::string& p) { return robot_entry(n, p); });
+      if (w.robots.empty()) fail(key_line(root, "robots"), "robots", "needs at least one robot");
+      for (size_t i = 0; i < w.robots.size(); ++i) {
+        for (size_t j = 0; j < i; ++j) {
+          if (w.robots[i].name == w.robots[j].name) {
+            fail(w.robots[i].line, indexed("robots", i) + ".name",
+                 "the name '" + w.robots[i].name + "' is taken by robots[" + std::to_string(j) + "]");
+          }
+        }
+      }
+      w.start = w.robots.front().start;
+      w.goal = w.robots.front().goal;
+    } else {
+      robot(require(root, "", "robot"), key_line(root, "robot"), w, false);
+      w.goal = goal(require(root, "", "goal"), key_line(root, "goal"));
+    }
     if (const YAML::Node limits = root["limits"]) {
       check_map(limits, "limits", 0, {"time_s"});
       if (limits["time_s"]) w.time_limit_s = positive(limits, "limits", "time_s");
@@ -283,21 +340,29 @@ class Reader {
         [this](const YAML::Node& n, const std::string& p) { return static_obstacle(n, p); });
     w.dynamic_obstacles = list<DynamicObstacle>(root["dynamic_obstacles"], "dynamic_obstacles",
         [this](const YAML::Node& n, const std::string& p) { return dynamic_obstacle(n, p); });
-    check_start(key_line(root["robot"], "start"), w);
+    if (w.robots.empty()) {
+      check_start(key_line(root["robot"], "start"), "robot.start", w.start, w);
+    } else {
+      for (size_t i = 0; i < w.robots.size(); ++i) {
+        check_start(key_line(fleet[i], "start"), indexed("robots", i) + ".start",
+                    w.robots[i].start, w);
+      }
+    }
     return w;
   }
 
-  // The robot's centre must start clear of every static obstacle and wall.
-  void check_start(int start_line, const World& w) const {
-    const Eigen::Vector2d start(w.start.x, w.start.y);
+  // A robot's centre must start clear of every static obstacle and wall.
+  void check_start(int start_line, const std::string& key, const Pose2D& pose,
+                   const World& w) const {
+    const Eigen::Vector2d start(pose.x, pose.y);
     for (const auto& obstacle : w.obstacles) {
       if (point_in_shape(start, obstacle.shape)) {
-        fail(start_line, "robot.start",
+        fail(start_line, key,
              "the start is inside the obstacle at line " + std::to_string(obstacle.line));
       }
     }
     for (const auto& wall : w.wall_polygons()) {
-      if (point_in_polygon(start, wall)) fail(start_line, "robot.start", "the start is inside a wall");
+      if (point_in_polygon(start, wall)) fail(start_line, key, "the start is inside a wall");
     }
   }
 

@@ -113,6 +113,11 @@ class Context : public std::enable_shared_from_this<Context> {
 void configure_transports(const ContextOptions& options,
                           eprosima::fastdds::dds::DomainParticipantQos& qos);
 
+/// Fast DDS's own delivery between participants of one process, without the transports
+/// (its INTRAPROCESS_FULL, the default). Off, their samples go over UDPv4 (loopback) as
+/// between processes; call before the participants are created.
+void set_fastdds_intraprocess(bool enabled);
+
 /// Encodes "key=value;" USER_DATA as rmw does for endpoints (no NUL).
 std::vector<uint8_t> endpoint_user_data(const std::string& type_hash);
 

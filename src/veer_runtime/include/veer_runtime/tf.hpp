@@ -19,6 +19,9 @@ StampedTransform from_msg(const geometry_msgs::msg::TransformStamped& msg);
 class TransformBroadcaster {
  public:
   explicit TransformBroadcaster(Node& node);
+  /// On another topic than /tf (expanded and remapped by the node): a fleet's simulator
+  /// gives each robot its own, "robot1/tf", as Nav2's namespaced robots have.
+  TransformBroadcaster(Node& node, const std::string& topic);
   void send(const StampedTransform& transform);
   void send(const std::vector<StampedTransform>& transforms);
 
@@ -30,6 +33,7 @@ class TransformBroadcaster {
 class StaticTransformBroadcaster {
  public:
   explicit StaticTransformBroadcaster(Node& node);
+  StaticTransformBroadcaster(Node& node, const std::string& topic);
   void send(const StampedTransform& transform);
 
  private:
@@ -40,6 +44,9 @@ class StaticTransformBroadcaster {
 class TransformListener {
  public:
   TransformListener(Node& node, TransformBuffer& buffer);
+  /// Listens on other topics than /tf and /tf_static (a robot's "robot1/tf", ...).
+  TransformListener(Node& node, TransformBuffer& buffer, const std::string& tf_topic,
+                    const std::string& tf_static_topic);
 
  private:
   void add(const tf2_msgs::msg::TFMessage& msg, bool is_static, const MessageInfo& info);

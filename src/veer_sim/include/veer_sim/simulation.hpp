@@ -75,6 +75,27 @@ class Simulation {
   /// decided the world stands still and step() does nothing.
   StepEvents step();
 
+  /// The two halves of step() for a fleet (several Simulations in one world): advance()
+  /// moves the obstacles, the robot and the odometry; then set_other_robots() with every
+  /// robot's new footprint checks the outcome, and poll_due() says what is due.
+  void advance();
+
+  /// The other robots of a fleet world, as moving shapes: the laser sees them, the footprint
+  /// collides with them ("the footprint touched robot NAME"). Replaces the previous ones and
+  /// checks clearance and the outcome at once. `names` names each footprint.
+  void set_other_robots(std::vector<Polygon> footprints, std::vector<std::string> names);
+
+  /// A new goal (a soak's next one): the outcome is running again, with `time_limit_s` of sim
+  /// time from now to reach it. False (and the reason in *why) after a collision (the robot
+  /// is wrecked), for a goal that is not finite or a limit that is not positive.
+  bool set_goal(const Goal& goal, double time_limit_s, std::string* why = nullptr);
+  /// A soak's way on after a collision: the robot is picked up and set down at `pose`, at
+  /// rest, as teleport() does, and the run is running again. False (and why) unless the run
+  /// ended in a collision, or when teleport() refuses the pose.
+  bool recover(const Pose2D& pose, std::string* why = nullptr);
+  /// Goals set with set_goal so far.
+  int goals_set() const { return goals_set_; }
+
   /// A laser scan at the current time (draws noise from the laser's stream).
   Scan scan();
 
@@ -123,6 +144,10 @@ class Simulation {
 
  private:
   void check_outcome();
+  // The moving shapes of now (the world's moving obstacles, then the other robots),
+  // clearance and outcome.
+  void refresh();
+  std::string describe_contact(const ObstacleIndex::Contact& c) const;
   void finish(Outcome outcome, const std::string& reason);
   bool due(int64_t& next_ns, int64_t& count, double rate_hz);
 
@@ -150,6 +175,10 @@ class Simulation {
   int collisions_{0};
   int teleports_{0};
   std::optional<double> last_teleport_t_;
+  double deadline_s_{0.0};  // The time limit of the current goal (sim time).
+  int goals_set_{0};
+  std::vector<Polygon> others_;
+  std::vector<std::string> other_names_;
 };
 
 }  // namespace veer::sim

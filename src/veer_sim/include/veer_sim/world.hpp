@@ -62,6 +62,15 @@ struct DynamicObstacle {
   std::variant<Circle, Polygon> shape_at(const Eigen::Vector2d& center) const;
 };
 
+/// One robot of a fleet world (the `robots:` list, docs/simulator.md): its name, which is also
+/// its namespace (`/NAME/scan`, ...), where it starts and where it must go.
+struct RobotEntry {
+  std::string name;
+  Pose2D start;
+  Goal goal;
+  int line{0};
+};
+
 /// The thickness of the walls that `walls: true` puts inside the bounds.
 inline constexpr double kWallThickness = 0.1;
 
@@ -77,7 +86,13 @@ struct World {
   std::optional<double> reference_path_length;
   std::vector<StaticObstacle> obstacles;
   std::vector<DynamicObstacle> dynamic_obstacles;
+  /// A fleet world's robots (empty for a single-robot world). All are of `robot_profile`;
+  /// `start` and `goal` then hold the first robot's.
+  std::vector<RobotEntry> robots;
   std::string source_file;
+
+  /// The world as robot `i` of the fleet sees it: its start and goal, no robots list.
+  World for_robot(size_t i) const;
 
   /// The four walls (bottom, top, left, right), each kWallThickness thick and lying just
   /// inside the bounds; empty unless walls is true and bounds are given.
