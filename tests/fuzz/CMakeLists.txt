@@ -98,7 +98,8 @@ veer_fuzz_harness(fuzz_movingai harness/fuzz_movingai.cpp
 # package and class from the installed component index (AMENT_PREFIX_PATH / CMAKE_PREFIX_PATH).
 # Under VEER_FUZZ their sources (component, its library, veer_runtime's message path) are
 # compiled into the fuzzer, instrumented; a component compiled in registers itself at start-up,
-# so the container finds it registered and loads no library.
+# and the harness asks the container for the registered class without a package, so that no
+# installed library is opened.
 set(HANDLER_LIBS_costmap "")
 set(HANDLER_LIBS_dwa "")
 set(HANDLER_LIBS_amcl "")
@@ -148,11 +149,13 @@ if(VEER_FUZZ)
 endif()
 foreach(set costmap dwa amcl navigator)
   set(libs ${HANDLER_LIBS_${set}})
+  set(defs VEER_FUZZ_HANDLER_SET="${set}")
   if(VEER_FUZZ)
     list(APPEND libs fz_runtime)
+    list(APPEND defs VEER_FUZZ_COMPONENTS_COMPILED_IN)
   endif()
   veer_fuzz_harness(fuzz_${set}_handlers harness/fuzz_handlers.cpp
-    INCLUDES ${RT} LIBS ${libs} veer_runtime::veer_runtime DEFS VEER_FUZZ_HANDLER_SET="${set}")
+    INCLUDES ${RT} LIBS ${libs} veer_runtime::veer_runtime DEFS ${defs})
 endforeach()
 
 add_executable(veer_fuzz_seedgen tools/seedgen.cpp)

@@ -61,7 +61,13 @@ struct Rig {
     container = std::make_unique<veer::Container>(context);
     for (const auto& c : veer_fuzz::handler_components()) {
       veer::ComponentSpec spec;
+#if defined(VEER_FUZZ_COMPONENTS_COMPILED_IN)
+      // Compiled into this fuzzer (instrumented): no package, so that the container creates
+      // the registered class and opens no installed library that would register it again.
+      spec.package = "";
+#else
       spec.package = c.package;
+#endif
       spec.plugin = c.plugin;
       spec.name = c.name;
       std::vector<std::string> args{"use_sim_time:=true"};
