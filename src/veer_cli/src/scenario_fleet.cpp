@@ -73,14 +73,7 @@ int run_fleet(const ScenarioOptions& o, const StackFiles& files) {
     set_fastdds_intraprocess(false);
   }
 
-  ContextOptions copts = ContextOptions::from_environment();
-  copts.dds_enabled = dds;
-  auto make_context = [&] {
-    auto c = Context::create(copts);
-    c->time_source()->set_active(true);
-    c->time_source()->set_sim_time(Time{0});
-    return c;
-  };
+  auto make_context = [dds] { return sim_time_context(dds); };
   const Memory before = process_memory();
 
   // The simulator, alone in its container.

@@ -97,25 +97,9 @@ int run_scenario(const ScenarioOptions& o) {
   fs::create_directories(out_dir);
 
   // One process, one context, one executor on sim time.
-  ContextOptions copts = ContextOptions::from_environment();
-  copts.dds_enabled = o.dds.value_or(o.realtime);
-  auto context = Context::create(copts);
-  context->time_source()->set_active(true);
-  context->time_source()->set_sim_time(Time{0});
-
+  auto context = sim_time_context(o.dds.value_or(o.realtime));
   Container container(context);
-  veer_sim::Simulator* simulator = nullptr;
-  for (const auto& c : stack_components(files)) {
-    Component& loaded = container.load(scenario_spec(c, files, {!o.realtime, o.seed, nullptr}));
-    if (c.plugin == kSimulatorClass) {
-      if (simulator != nullptr) throw ConfigError(c.file, c.line, "plugin", "a second simulator");
-      simulator = dynamic_cast<veer_sim::Simulator*>(&loaded);
-    }
-  }
-  container.check_wildcard_parameters();
-  if (simulator == nullptr) {
-    throw ConfigError(stack, 0, "", "the stack has no veer_sim::Simulator component");
-  }
+  veer_sim::Simulator* simulator = &load_stack(files, container, {!o.realtime, o.seed, nullptr});
   const sim::Simulation& s = simulator->simulation();
 
   // The runner's own node: sends the goal, reads the estimated pose from tf.

@@ -39,21 +39,9 @@ int run_soak(const SoakOptions& o) {
       o.out_dir.empty() ? fs::path("veer_runs") / (world.name + "_soak") : fs::path(o.out_dir);
   fs::create_directories(out_dir);
 
-  ContextOptions copts = ContextOptions::from_environment();
-  copts.dds_enabled = false;
-  auto context = Context::create(copts);
-  context->time_source()->set_active(true);
-  context->time_source()->set_sim_time(Time{0});
+  auto context = sim_time_context(false);
   Container container(context);
-  veer_sim::Simulator* simulator = nullptr;
-  for (const auto& c : stack_components(files)) {
-    Component& loaded = container.load(scenario_spec(c, files, {true, o.seed, nullptr}));
-    if (c.plugin == kSimulatorClass) simulator = dynamic_cast<veer_sim::Simulator*>(&loaded);
-  }
-  container.check_wildcard_parameters();
-  if (simulator == nullptr) {
-    throw ConfigError(files.stack, 0, "", "the stack has no veer_sim::Simulator component");
-  }
+  veer_sim::Simulator* simulator = &load_stack(files, container, {true, o.seed, nullptr});
   const sim::Simulation& s = simulator->simulation();
 
   NodeOptions nopts;

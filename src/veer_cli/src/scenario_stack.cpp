@@ -164,6 +164,32 @@ ComponentSpec scenario_spec(const ComponentDescription& c, const StackFiles& fil
   return spec;
 }
 
+std::shared_ptr<Context> sim_time_context(bool dds) {
+  ContextOptions copts = ContextOptions::from_environment();
+  copts.dds_enabled = dds;
+  auto context = Context::create(copts);
+  context->time_source()->set_active(true);
+  context->time_source()->set_sim_time(Time{0});
+  return context;
+}
+
+veer_sim::Simulator& load_stack(const StackFiles& files, Container& container,
+                                const SpecSettings& settings) {
+  veer_sim::Simulator* simulator = nullptr;
+  for (const auto& c : stack_components(files)) {
+    Component& loaded = container.load(scenario_spec(c, files, settings));
+    if (c.plugin == kSimulatorClass) {
+      if (simulator != nullptr) throw ConfigError(c.file, c.line, "plugin", "a second simulator");
+      simulator = dynamic_cast<veer_sim::Simulator*>(&loaded);
+    }
+  }
+  container.check_wildcard_parameters();
+  if (simulator == nullptr) {
+    throw ConfigError(files.stack, 0, "", "the stack has no veer_sim::Simulator component");
+  }
+  return *simulator;
+}
+
 geometry_msgs::msg::PoseStamped goal_message(const sim::Goal& g, const std::string& frame) {
   geometry_msgs::msg::PoseStamped goal;
   goal.header().frame_id(frame);

@@ -49,6 +49,15 @@ struct SpecSettings {
 ComponentSpec scenario_spec(const ComponentDescription& c, const StackFiles& files,
                             const SpecSettings& settings);
 
+/// A context on sim time (at zero), with DDS or in-process only (ROS_DOMAIN_ID etc. from the
+/// environment).
+std::shared_ptr<Context> sim_time_context(bool dds);
+
+/// Loads every component of the stack into `container` (one robot: run, soak) and returns
+/// its simulator; a stack without one, or with two, is a ConfigError.
+veer_sim::Simulator& load_stack(const StackFiles& files, Container& container,
+                                const SpecSettings& settings);
+
 /// A goal message in `frame`; a heading only when the goal checks one.
 geometry_msgs::msg::PoseStamped goal_message(const sim::Goal& goal, const std::string& frame);
 
