@@ -52,7 +52,14 @@ if [ "$what" = all ] || [ "$what" = test ]; then
   # halt_on_error: the first report ends the process with a failure status. Leaks are checked
   # at exit (detect_leaks=1), with the suppressions of scripts/lsan.supp (each one explained
   # there). log_path: every report is also a file in $REPORTS (<name>.<pid>).
-  export ASAN_OPTIONS="halt_on_error=1:abort_on_error=0:exitcode=86:detect_leaks=1:detect_stack_use_after_return=0:check_initialization_order=1:log_path=$REPORTS/asan"
+  # new_delete_type_mismatch=0: Debian's Fast DDS 2.9 deletes the statistics part of every
+  # RTPSReader and RTPSWriter through a type 8 bytes smaller than the one it allocated
+  # (StatisticsReaderImpl / StatisticsWriterImpl, inside libfastrtps.so.2.9), so every test that
+  # deletes a DDS endpoint would abort on it (docs/sanitizers.md). ASan has no per-library
+  # suppression for this check; VEER_SANITIZE_STRICT=1 keeps it on.
+  local_mismatch=0
+  if [ "${VEER_SANITIZE_STRICT:-0}" = 1 ]; then local_mismatch=1; fi
+  export ASAN_OPTIONS="halt_on_error=1:abort_on_error=0:exitcode=86:detect_leaks=1:new_delete_type_mismatch=$local_mismatch:check_initialization_order=1:log_path=$REPORTS/asan"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87:log_path=$REPORTS/ubsan"
   export LSAN_OPTIONS="suppressions=$VEER_ROOT/scripts/lsan.supp:print_suppressions=0"
   select=()
