@@ -55,9 +55,10 @@ class TenRobots(unittest.TestCase):
             self.assertEqual(robot["collisions"], 0)
             self.assertGreater(robot["path_length_m"], 3.0)
             self.assertIsNotNone(robot["navigation"])
-            # Fake localization: the estimate came from the robot's own tf tree.
+            # Fake localization: the estimate came from the robot's own tf tree (the latest
+            # transform, at most one odometry period old: a few millimetres at 0.6 m/s).
             self.assertEqual(robot["estimated_pose"], "tf map -> base_link")
-            self.assertLess(robot["localization_max_m"], 1e-6)
+            self.assertLess(robot["localization_max_m"], 0.05)
 
     def test_neighbours_see_each_other(self):
         # Passing neighbours come within 1.5 m less the footprints, and no nearer than a few

@@ -126,7 +126,8 @@ int run_fleet(const ScenarioOptions& o, const StackFiles& files) {
   // Every executor until none has work and, over DDS, nothing is in flight.
   DeliveryStats& stats = DeliveryStats::instance();
   uint64_t barrier_timeouts = 0;
-  double sim_cpu_s = 0.0;
+  double sim_cpu_s = 0.0;       // the simulator's steps (and, over DDS, its executor)
+  double shared_exec_s = 0.0;   // without DDS: the one executor of every stack and the sim
   auto settle = [&] {
     const auto deadline = std::chrono::steady_clock::now() + kBarrierTimeout;
     for (;;) {
@@ -135,7 +136,7 @@ int run_fleet(const ScenarioOptions& o, const StackFiles& files) {
       {
         const double t0 = thread_cpu_s();
         ran += sim_context->executor().spin_until_idle();
-        sim_cpu_s += thread_cpu_s() - t0;
+        (dds ? sim_cpu_s : shared_exec_s) += thread_cpu_s() - t0;
       }
       if (dds) {
         for (auto& st : stacks) {
@@ -271,6 +272,7 @@ int run_fleet(const ScenarioOptions& o, const StackFiles& files) {
       {"run_cpu_s", run_cpu_s},
       {"simulator_cpu_s", sim_cpu_s},
       {"stacks_cpu_s", dds ? json(runner_thread_s - sim_cpu_s) : json(nullptr)},
+      {"shared_executor_cpu_s", dds ? json(nullptr) : json(shared_exec_s)},
       {"other_threads_cpu_s", dds_threads_s},
       {"cpu_s_per_robot", dds ? json((run_cpu_s - sim_cpu_s) / static_cast<double>(n)) : json(nullptr)},
       {"rss_kb_before", before.rss_kb},
