@@ -103,7 +103,10 @@ ScanInsertStats ObstacleLayer::insert_scan(const LaserScan& scan,
     throw std::invalid_argument("the sensor pose is not finite");
   }
   octomap::key_type z_key;
-  if (!tree_->coordToKeyChecked(o.z(), z_key)) {
+  // coordToKeyChecked converts to int before its range check, which is undefined for a height
+  // beyond int's range: what no 16-bit key can hold (2^15 cells either side) is out first.
+  if (!(std::abs(o.z()) < tree_->getResolution() * 32768.0) ||
+      !tree_->coordToKeyChecked(o.z(), z_key)) {
     std::ostringstream s;
     s << "the sensor height " << o.z() << " m is out of the octree's range";
     throw std::invalid_argument(s.str());

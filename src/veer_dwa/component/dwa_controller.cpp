@@ -125,6 +125,10 @@ class DwaController : public veer::Component {
     const double rate = p.declare<double>("controller_frequency", 20.0, "Control cycles a second (Hz).",
                                           FloatingPointRange{1.0, 1000.0});
     c.control_period = 1.0 / rate;
+    c.reaction_time = p.declare<double>(
+        "reaction_time", 0.0,
+        "Eq. 1 brakes this late: the command holds until the next cycle (s; 0 is the paper's eq. 1).",
+        FloatingPointRange{0.0, 10.0});
     c.alpha = p.declare<double>("alpha", 0.85, "Weight of the heading term (eq. 4).", FloatingPointRange{0, 100});
     c.beta = p.declare<double>("beta", 0.15, "Weight of the dist term.", FloatingPointRange{0, 100});
     c.gamma = p.declare<double>("gamma", 0.1, "Weight of the velocity term.", FloatingPointRange{0, 100});
@@ -215,9 +219,10 @@ class DwaController : public veer::Component {
 
   void on_map(const nav_msgs::msg::OccupancyGrid& m) {
     const auto& info = m.info();
-    if (!(info.resolution() > 0.0f) ||
+    // Below 1 mm a cell is no map (as the costmap's check_map says).
+    if (!(info.resolution() >= 0.001f) ||
         m.data().size() != static_cast<size_t>(info.width()) * info.height()) {
-      warn("map: ignoring a map with a bad resolution or size");
+      warn("map: ignoring a map with a bad resolution (below 1 mm) or size");
       return;
     }
     map_ = m;
@@ -228,10 +233,14 @@ class DwaController : public veer::Component {
   bool on_static_map(const Eigen::Vector2d& p) const {
     const auto& info = map_->info();
     const double res = info.resolution();
-    const int mx = static_cast<int>(std::floor((p.x() - info.origin().position().x()) / res));
-    const int my = static_cast<int>(std::floor((p.y() - info.origin().position().y()) / res));
+    const double fx = std::floor((p.x() - info.origin().position().x()) / res);
+    const double fy = std::floor((p.y() - info.origin().position().y()) / res);
     const int w = static_cast<int>(info.width()), h = static_cast<int>(info.height());
     const int r = std::max(1, static_cast<int>(std::ceil(0.1 / res)));
+    // More than r cells off the map (or not a number): no static cell near it. Checked before
+    // the conversion to int, which is undefined for a value out of int's range.
+    if (!(fx >= -r && fy >= -r && fx < w + r && fy < h + r)) return false;
+    const int mx = static_cast<int>(fx), my = static_cast<int>(fy);
     for (int y = my - r; y <= my + r; ++y) {
       for (int x = mx - r; x <= mx + r; ++x) {
         if (x < 0 || y < 0 || x >= w || y >= h) continue;

@@ -71,6 +71,8 @@ void DwaConfig::validate() const {
   require(finite_positive(dist_cap), "dist_cap", "must be positive");
   require(std::isfinite(prediction_time) && prediction_time >= 0.0, "prediction_time",
           "must not be negative");
+  require(std::isfinite(reaction_time) && reaction_time >= 0.0, "reaction_time",
+          "must not be negative");
   require(std::isfinite(moving_margin) && moving_margin >= 0.0, "moving_margin",
           "must not be negative");
   require(std::isfinite(moving_safety_time) && moving_safety_time >= 0.0, "moving_safety_time",
@@ -328,8 +330,14 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       cand.collision_distance =
           collided ? speed * t_free + discs_.circumscribed_radius * std::abs(w) * t_free : kInf;
       cand.dist = std::min(cap, cand.collision_distance);
-      cand.admissible = speed <= std::sqrt(2.0 * cand.dist * c.dec_v) &&
-                        std::abs(w) <= std::sqrt(2.0 * cand.dist * c.acc_w);
+      // Eq. 1, with the braking starting reaction_time late: the command holds that long
+      // before the next cycle can brake, so the distance to stop in is what is left after it.
+      // (With reaction_time 0 this is the paper's eq. 1 exactly; with a control period or more
+      // an arc admissible now leaves a braking arc admissible next cycle, so the robot does
+      // not drive itself to where nothing is.)
+      const double room = std::max(0.0, cand.dist - c.reaction_time * (speed + std::abs(w) * discs_.circumscribed_radius));
+      cand.admissible = speed <= std::sqrt(2.0 * room * c.dec_v) &&
+                        std::abs(w) <= std::sqrt(2.0 * room * c.acc_w);
       // Braking does not save the robot from something that comes at it: an arc that meets a
       // moving obstacle's predicted position sooner than moving_safety_time is out.
       if (cand.mover_collision_time < c.moving_safety_time) cand.admissible = false;

@@ -58,26 +58,39 @@ TEST(FootprintDiscs, CoverThePolygon) {
 }
 
 TEST(Dwa, AdmissibilityIsEquationOne) {
-  DwaConfig c = paper_config();
-  c.v_samples = 11;
-  c.w_samples = 1;  // straight only
-  const Dwa dwa(c, kPaperFootprint);
-  TestMap map(200, 100, 0.05, -2.0, -2.5);
-  map.box(1.0, -2.5, 1.2, 2.5);  // a wall across, its near face at about x = 0.975
-  const DistanceField field(map.view(), dwa.field_max_distance(0.05));
-  std::vector<Candidate> all;
-  dwa.compute({0.0, 0.0, 0.0}, 0.6, 0.0, {3.0, 0.0}, field, {}, std::nullopt, &all);
-  ASSERT_EQ(all.size(), 11u);
-  // The first lethal cell centre is at x = 1.025; the front disc touches it (centre to centre,
-  // as the field measures) when its centre is a radius short of it.
-  const auto& discs = dwa.discs();
-  const double expected = 1.025 - discs.radii.back() - discs.centres.back().x();
-  for (const Candidate& k : all) {
-    ASSERT_TRUE(k.collides) << "the curve meets the wall within dist_cap";
-    // The collision distance is the free part of the arc, to a step and a cell.
-    EXPECT_NEAR(k.collision_distance, expected, 0.6 * 0.05 + 0.05);
-    EXPECT_EQ(k.dist, k.collision_distance);
-    EXPECT_EQ(k.admissible, k.v <= std::sqrt(2.0 * k.collision_distance * c.dec_v));
+  // The paper's eq. 1 exactly (reaction_time 0, the default), and with braking one control
+  // period late: the room to stop in is then dist less v * reaction_time.
+  for (const double reaction : {0.0, 0.05}) {
+    DwaConfig c = paper_config();
+    c.v_samples = 11;
+    c.w_samples = 1;  // straight only
+    c.reaction_time = reaction;
+    c.acc_v = 20.0;  // the window spans [0, max_v]
+    const Dwa dwa(c, kPaperFootprint);
+    TestMap map(200, 100, 0.05, -2.0, -2.5);
+    map.box(0.8, -2.5, 1.2, 2.5);  // a wall across, its near face at about x = 0.775
+    const DistanceField field(map.view(), dwa.field_max_distance(0.05));
+    std::vector<Candidate> all;
+    dwa.compute({0.0, 0.0, 0.0}, 0.3, 0.0, {3.0, 0.0}, field, {}, std::nullopt, &all);
+    ASSERT_EQ(all.size(), 11u);
+    // The first lethal cell centre is at x = 0.825; the front disc touches it (centre to
+    // centre, as the field measures) when its centre is a radius short of it.
+    const auto& discs = dwa.discs();
+    const double expected = 0.825 - discs.radii.back() - discs.centres.back().x();
+    int admissible = 0;
+    for (const Candidate& k : all) {
+      admissible += k.admissible;
+      // The slowest arcs do not reach the wall within their horizon (3 sim_time at most).
+      if (k.v * 3.0 * c.sim_time < expected + 0.1) continue;
+      ASSERT_TRUE(k.collides) << "the curve meets the wall within dist_cap";
+      // The collision distance is the free part of the arc, to a step and a cell.
+      EXPECT_NEAR(k.collision_distance, expected, 0.6 * 0.05 + 0.05);
+      EXPECT_EQ(k.dist, k.collision_distance);
+      EXPECT_EQ(k.admissible,
+                k.v <= std::sqrt(2.0 * std::max(0.0, k.collision_distance - reaction * k.v) * c.dec_v));
+    }
+    EXPECT_GT(admissible, 0);
+    EXPECT_LT(admissible, 11) << "the wall is near enough that the fastest arcs are out";
   }
 }
 

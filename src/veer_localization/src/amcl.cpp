@@ -88,15 +88,18 @@ void Amcl::set_map(const OccupancyMap& map) {
   if (map.empty() || map.data.size() != static_cast<std::size_t>(map.width) * map.height) {
     throw std::invalid_argument("Amcl: the map is empty or its data does not match its size");
   }
-  field_ = std::make_unique<LikelihoodField>(map, config_.laser_likelihood_max_dist);
-  free_cells_.clear();
+  // Everything is checked before anything changes: a rejected map leaves the filter on the
+  // last good one (random_free_pose needs a free cell).
+  std::vector<std::pair<int, int>> free;
   for (int y = 0; y < map.height; ++y) {
     for (int x = 0; x < map.width; ++x) {
       const int v = map.at(x, y);
-      if (v >= 0 && v <= 25) free_cells_.emplace_back(x, y);
+      if (v >= 0 && v <= 25) free.emplace_back(x, y);
     }
   }
-  if (free_cells_.empty()) throw std::invalid_argument("Amcl: the map has no free cell");
+  if (free.empty()) throw std::invalid_argument("Amcl: the map has no free cell");
+  field_ = std::make_unique<LikelihoodField>(map, config_.laser_likelihood_max_dist);
+  free_cells_ = std::move(free);
 }
 
 void Amcl::initialize(const Pose2D& mean, const Eigen::Matrix3d& covariance) {

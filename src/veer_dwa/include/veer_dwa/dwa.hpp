@@ -3,6 +3,7 @@
 //
 //   window (eq. 2)       V_d = {(v, w) : |v - v0| <= a_v dt, |w - w0| <= a_w dt}
 //   admissible (eq. 1)   V_a = {(v, w) : v <= sqrt(2 dist(v, w) a_v), |w| <= sqrt(2 dist(v, w) a_w)}
+//                        (with dist less the distance covered in reaction_time, see below)
 //   search space (eq. 3) V_r = V_s ∩ V_d ∩ V_a
 //   objective (eq. 4)    G = alpha heading + beta dist + gamma velocity, each term normalized
 //                        over the cycle's admissible candidates, maximized over V_r.
@@ -18,7 +19,12 @@
 //   turned angle, so that turning in place counts), capped at dist_cap. The curve is followed
 //   for sim_time and then on, up to three times as long, until dist_cap is covered, so that
 //   dist looks as far ahead as Fox's "distance to the closest obstacle on the curvature".
-//   The same dist enters eq. 1 (braking at dec_v for v, acc_w for w) and eq. 4.
+//   The same dist enters eq. 1 (braking at dec_v for v, acc_w for w) and eq. 4. In eq. 1
+//   the braking may start reaction_time late (0 by default, the paper's eq. 1): the chosen
+//   command holds until the next cycle, so the room to stop in is dist less what is covered
+//   meanwhile. Braking assumed to start at once lets the controller pick an arc on the very
+//   edge of admissibility and find nothing admissible a cycle later, at speed (paper case 3
+//   at a 1.5 m look-ahead ran into the post that way; the paper's robot uses 0.3 s).
 // - heading is 1 - |angle| / pi, with `angle` between the robot's heading at the end of
 //   sim_time (or the last pose before a collision) and the direction from there to the
 //   target (the look-ahead point on the global plan, or the goal).
@@ -50,6 +56,9 @@ struct DwaConfig {
   double dec_v{0.3};      ///< m/s^2, braking (also used by eq. 1)
   double acc_w{1.0};      ///< rad/s^2
   double control_period{0.05};  ///< s, the window's dt (20 Hz)
+  /// s: how late braking starts in eq. 1 (a command holds until the next cycle); 0 (the
+  /// default) is the paper's eq. 1 exactly.
+  double reaction_time{0.0};
   // Sampling and rollout.
   int v_samples{21};
   int w_samples{41};
