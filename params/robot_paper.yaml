@@ -78,7 +78,12 @@ dwa_controller:
     sim_time: 2.0
     sim_dt: 0.05
     dist_cap: 3.0
-    lookahead: 1.0
+    # Farther than a rollout at top speed reaches (0.6 m/s x 2 s): at 1.0 m the faster arcs
+    # overshoot the look-ahead point, lose heading, and the robot settles at 0.5 m/s.
+    lookahead: 1.5
+    # Eq. 1 brakes 0.3 s late: one cycle for the command to hold, and margin for the rollout's
+    # step and the grid's cell (docs/dwa.md: 0 and 0.1 s let paper case 3 hit the post).
+    reaction_time: 0.3
     xy_goal_tolerance: 0.2
     input_timeout_s: 0.5
 

@@ -248,6 +248,26 @@ class NavigationStackTest(ScenarioBase):
         # It goes round the obstacles: off the straight line by more than half a metre.
         self.assertGreater(max(abs(float(row["y"]) - 3.0) for row in rows), 0.5)
         self.assertLessEqual(r["max_speed_mps"], 0.6 + 1e-9)
+        # The paper's shape: top speed (0.6 m/s) within about 2.5 s, then down to the goal.
+        speeds = [(float(row["t"]), float(row["v"])) for row in rows]
+        self.assertTrue(any(v >= 0.59 for t, v in speeds if t <= 3.0), "no top speed by 3 s")
+        self.assertLess(speeds[-1][1], 0.3, "it slows for the goal")
+
+    def test_paper_case_2_oncoming_box_succeeds(self):
+        # Table 1's case 2 weights and the controller's moving-obstacle prediction
+        # (params/paper_case2.yaml); plain DWA collides here (docs/results.md).
+        proc, r, out = self.paper_case(2)
+        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
+        self.assertEqual(r["collisions"], 0)
+        rows = self.read_trajectory(out)
+        speeds = [float(row["v"]) for row in rows]
+        # Near top speed much of the time (0.5 m/s or more for 51 % of the run, measured);
+        # it slows near the box (below 0.45 m/s) and recovers.
+        self.assertGreater(sum(v >= 0.5 for v in speeds), 0.45 * len(speeds))
+        i_slow = next(i for i, v in enumerate(speeds) if i > 60 and v < 0.45)
+        self.assertTrue(any(v >= 0.55 for v in speeds[i_slow:]), "it does not recover")
+        # It stepped aside for the box: off the line y = 3 by more than the box's half width.
+        self.assertGreater(max(abs(float(row["y"]) - 3.0) for row in rows), 0.25)
 
     def test_paper_case_3_static_and_moving_obstacles_succeeds(self):
         proc, r, _ = self.paper_case(3)
