@@ -163,42 +163,37 @@ TEST(DwaController, AScanOfOnlyInfOrNaNIsNoScanAndStopsTheRobotUntilValidScansRe
   }
 }
 
-TEST(DwaController, AStaleLocalizationStopsTheRobotUntilItReturns) {
-  // AMCL or SLAM gone: map -> odom stops while odometry, scans and the costmap go on.
-  Rig rig;
+// Drives, then feeds everything but one input (`input` false): stopped with `reason` once it
+// is input_timeout_s old, driving again once it returns.
+void expect_stop_and_resume(Rig& rig, bool& input, const std::string& reason) {
   rig.offer_costmap();
   send_goal(rig, 2.0);
   rig.advance(0.5, true);
   ASSERT_GT(rig.last_v, 0.0);
-  rig.localized = false;
+  input = false;
   rig.advance(0.4, true);
   EXPECT_GT(rig.last_v, 0.0) << "younger than input_timeout_s (0.5 s): " << rig.reason;
   rig.advance(0.4, true);
   EXPECT_EQ(rig.last_v, 0.0);
-  EXPECT_NE(rig.reason.find("'map' to 'odom' is stale"), std::string::npos) << rig.reason;
-  rig.localized = true;
+  EXPECT_NE(rig.reason.find(reason), std::string::npos) << rig.reason;
+  input = true;
   rig.advance(0.5, true);
   EXPECT_GT(rig.last_v, 0.0);
   EXPECT_EQ(rig.reason, "");
+}
+
+TEST(DwaController, AStaleLocalizationStopsTheRobotUntilItReturns) {
+  // AMCL or SLAM gone: map -> odom stops while odometry, scans and the costmap go on.
+  Rig rig;
+  expect_stop_and_resume(rig, rig.localized, "'map' to 'odom' is stale");
 }
 
 TEST(DwaController, ALocalCostmapWithoutScansStopsTheRobotUntilTheyReturn) {
   // The controller gets scans, the costmap does not (its sensor, or its subscription, gone):
   // its obstacles are as old as its last scan.
   Rig rig;
-  rig.offer_costmap();
   rig.costmap_sees = true;
-  send_goal(rig, 2.0);
-  rig.advance(0.5, true);
-  ASSERT_GT(rig.last_v, 0.0);
-  rig.costmap_sees = false;
-  rig.advance(0.8, true);
-  EXPECT_EQ(rig.last_v, 0.0);
-  EXPECT_NE(rig.reason.find("has had no scan"), std::string::npos) << rig.reason;
-  rig.costmap_sees = true;
-  rig.advance(0.5, true);
-  EXPECT_GT(rig.last_v, 0.0);
-  EXPECT_EQ(rig.reason, "");
+  expect_stop_and_resume(rig, rig.costmap_sees, "has had no scan");
 }
 
 }  // namespace

@@ -16,7 +16,7 @@
 #       faults: {topic: [scan], mode: [drop], start_s: [3.0], duration_s: [1.0]}
 #   status_recorder:
 #     ros__parameters:
-#       output_file: /tmp/status.jsonl
+#       output_file: status.jsonl   # relative to the working directory
 launch:
   - arg: {name: world, description: "World file to simulate (world-format.md)."}
   - arg: {name: robot_params, default: "$(dirname)/../../../params/robot_paper.yaml",
