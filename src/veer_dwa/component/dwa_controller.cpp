@@ -24,6 +24,17 @@
 //
 // Safety: no odometry, scan, pose or costmap newer than input_timeout_s means a zero command
 // and a stop_reason that says which; a non-finite odometry value is ignored with a warning.
+// Odometry is judged by its header stamp as well as by its arrival: odometry that keeps
+// coming with a stamp that has not advanced for input_timeout_s (a frozen driver, a stuck
+// stamp) or whose stamp is older than input_timeout_s on the node's clock stops the robot
+// too. A stamp of zero (a driver that sets none) is timed by its arrival, with one warning;
+// so is a stamp more than input_timeout_s ahead of the clock (a warning when that begins).
+//
+// dwa/diagnostics tells the kinds of stops apart without a field of its own (the navigator
+// reads it so, veer_navigator/controller_report.hpp): a stop on a missing, stale or invalid
+// input (everything above, before the DWA search) has a stop_reason and candidates == 0; a
+// stop with no admissible velocity (the search's, or the final turn that would touch an
+// obstacle) has candidates > 0 and admissible == 0.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -368,7 +379,36 @@ class DwaController : public veer::Component {
     }
     odom_v_ = v;
     odom_w_ = w;
-    last_odom_ = node().now();
+    const veer::Time now = node().now();
+    last_odom_ = now;
+    const veer::Time stamp = veer::Time::from_msg(m.header().stamp().sec(), m.header().stamp().nanosec());
+    if (stamp == veer::Time{0}) {
+      // No stamp at all: only its arrival says how fresh it is.
+      if (!warned_unstamped_odom_) {
+        warned_unstamped_odom_ = true;
+        VEER_WARN(node().logger(), "odometry on '" << odom_sub_->topic()
+                                                   << "' has no stamp (0): timing it by its arrival");
+      }
+      odom_stamp_ = odom_advanced_ = now;
+      odom_raw_stamp_.reset();
+      return;
+    }
+    // A stamp that moves on is a driver that works, whatever the clocks say.
+    if (!odom_raw_stamp_ || stamp != *odom_raw_stamp_) odom_advanced_ = now;
+    odom_raw_stamp_ = stamp;
+    const bool ahead = (stamp - now).seconds() > input_timeout_s_;
+    if (ahead && !odom_stamp_ahead_) {
+      VEER_WARN(node().logger(), "odometry on '" << odom_sub_->topic() << "' is stamped "
+                                                 << (stamp - now).seconds()
+                                                 << " s ahead of the clock: timing it by its "
+                                                    "arrival while it is more than input_timeout_s ("
+                                                 << input_timeout_s_ << " s) ahead");
+    } else if (!ahead && odom_stamp_ahead_) {
+      VEER_INFO(node().logger(), "odometry on '" << odom_sub_->topic()
+                                                 << "' is stamped in step with the clock again");
+    }
+    odom_stamp_ahead_ = ahead;
+    odom_stamp_ = ahead ? now : stamp;
   }
 
   void on_plan(const nav_msgs::msg::Path& m) {
@@ -458,9 +498,14 @@ class DwaController : public veer::Component {
     return plan_.back();
   }
 
-  void stop(const std::string& why) {
+  // A stop before the search, on a missing, stale or invalid input: candidates == 0 on
+  // dwa/diagnostics (see the top of this file). `blocked`: a stop for want of an admissible
+  // velocity instead, one candidate and none admissible.
+  void stop(const std::string& why, bool blocked = false) {
     send(0.0, 0.0);
-    publish_diagnostics(veer::dwa::DwaResult{}, 0.0, why);
+    veer::dwa::DwaResult r;
+    if (blocked) r.candidates = 1;
+    publish_diagnostics(r, 0.0, why);
     warn("stopping: " + why);
   }
 
@@ -475,6 +520,14 @@ class DwaController : public veer::Component {
       return stop("no navigation status for " + std::to_string(navigator_timeout_s_) + " s");
     }
     if (age(last_odom_) > input_timeout_s_) return stop("no odometry for " + std::to_string(input_timeout_s_) + " s");
+    if (age(odom_advanced_) > input_timeout_s_) {
+      return stop("odometry on '" + odom_sub_->topic() + "' is frozen: its stamp has not advanced for " +
+                  std::to_string(input_timeout_s_) + " s");
+    }
+    if (age(odom_stamp_) > input_timeout_s_) {
+      return stop("odometry on '" + odom_sub_->topic() + "' is stale: its stamp is more than " +
+                  std::to_string(input_timeout_s_) + " s behind the clock");
+    }
     if (age(last_scan_) > input_timeout_s_) {
       return stop(scan_problem_.empty()
                       ? "no scan for " + std::to_string(input_timeout_s_) + " s"
@@ -591,7 +644,7 @@ class DwaController : public veer::Component {
     const veer::core::FootprintChecker checker(view, *footprint_);
     if (checker.collides(pose.x, pose.y, pose.yaw + w * 5.0 * dt) &&
         !checker.collides(pose.x, pose.y, pose.yaw)) {
-      stop("turning to the goal's heading would touch an obstacle");
+      stop("turning to the goal's heading would touch an obstacle", /*blocked=*/true);
       return true;
     }
     send(v, w);
@@ -698,6 +751,10 @@ class DwaController : public veer::Component {
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;
   std::optional<veer::Time> last_odom_, last_scan_, last_warn_;
+  // Odometry by its stamp: the stamp as it counts (arrival time for a zero stamp or one far
+  // ahead of the clock), when the stamp last changed (node time), and the last nonzero stamp.
+  std::optional<veer::Time> odom_stamp_, odom_advanced_, odom_raw_stamp_;
+  bool warned_unstamped_odom_{false}, odom_stamp_ahead_{false};
   std::string scan_problem_;  // why the latest scan was no scan, or empty
   bool commanded_{false};
   std::string last_warning_;

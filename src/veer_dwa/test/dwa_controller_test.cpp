@@ -42,7 +42,10 @@ struct Rig {
         });
     diag = node->create_subscription<veer_msgs::msg::DwaDiagnostics>(
         "/dwa/diagnostics", veer::qos::default_profile(),
-        [this](const veer_msgs::msg::DwaDiagnostics& m) { reason = m.stop_reason(); });
+        [this](const veer_msgs::msg::DwaDiagnostics& m) {
+          reason = m.stop_reason();
+          candidates = m.candidates();
+        });
     odom = node->create_publisher<nav_msgs::msg::Odometry>("/odom", veer::qos::default_profile());
     scan = node->create_publisher<sensor_msgs::msg::LaserScan>("/scan", veer::qos::sensor_data());
     goal = node->create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose", veer::qos::default_profile());
@@ -57,9 +60,11 @@ struct Rig {
       context->time_source()->set_sim_time(t);
       if (feed) {
         nav_msgs::msg::Odometry o;
-        o.header().stamp().sec(t.sec());
-        o.header().stamp().nanosec(t.nanosec());
-        odom->publish(o);
+        if (odom_stamp_moves) odom_stamp = t + veer::Duration::from_seconds(odom_stamp_offset);
+        const veer::Time stamp = odom_unstamped ? veer::Time{0} : odom_stamp;
+        o.header().stamp().sec(stamp.sec());
+        o.header().stamp().nanosec(stamp.nanosec());
+        if (odom_arrives) odom->publish(o);
         sensor_msgs::msg::LaserScan s;
         s.header().stamp().sec(t.sec());
         s.header().stamp().nanosec(t.nanosec());
@@ -107,9 +112,15 @@ struct Rig {
   std::unique_ptr<veer::TransformBroadcaster> tf;
   int commands{0};
   double last_v{-1.0};
+  uint32_t candidates{0};  // of the latest dwa/diagnostics
   float scan_range{5.0f};  // every beam of the fed scans
   bool localized{true};      // map -> odom is fed
   bool costmap_sees{false};  // the costmap reports taking in each scan
+  // Odometry: it comes (odom_arrives) stamped with the sim time plus odom_stamp_offset, or
+  // with the last such stamp again while odom_stamp_moves is false, or with 0.
+  bool odom_arrives{true}, odom_stamp_moves{true}, odom_unstamped{false};
+  double odom_stamp_offset{0.0};
+  veer::Time odom_stamp{};
   std::string reason;
 };
 
@@ -176,6 +187,9 @@ void expect_stop_and_resume(Rig& rig, bool& input, const std::string& reason) {
   rig.advance(0.4, true);
   EXPECT_EQ(rig.last_v, 0.0);
   EXPECT_NE(rig.reason.find(reason), std::string::npos) << rig.reason;
+  // An input stop comes before the search: no candidates (how the navigator tells it from
+  // a robot with no admissible velocity).
+  EXPECT_EQ(rig.candidates, 0u);
   input = true;
   rig.advance(0.5, true);
   EXPECT_GT(rig.last_v, 0.0);
@@ -194,6 +208,56 @@ TEST(DwaController, ALocalCostmapWithoutScansStopsTheRobotUntilTheyReturn) {
   Rig rig;
   rig.costmap_sees = true;
   expect_stop_and_resume(rig, rig.costmap_sees, "has had no scan");
+}
+
+TEST(DwaController, OdometryWhoseStampStopsAdvancingStopsTheRobotUntilItMovesOn) {
+  // The odometry keeps coming, its stamp held (a frozen driver, or the fault injector's
+  // freeze or stale_stamp): its arrival says nothing, its stamp does.
+  Rig rig;
+  expect_stop_and_resume(rig, rig.odom_stamp_moves,
+                         "odometry on '/odom' is frozen: its stamp has not advanced for 0.5");
+}
+
+TEST(DwaController, OdometryStampedBehindTheClockStopsTheRobot) {
+  Rig rig;
+  rig.offer_costmap();
+  send_goal(rig, 2.0);
+  rig.odom_stamp_offset = -0.3;  // a lag within input_timeout_s (0.5 s) is fine
+  rig.advance(0.5, true);
+  ASSERT_GT(rig.last_v, 0.0) << rig.reason;
+  rig.odom_stamp_offset = -1.0;  // stamps move on, but a second late
+  rig.advance(0.1, true);
+  EXPECT_EQ(rig.last_v, 0.0);
+  EXPECT_NE(rig.reason.find("odometry on '/odom' is stale: its stamp is more than 0.5"), std::string::npos)
+      << rig.reason;
+  EXPECT_EQ(rig.candidates, 0u);
+  rig.odom_stamp_offset = 0.0;
+  rig.advance(0.2, true);
+  EXPECT_GT(rig.last_v, 0.0);
+  EXPECT_EQ(rig.reason, "");
+}
+
+TEST(DwaController, UnstampedOdometryIsTimedByItsArrival) {
+  // Some drivers leave the stamp at 0: that odometry drives the robot, and its arrival alone
+  // says when it stops.
+  Rig rig;
+  rig.odom_unstamped = true;
+  expect_stop_and_resume(rig, rig.odom_arrives, "no odometry for 0.5");
+}
+
+TEST(DwaController, OdometryStampedFarAheadOfTheClockIsTimedByItsArrival) {
+  // A driver on another clock, 10 s ahead: its stamps are not trusted for freshness (they
+  // would keep stale odometry fresh for 10 s) but its arrival is...
+  Rig rig;
+  rig.odom_stamp_offset = 10.0;
+  expect_stop_and_resume(rig, rig.odom_arrives, "no odometry for 0.5");
+  // ... and a stamp that stops moving there is still a frozen driver.
+  rig.advance(0.5, true);
+  ASSERT_GT(rig.last_v, 0.0) << rig.reason;
+  rig.odom_stamp_moves = false;
+  rig.advance(0.8, true);
+  EXPECT_EQ(rig.last_v, 0.0);
+  EXPECT_NE(rig.reason.find("is frozen"), std::string::npos) << rig.reason;
 }
 
 }  // namespace
