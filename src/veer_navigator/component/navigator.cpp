@@ -7,12 +7,15 @@
 // The planner and the controller (use_navigator: true) take their orders from the status:
 // the planner plans for the status's goal when the state turns to PLANNING, the controller
 // drives only while it is CONTROLLING. During a rotate or back-up recovery the navigator
-// itself publishes cmd_vel.
+// itself publishes cmd_vel. While CONTROLLING the status's reason carries the controller's
+// stop_reason from dwa/diagnostics ("controller stopped: no odometry for 0.5 s"); a stop on a
+// missing or stale input pauses the progress check and, after input_fault_timeout, aborts.
 //
 // Topics:
 //   subscribes goal_pose (geometry_msgs/PoseStamped), navigation/cancel (std_msgs/Empty),
 //              plan (nav_msgs/Path), planner/status (veer_msgs/PlannerStatus),
-//              dwa/diagnostics (veer_msgs/DwaDiagnostics), tf
+//              dwa/diagnostics (veer_msgs/DwaDiagnostics: why the controller stops, read by
+//              veer_navigator/controller_report.hpp), tf
 //   publishes  navigation/status (veer_msgs/NavigationStatus; on every change, at
 //              status_rate_hz while a goal is active, once a second otherwise), cmd_vel (geometry_msgs/Twist or TwistStamped, recoveries
 //              only), local_costmap/clear (std_msgs/Empty, the clear recovery)
@@ -85,6 +88,10 @@ class Navigator : public veer::Component {
         "Stuck after the controller finds no admissible velocity this long (s).", positive);
     c.plan_timeout = p.declare<double>("plan_timeout", c.plan_timeout,
                                        "Abort when no plan comes this long after asking (s).", positive);
+    c.input_fault_timeout = p.declare<double>(
+        "input_fault_timeout", c.input_fault_timeout,
+        "Abort when the controller stands stopped on its inputs (a sensor fault) this long (s).",
+        positive);
     const auto names = p.declare<std::vector<std::string>>(
         "recoveries", {"clear_local_costmap", "rotate", "back_up", "replan"},
         "Recoveries in the order they run: clear_local_costmap, rotate, back_up, replan.");
@@ -161,7 +168,9 @@ class Navigator : public veer::Component {
         });
     diag_sub_ = n.create_subscription<K::DwaDiagnostics>(
         "dwa/diagnostics", veer::qos::default_profile(), [this](const K::DwaDiagnostics& m) {
-          nav_->on_controller_cycle(m.candidates() > 0 && m.admissible() == 0, now_s());
+          nav_->on_controller_cycle(
+              veer::nav::classify_controller_cycle(m.candidates(), m.admissible(), m.stop_reason()),
+              now_s());
         });
     timer_ = n.create_timer(veer::Duration::from_seconds(1.0 / rate), [this] { tick(); });
   }

@@ -66,6 +66,8 @@ std::string NavigatorConfig::validate() const {
       {"xy_goal_tolerance", xy_goal_tolerance}, {"yaw_goal_tolerance", yaw_goal_tolerance},
       {"progress_radius", progress_radius},     {"progress_time", progress_time},
       {"controller_patience", controller_patience}, {"plan_timeout", plan_timeout},
+      {"input_fault_timeout", input_fault_timeout},
+      {"controller_report_timeout", controller_report_timeout},
       {"rotate_angle", rotate_angle},           {"rotate_speed", rotate_speed},
       {"back_up_distance", back_up_distance},   {"back_up_speed", back_up_speed},
       {"recovery_timeout", recovery_timeout}};
@@ -113,6 +115,8 @@ void Navigator::enter_planning(const std::string& why, double now) {
   request_plan_ = true;
   progress_.reset();
   blocked_since_.reset();
+  controller_ = {};
+  input_fault_since_.reset();
 }
 
 void Navigator::start(const Goal& goal, double now) {
@@ -137,6 +141,8 @@ void Navigator::on_plan(double) {
   set_state(State::kControlling, "following the plan");
   progress_.reset();
   blocked_since_.reset();
+  controller_ = {};
+  input_fault_since_.reset();
 }
 
 void Navigator::on_plan_failed(const std::string& why, double now) {
@@ -144,11 +150,28 @@ void Navigator::on_plan_failed(const std::string& why, double now) {
 }
 
 void Navigator::on_controller_cycle(bool blocked, double now) {
-  if (state_ != State::kControlling || !blocked) {
+  on_controller_cycle(blocked ? ControllerReport{ControllerStop::kBlocked, "no admissible velocity"}
+                              : ControllerReport{},
+                      now);
+}
+
+void Navigator::on_controller_cycle(const ControllerReport& report, double now) {
+  if (state_ != State::kControlling) {
     blocked_since_.reset();
     return;
   }
-  if (!blocked_since_) blocked_since_ = now;
+  controller_ = report;
+  controller_time_ = now;
+  if (report.stop != ControllerStop::kBlocked) {
+    blocked_since_.reset();
+  } else if (!blocked_since_) {
+    blocked_since_ = now;
+  }
+  if (report.stop != ControllerStop::kInput) {
+    input_fault_since_.reset();
+  } else if (!input_fault_since_) {
+    input_fault_since_ = now;
+  }
 }
 
 std::optional<Recovery> Navigator::recovery() const {
@@ -274,6 +297,28 @@ StepOutput Navigator::step(double now, const std::optional<Pose2D>& pose,
         set_state(State::kSucceeded, "goal reached (" + num(distance) + " m from it)");
         break;
       }
+      // A controller that has gone silent says nothing about why the robot stands.
+      if (now - controller_time_ > config_.controller_report_timeout) {
+        controller_ = {};
+        blocked_since_.reset();
+        input_fault_since_.reset();
+      }
+      if (controller_.stop == ControllerStop::kInput) {
+        // A sensor fault: the robot stands because it must, not because it is stuck. The
+        // progress check starts afresh when the data returns; a fault that lasts is fatal.
+        progress_.reset();
+        if (input_fault_since_ && now - *input_fault_since_ >= config_.input_fault_timeout) {
+          abort("a sensor fault stopped the controller for " + num(config_.input_fault_timeout) +
+                    " s: " + controller_.reason,
+                now);
+          break;
+        }
+        set_state(State::kControlling, "controller stopped: " + controller_.reason);
+        break;
+      }
+      set_state(State::kControlling, controller_.stop == ControllerStop::kNone
+                                         ? std::string("following the plan")
+                                         : "controller: " + controller_.reason);
       if (pose && !progress_.check(*pose, now)) {
         stuck("no progress: the robot moved less than " + num(config_.progress_radius) + " m in " +
                   num(config_.progress_time) + " s",

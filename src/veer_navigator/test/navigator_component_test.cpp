@@ -11,6 +11,7 @@
 #include <geometry_msgs/msg/twist.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <std_msgs/msg/empty.hpp>
+#include <veer_msgs/msg/dwa_diagnostics.hpp>
 #include <veer_msgs/msg/navigation_status.hpp>
 #include <veer_msgs/msg/planner_status.hpp>
 
@@ -62,6 +63,8 @@ struct Rig {
     plan_pub = node->create_publisher<nav_msgs::msg::Path>("/plan", veer::qos::default_profile());
     planner_pub = node->create_publisher<veer_msgs::msg::PlannerStatus>("/planner/status",
                                                                         veer::qos::default_profile());
+    diag_pub = node->create_publisher<veer_msgs::msg::DwaDiagnostics>("/dwa/diagnostics",
+                                                                      veer::qos::default_profile());
     tf = std::make_unique<veer::TransformBroadcaster>(*node);
   }
   ~Rig() {
@@ -127,6 +130,18 @@ struct Rig {
     plan_pub->publish(p);
   }
 
+  // Plays the controller for `seconds`: one dwa/diagnostics a cycle (20 Hz) with these fields.
+  void report(double seconds, uint32_t candidates, uint32_t admissible, const std::string& why) {
+    for (int i = 0; i < static_cast<int>(std::lround(seconds / 0.05)); ++i) {
+      veer_msgs::msg::DwaDiagnostics d;
+      d.candidates(candidates);
+      d.admissible(admissible);
+      d.stop_reason(why);
+      diag_pub->publish(d);
+      advance(0.05);
+    }
+  }
+
   const Status& last() const { return statuses.back(); }
   bool saw(uint8_t state) const {
     for (const auto& s : statuses) {
@@ -144,6 +159,7 @@ struct Rig {
   std::shared_ptr<veer::Publisher<geometry_msgs::msg::PoseStamped>> goal_pub;
   std::shared_ptr<veer::Publisher<nav_msgs::msg::Path>> plan_pub;
   std::shared_ptr<veer::Publisher<veer_msgs::msg::PlannerStatus>> planner_pub;
+  std::shared_ptr<veer::Publisher<veer_msgs::msg::DwaDiagnostics>> diag_pub;
   std::unique_ptr<veer::TransformBroadcaster> tf;
   std::vector<Status> statuses;
   std::vector<geometry_msgs::msg::Twist> commands;
@@ -285,6 +301,61 @@ TEST(NavigatorComponent, NoPlannerAbortsAfterPlanTimeout) {
   EXPECT_EQ(rig.last().state(), C::ABORTED);
   EXPECT_NE(rig.last().reason().find("no plan from the planner within 3 s"), std::string::npos)
       << rig.last().reason();
+}
+
+TEST(NavigatorComponent, TheStatusSaysWhyTheControllerStoppedAndASensorFaultRunsNoRecovery) {
+  Rig rig({"input_fault_timeout:=6.0"});
+  rig.offer_costmaps();
+  rig.send_goal(1.5, 1.5, "map", 0.0);
+  rig.advance(0.1);
+  rig.send_plan(1.5, 1.5);
+  rig.report(0.2, 861, 300, "");
+  ASSERT_EQ(rig.last().state(), C::CONTROLLING);
+  EXPECT_EQ(rig.last().reason(), "following the plan");
+  // The controller stops on frozen odometry; the robot stands twice progress_time (2 s).
+  const std::string why = "odometry on '/odom' is frozen: its stamp has not advanced for 0.500000 s";
+  rig.report(4.0, 0, 0, why);
+  EXPECT_EQ(rig.last().state(), C::CONTROLLING);
+  EXPECT_EQ(rig.last().reason(), "controller stopped: " + why);
+  EXPECT_FALSE(rig.saw(C::RECOVERING));
+  EXPECT_EQ(rig.clears, 0);
+  // The odometry returns: the reason goes.
+  rig.report(0.1, 861, 300, "");
+  EXPECT_EQ(rig.last().reason(), "following the plan");
+  // A blocked controller is shown too, and still leads to the recoveries.
+  rig.report(0.1, 861, 0, "no admissible velocity: every arc of the window meets an obstacle");
+  EXPECT_EQ(rig.last().reason(), "controller: no admissible velocity: every arc of the window meets an obstacle");
+  rig.report(3.0, 861, 0, "no admissible velocity: every arc of the window meets an obstacle");
+  EXPECT_TRUE(rig.saw(C::RECOVERING));
+  EXPECT_EQ(rig.clears, 1);
+}
+
+TEST(NavigatorComponent, ASensorFaultLongerThanInputFaultTimeoutAbortsTheGoal) {
+  Rig rig({"input_fault_timeout:=1.5", "progress_time:=10.0"});
+  rig.offer_costmaps();
+  rig.send_goal(1.5, 1.5, "map", 0.0);
+  rig.advance(0.1);
+  rig.send_plan(1.5, 1.5);
+  rig.report(0.2, 861, 300, "");
+  ASSERT_EQ(rig.last().state(), C::CONTROLLING);
+  rig.report(1.4, 0, 0, "no odometry for 0.500000 s");
+  EXPECT_EQ(rig.last().state(), C::CONTROLLING);
+  rig.report(0.2, 0, 0, "no odometry for 0.500000 s");
+  EXPECT_EQ(rig.last().state(), C::ABORTED);
+  EXPECT_EQ(rig.last().reason(), "a sensor fault stopped the controller for 1.5 s: no odometry for 0.500000 s");
+  EXPECT_EQ(rig.last().recoveries(), 0);
+}
+
+TEST(NavigatorComponent, ABadInputFaultTimeoutIsAConfigError) {
+  for (const char* bad : {"input_fault_timeout:=0.0", "input_fault_timeout:=-3.0"}) {
+    try {
+      Rig rig({bad});
+      FAIL() << "loaded with " << bad;
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("input_fault_timeout"), std::string::npos) << what;
+    }
+  }
 }
 
 TEST(NavigatorComponent, UnknownRecoveryNamesAreAConfigError) {

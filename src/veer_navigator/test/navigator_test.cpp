@@ -9,6 +9,8 @@
 namespace {
 
 using veer::nav::Command;
+using veer::nav::ControllerReport;
+using veer::nav::ControllerStop;
 using veer::nav::Goal;
 using veer::nav::Navigator;
 using veer::nav::NavigatorConfig;
@@ -180,6 +182,139 @@ TEST(Navigator, AControllerWithNoAdmissibleVelocityTriggersARecovery) {
   EXPECT_NE(nav.reason().find("no admissible velocity"), std::string::npos) << nav.reason();
 }
 
+// What the DWA controller says on dwa/diagnostics, classified as the component does it.
+ControllerReport input_stop(const std::string& why) {
+  return veer::nav::classify_controller_cycle(0, 0, why);
+}
+const ControllerReport kDriving = veer::nav::classify_controller_cycle(861, 240, "");
+const ControllerReport kNoAdmissible = veer::nav::classify_controller_cycle(
+    861, 0, "no admissible velocity: every arc of the window meets an obstacle too near to stop before it");
+
+TEST(ControllerReport, InputStopsAreToldFromBlockedOnes) {
+  // The controller's stops before its search (dwa_controller.cpp's stop()): no candidates.
+  for (const char* why : {"no odometry for 0.500000 s",
+                          "odometry on '/odom' is frozen: its stamp has not advanced for 0.500000 s",
+                          "odometry on '/odom' is stale: its stamp is more than 0.500000 s behind the clock",
+                          "no scan for 0.500000 s", "the robot's pose is stale",
+                          "no local costmap '/local_costmap'"}) {
+    const auto r = input_stop(why);
+    EXPECT_EQ(r.stop, ControllerStop::kInput) << why;
+    EXPECT_EQ(r.reason, why);
+  }
+  EXPECT_EQ(kNoAdmissible.stop, ControllerStop::kBlocked);
+  EXPECT_EQ(veer::nav::classify_controller_cycle(
+                861, 0, "evading a moving obstacle predicted to meet every arc within 1.5 s").stop,
+            ControllerStop::kBlocked);
+  EXPECT_EQ(veer::nav::classify_controller_cycle(
+                1, 0, "turning to the goal's heading would touch an obstacle").stop,
+            ControllerStop::kBlocked);
+  EXPECT_EQ(kDriving.stop, ControllerStop::kNone);
+  EXPECT_EQ(veer::nav::classify_controller_cycle(0, 0, "").stop, ControllerStop::kNone)
+      << "a turn in place towards the goal's heading";
+  EXPECT_EQ(veer::nav::classify_controller_cycle(861, 3, "something").stop, ControllerStop::kOther);
+}
+
+TEST(Navigator, AControllerStoppedOnASensorFaultSaysWhyAndRunsNoRecovery) {
+  NavigatorConfig c;
+  c.progress_time = 1.0;
+  Navigator nav(c);
+  nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
+  nav.on_plan(0.0);
+  double t = 0.0;
+  for (; t < 1.0; t += 0.05) {
+    nav.on_controller_cycle(kDriving, t);
+    nav.step(t, Pose2D{t * 0.5, 0, 0}, kFree);
+  }
+  EXPECT_EQ(nav.reason(), "following the plan");
+  // The odometry freezes: the robot stands for 5 s, five times progress_time.
+  const Pose2D stand{0.5, 0, 0};
+  bool told = false;
+  for (const double end = t + 5.0; t < end; t += 0.05) {
+    nav.on_controller_cycle(input_stop("no odometry for 0.500000 s"), t);
+    const auto out = nav.step(t, stand, kFree);
+    if (!told) {
+      EXPECT_TRUE(out.changed) << "the status goes out at once";
+      told = true;
+    }
+    ASSERT_EQ(nav.state(), State::kControlling) << "at " << t << " s: " << nav.reason();
+  }
+  EXPECT_EQ(nav.reason(), "controller stopped: no odometry for 0.500000 s");
+  EXPECT_EQ(nav.recoveries(), 0);
+  // The data returns and the reason goes; the progress check starts afresh from here: the
+  // robot has progress_time to move again.
+  const double back = t;
+  nav.on_controller_cycle(kDriving, t);
+  EXPECT_TRUE(nav.step(t, stand, kFree).changed);
+  EXPECT_EQ(nav.reason(), "following the plan");
+  for (t += 0.05; nav.state() == State::kControlling && t < back + 3.0; t += 0.05) {
+    nav.on_controller_cycle(kDriving, t);
+    nav.step(t, stand, kFree);
+  }
+  EXPECT_EQ(nav.state(), State::kRecovering) << "standing with good data is no progress";
+  EXPECT_GT(t - back, c.progress_time) << nav.reason();
+}
+
+TEST(Navigator, ASensorFaultThatLastsAbortsTheGoal) {
+  NavigatorConfig c;
+  c.input_fault_timeout = 3.0;
+  Navigator nav(c);
+  nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
+  nav.on_plan(0.0);
+  double t = 0.0;
+  for (; nav.state() == State::kControlling && t < 5.0; t += 0.05) {
+    nav.on_controller_cycle(input_stop("no scan for 0.500000 s"), t);
+    nav.step(t, Pose2D{}, kFree);
+  }
+  EXPECT_EQ(nav.state(), State::kAborted);
+  EXPECT_NEAR(t, 3.05, 0.06);
+  EXPECT_EQ(nav.reason(), "a sensor fault stopped the controller for 3 s: no scan for 0.500000 s");
+  EXPECT_EQ(nav.recoveries(), 0);
+  // A fault that changes its kind is one fault: the time counts from its start.
+  Navigator again(c);
+  again.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
+  again.on_plan(0.0);
+  for (t = 0.0; again.state() == State::kControlling && t < 5.0; t += 0.05) {
+    again.on_controller_cycle(input_stop(t < 1.0 ? "no scan for 0.500000 s" : "the robot's pose is stale"), t);
+    again.step(t, Pose2D{}, kFree);
+  }
+  EXPECT_EQ(again.state(), State::kAborted);
+  EXPECT_NE(again.reason().find("the robot's pose is stale"), std::string::npos) << again.reason();
+}
+
+TEST(Navigator, ABlockedControllerSaysWhyAndStillGetsRecoveries) {
+  NavigatorConfig c;
+  c.controller_patience = 2.0;
+  Navigator nav(c);
+  nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
+  nav.on_plan(0.0);
+  double t = 0.0;
+  for (; nav.state() == State::kControlling && t < 3.0; t += 0.05) {
+    nav.on_controller_cycle(kNoAdmissible, t);
+    nav.step(t, Pose2D{t * 0.1, 0, 0}, kFree);
+    if (t < 1.9) {
+      ASSERT_EQ(nav.reason(), "controller: " + kNoAdmissible.reason);
+    }
+  }
+  EXPECT_EQ(nav.state(), State::kRecovering);
+  EXPECT_NEAR(t, 2.05, 0.06);
+  EXPECT_NE(nav.reason().find("no admissible velocity"), std::string::npos) << nav.reason();
+}
+
+TEST(Navigator, ASilentControllerNoLongerExplainsAStandingRobot) {
+  // The controller reported a sensor fault and then went quiet (its process died): after
+  // controller_report_timeout its last word no longer holds back the progress check.
+  NavigatorConfig c;
+  c.progress_time = 1.0;
+  Navigator nav(c);
+  nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
+  nav.on_plan(0.0);
+  nav.on_controller_cycle(input_stop("no odometry for 0.500000 s"), 0.0);
+  double t = 0.0;
+  for (; nav.state() == State::kControlling && t < 10.0; t += 0.05) nav.step(t, Pose2D{}, kFree);
+  EXPECT_EQ(nav.state(), State::kRecovering);
+  EXPECT_NEAR(t, c.controller_report_timeout + c.progress_time + 0.1, 0.11);
+}
+
 TEST(Navigator, RecoveryMotionsStopBeforeAnObstacle) {
   NavigatorConfig c;
   c.recoveries = {Recovery::kBackUp};
@@ -319,6 +454,10 @@ TEST(NavigatorConfig, BadValuesAreNamed) {
   c = NavigatorConfig{};
   c.collision_lookahead = -1.0;
   EXPECT_NE(c.validate().find("'collision_lookahead'"), std::string::npos);
+  c = NavigatorConfig{};
+  c.input_fault_timeout = -1.0;
+  EXPECT_NE(c.validate().find("'input_fault_timeout' must be a positive number, not -1"), std::string::npos)
+      << c.validate();
   EXPECT_THROW(Navigator{c}, std::invalid_argument);
   EXPECT_EQ(NavigatorConfig{}.validate(), "");
   EXPECT_EQ(veer::nav::parse_recovery("back_up"), Recovery::kBackUp);

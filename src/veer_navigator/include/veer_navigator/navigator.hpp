@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "veer_core/pose2d.hpp"
+#include "veer_navigator/controller_report.hpp"
 
 namespace veer::nav {
 
@@ -47,6 +48,12 @@ struct NavigatorConfig {
   double progress_time{10.0};       ///< ... within this many seconds (Nav2's progress checker)
   double controller_patience{3.0};  ///< s with no admissible velocity before a recovery
   double plan_timeout{15.0};        ///< s to wait for the planner's first plan of a request
+  /// s the controller may stand stopped on its inputs (a sensor fault: no odometry, a stale
+  /// pose, ...) before the goal is aborted; the progress check waits meanwhile.
+  double input_fault_timeout{30.0};
+  /// s after which the controller's last report no longer counts (a controller that went
+  /// silent says nothing about why it stands).
+  double controller_report_timeout{2.0};
   std::vector<Recovery> recoveries{Recovery::kClearLocalCostmap, Recovery::kRotate,
                                    Recovery::kBackUp, Recovery::kReplan};
   double rotate_angle{1.57};      ///< rad turned in place by the rotate recovery
@@ -120,8 +127,14 @@ class Navigator {
   void on_plan(double now);
   /// The planner gave up on the current goal.
   void on_plan_failed(const std::string& why, double now);
-  /// One control cycle of the local controller: `blocked` when it sampled candidates and
-  /// none was admissible.
+  /// One control cycle of the local controller (classify_controller_cycle() of its
+  /// diagnostics). While CONTROLLING, a stop the controller reports shows in the reason
+  /// ("controller stopped: no odometry for 0.5 s" on an input, "controller: no admissible
+  /// velocity: ..." when blocked). A stop on an input pauses the progress check (a sensor
+  /// fault is not a stuck robot: recoveries would not help) and aborts the goal after
+  /// input_fault_timeout; a blocked controller counts towards controller_patience.
+  void on_controller_cycle(const ControllerReport& report, double now);
+  /// The same for a cycle that is blocked (no admissible velocity) or not.
   void on_controller_cycle(bool blocked, double now);
 
   /// Advances the state machine. `pose` is the robot in the global frame (none: unknown now);
@@ -163,6 +176,10 @@ class Navigator {
   double planning_since_{0.0};
   ProgressChecker progress_;
   std::optional<double> blocked_since_;
+  // The controller's latest report and when it came; since when it has stopped on an input.
+  ControllerReport controller_;
+  double controller_time_{0.0};
+  std::optional<double> input_fault_since_;
   int recoveries_used_{0};
   size_t next_recovery_{0};
   // The running recovery.
