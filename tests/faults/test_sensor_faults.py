@@ -6,7 +6,9 @@ FaultInjector sits between the simulator and every consumer of scan, odom and /t
 or corrupts them on the schedule of each run; the StatusRecorder writes every change of the
 DWA controller's stop_reason (dwa/diagnostics) and of navigation/status with its sim time.
 For each fault: the controller stops once the data is input_timeout_s old and says why, the
-robot brakes to a standstill, and it drives on and reaches the goal when the data returns.
+navigator's status (still controlling) carries that reason until the data returns, the
+robot brakes to a standstill, and it drives on and reaches the goal when the data returns,
+without a recovery (a sensor fault is not a stuck robot).
 Timing is in sim time, from trajectory.csv (ground truth) and the recorder's stamps.
 """
 import csv
@@ -27,6 +29,7 @@ PARAMS = [os.path.join(REPO, "params", "robot_paper.yaml"),
 
 INPUT_TIMEOUT_S = 0.5   # dwa_controller.input_timeout_s (params/robot_paper.yaml)
 CONTROL_PERIOD_S = 0.05  # 20 Hz
+NAVIGATOR_PERIOD_S = 0.05  # navigator.frequency: it reads the controller's word at its step
 DEC_V = 0.3              # braking of the controller and the base (m/s^2)
 SCAN_PERIOD_S = 0.04     # 25 Hz: the last scan before a fault is at most this old at its start
 
@@ -60,6 +63,10 @@ def run_faults(name, schedules):
 
 def stop_reasons(events):
     return [(e["t"], e["stop_reason"]) for e in events if e["topic"] == "dwa/diagnostics"]
+
+
+def nav_statuses(events):
+    return [(e["t"], e["state"], e["reason"]) for e in events if e["topic"] == "navigation/status"]
 
 
 class FaultChecks(unittest.TestCase):
@@ -100,11 +107,36 @@ class FaultChecks(unittest.TestCase):
         self.assertGreaterEqual(cleared[0], end)
         self.assertLessEqual(cleared[0], end + 2 * CONTROL_PERIOD_S + 1e-6)
         self.assertGreater(max(v for t, v, _ in self.rows if end < t < end + 4.0), 0.3)
+        self.check_status_says_why(start, duration, text)
         return text
 
+    def check_status_says_why(self, start, duration, text):
+        """navigation/status, still CONTROLLING, carries the controller's reason `text` from
+        the controller's first word on (within a navigator step) until the data returns, and
+        goes back to following the plan after; no recovery meanwhile."""
+        end = start + duration
+        t_said = [t for t, r in stop_reasons(self.events) if t >= start and r][0]
+        during = [(t, s, r) for t, s, r in nav_statuses(self.events) if start <= t < end + 0.5]
+        self.assertTrue(during, nav_statuses(self.events))
+        told = [(t, s, r) for t, s, r in during if r == "controller stopped: " + text]
+        self.assertTrue(told, during)
+        self.assertEqual(told[0][1], "controlling")
+        self.assertLessEqual(told[0][0] - t_said, NAVIGATOR_PERIOD_S + 1e-6)
+        self.assertTrue(all(s == "controlling" for _, s, _ in during), during)
+        back = [t for t, s, r in during if t > told[0][0] and r == "following the plan"]
+        self.assertTrue(back, during)
+        self.assertGreaterEqual(back[0], end)
+        self.assertLessEqual(back[0], end + 2 * CONTROL_PERIOD_S + NAVIGATOR_PERIOD_S + 1e-6)
+
     def check_reached_the_goal(self):
+        """The goal is reached without a collision, and the navigator held it through every
+        fault without a recovery: a sensor fault is not a stuck robot."""
         self.assertEqual(self.result["outcome"], "succeeded", self.result["stderr"][-3000:])
         self.assertEqual(self.result["collisions"], 0)
+        nav = nav_statuses(self.events)
+        self.assertEqual([s for _, s, _ in nav][:2], ["planning", "controlling"])
+        self.assertTrue({s for _, s, _ in nav} <= {"planning", "controlling", "succeeded"}, nav)
+        self.assertEqual(self.result["navigation"]["recoveries"], 0, self.result["navigation"])
 
 
 class ScanFaults(FaultChecks):
@@ -134,10 +166,6 @@ class ScanFaults(FaultChecks):
 
     def test_e_the_robot_reaches_the_goal(self):
         self.check_reached_the_goal()
-        # The navigator held the goal through every fault, without a recovery.
-        nav = [e["state"] for e in self.events if e["topic"] == "navigation/status"]
-        self.assertEqual(nav[:2], ["planning", "controlling"])
-        self.assertTrue(set(nav) <= {"planning", "controlling", "succeeded"}, nav)
 
 
 class OdometryAndTfFaults(FaultChecks):
@@ -169,6 +197,37 @@ class OdometryAndTfFaults(FaultChecks):
                       "threw: fault 3 injected (scan: throw from 25 s for 3 s)", self.result["stderr"])
 
     def test_e_the_robot_reaches_the_goal(self):
+        self.check_reached_the_goal()
+
+
+class FrozenOdometry(FaultChecks):
+    """Odometry that keeps coming but does not move on: frozen (the last message again and
+    again, stamp and all) for 3 s, its stamp stuck while the data flows (stale_stamp) for 3 s,
+    and frozen for 12 s, longer than the navigator's progress_time (10 s). The controller
+    judges odometry by its stamp; the navigator says why the robot stands and runs no
+    recovery: a sensor fault is not a stuck robot."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.result, cls.rows, cls.events = run_faults("odom_frozen", {"fault_injector": {
+            "faults": {"topic": ["odom"] * 3, "mode": ["freeze", "stale_stamp", "freeze"],
+                       "start_s": [4.0, 11.0, 18.0], "duration_s": [3.0, 3.0, 12.0]}}})
+
+    FROZEN = "odometry on '/odom' is frozen: its stamp has not advanced for 0.500000 s"
+
+    def test_a_frozen_odometry_stops_the_robot(self):
+        self.assertEqual(self.check_stop_and_resume(4.0, 3.0, self.FROZEN), self.FROZEN)
+
+    def test_b_odometry_with_a_stuck_stamp_stops_the_robot(self):
+        # The data flows on, its stamp held: the same to a controller that reads the stamp.
+        self.assertEqual(self.check_stop_and_resume(11.0, 3.0, self.FROZEN), self.FROZEN)
+
+    def test_c_a_fault_longer_than_progress_time_runs_no_recovery(self):
+        # The robot stands 11.5 s, longer than progress_time (10 s): the navigator's status
+        # says why all along and it waits (check_reached_the_goal: no recovery at all).
+        self.assertEqual(self.check_stop_and_resume(18.0, 12.0, self.FROZEN), self.FROZEN)
+
+    def test_d_the_robot_reaches_the_goal(self):
         self.check_reached_the_goal()
 
 
