@@ -124,6 +124,7 @@ navigator:
     progress_radius: 0.5
     progress_time: 10.0
     controller_patience: 3.0
+    input_fault_timeout: 30.0
     recoveries: [clear_local_costmap, rotate, back_up, replan]
     rotate_angle: 1.57
     rotate_speed: 1.0
