@@ -77,7 +77,11 @@ dwa_controller:
     sim_time: 1.5
     sim_dt: 0.05
     dist_cap: 3.0
-    lookahead: 1.0
+    # Close behind the robot: the heading term then follows the plan (which keeps to the
+    # middle of the gaps) rather than cutting towards a point past the next post. BARN's 50
+    # worlds, four noise seeds: 82 % at 1.0 m, 88 % at 0.7 m, 96-98 % at 0.5 m
+    # (docs/results.md).
+    lookahead: 0.5
     xy_goal_tolerance: 0.2
     input_timeout_s: 0.5
 

@@ -262,8 +262,12 @@ class DwaController : public veer::Component {
   }
 
   void on_scan(const sensor_msgs::msg::LaserScan& m) {
-    // A scan without one reading in range (all +inf: no return anywhere; all NaN: a blind
-    // laser) is no scan: the robot stops on input_timeout_s as for a silent laser, saying why.
+    // A scan without one reading in range is no scan (the robot stops on input_timeout_s as
+    // for a silent laser, saying why) when it is all NaN (a blind laser), or all +inf or out
+    // of range while the laser should see something: some of the returns of the last scan
+    // that had any are still in its field of view and range. All +inf with nothing that
+    // should be seen is what REP 117 says it is, no return within range (open space: a BARN
+    // robot past the last post sees nothing within 30 m); the robot drives on.
     std::size_t inf = 0, nan = 0, valid = 0;
     for (const float r : m.ranges()) {
       if (std::isnan(r))
@@ -274,13 +278,24 @@ class DwaController : public veer::Component {
         ++valid;
     }
     if (valid == 0) {
-      scan_problem_ = nan >= inf ? "its " + std::to_string(m.ranges().size()) + " readings are all NaN"
-                                 : "its " + std::to_string(m.ranges().size()) +
-                                       " readings are all +inf or out of range";
+      const std::string all = "its " + std::to_string(m.ranges().size()) + " readings are all ";
+      if (inf == 0) {
+        scan_problem_ = all + (nan == m.ranges().size() ? "NaN" : "NaN or out of range");
+        return;
+      }
+      const std::size_t unseen = returns_in_view(m);
+      if (unseen > 0) {
+        scan_problem_ = all + "+inf or out of range, while " + std::to_string(unseen) +
+                        " returns of the last scan with any are in its view and range";
+        return;
+      }
+      scan_problem_.clear();
+      last_scan_ = node().now();
       return;
     }
     scan_problem_.clear();
     last_scan_ = node().now();
+    remember_returns(m);
     if (!track_) return;
     const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
     if (!view) return;
@@ -323,6 +338,51 @@ class DwaController : public veer::Component {
     tracks_frame_ = frame;
     tracks_time_ = t;
     publish_tracks(m.header().stamp().sec(), m.header().stamp().nanosec());
+  }
+
+  // The returns of a scan, kept in the local costmap's frame (odom, `returns_frame_`): what
+  // a later scan of only +inf is checked against.
+  void remember_returns(const sensor_msgs::msg::LaserScan& m) {
+    const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
+    if (!view) return;
+    veer::StampedTransform laser;
+    try {
+      laser = tf_.lookup(view->frame_id(), m.header().frame_id(), veer::Time{0});
+    } catch (const veer::TransformError&) {
+      return;  // the stop on a missing pose says why
+    }
+    returns_frame_ = view->frame_id();
+    returns_.clear();
+    for (size_t i = 0; i < m.ranges().size(); ++i) {
+      const float r = m.ranges()[i];
+      if (!std::isfinite(r) || r < m.range_min() || r > m.range_max()) continue;
+      const double a = m.angle_min() + static_cast<double>(i) * m.angle_increment();
+      const Eigen::Vector3d q = laser.transform * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
+      returns_.emplace_back(q.x(), q.y());
+    }
+  }
+
+  // How many remembered returns the laser of `m` should see now: within its angles and
+  // between range_min and 90 % of range_max (an object at the edge of the range may drop
+  // out); 0 when fewer than kMinUnseen do, so that a few stray returns do not stop the robot.
+  std::size_t returns_in_view(const sensor_msgs::msg::LaserScan& m) const {
+    constexpr std::size_t kMinUnseen = 5;
+    if (returns_.size() < kMinUnseen) return 0;
+    veer::StampedTransform laser;
+    try {
+      laser = tf_.lookup(m.header().frame_id(), returns_frame_, veer::Time{0});
+    } catch (const veer::TransformError&) {
+      return returns_.size();  // nothing says the laser sees nothing: not trusted
+    }
+    const double lo = std::min(m.angle_min(), m.angle_max()), hi = std::max(m.angle_min(), m.angle_max());
+    const double far = 0.9 * m.range_max();
+    std::size_t n = 0;
+    for (const Eigen::Vector2d& p : returns_) {
+      const Eigen::Vector3d q = laser.transform * Eigen::Vector3d(p.x(), p.y(), 0.0);
+      const double d = std::hypot(q.x(), q.y()), a = std::atan2(q.y(), q.x());
+      if (d >= m.range_min() && d <= far && a >= lo && a <= hi) ++n;
+    }
+    return n >= kMinUnseen ? n : 0;
   }
 
   void publish_tracks(int32_t sec, uint32_t nanosec) {
@@ -482,7 +542,7 @@ class DwaController : public veer::Component {
 
   // The look-ahead point in the plan's frame: the first plan pose at least `lookahead` from
   // the robot, after the plan pose nearest to it; the plan's end when none is that far.
-  Eigen::Vector2d lookahead_point(const Eigen::Vector2d& robot) const {
+  size_t nearest_plan_index(const Eigen::Vector2d& robot) const {
     size_t nearest = 0;
     double best = 1e300;
     for (size_t i = 0; i < plan_.size(); ++i) {
@@ -492,7 +552,11 @@ class DwaController : public veer::Component {
         nearest = i;
       }
     }
-    for (size_t i = nearest; i < plan_.size(); ++i) {
+    return nearest;
+  }
+
+  Eigen::Vector2d lookahead_point(const Eigen::Vector2d& robot) const {
+    for (size_t i = nearest_plan_index(robot); i < plan_.size(); ++i) {
       if ((plan_[i] - robot).norm() >= lookahead_) return plan_[i];
     }
     return plan_.back();
@@ -756,6 +820,8 @@ class DwaController : public veer::Component {
   std::optional<veer::Time> odom_stamp_, odom_advanced_, odom_raw_stamp_;
   bool warned_unstamped_odom_{false}, odom_stamp_ahead_{false};
   std::string scan_problem_;  // why the latest scan was no scan, or empty
+  std::vector<Eigen::Vector2d> returns_;  // of the last scan with any, in returns_frame_
+  std::string returns_frame_;
   bool commanded_{false};
   std::string last_warning_;
   bool track_{true};

@@ -174,6 +174,25 @@ TEST(DwaController, AScanOfOnlyInfOrNaNIsNoScanAndStopsTheRobotUntilValidScansRe
   }
 }
 
+TEST(DwaController, OnlyInfWithNothingThatShouldBeSeenIsOpenSpaceAndTheRobotDrives) {
+  // REP 117: +inf is no return within range. A laser that has never seen anything (open
+  // space) is believed; once it has returns in view, a scan of only +inf is not.
+  Rig rig;
+  rig.offer_costmap();
+  rig.scan_range = std::numeric_limits<float>::infinity();
+  send_goal(rig, 2.0);
+  rig.advance(1.0, true);
+  EXPECT_GT(rig.last_v, 0.0) << rig.reason;
+  EXPECT_EQ(rig.reason, "");
+  rig.scan_range = 5.0f;  // something in view, 5 m off (range_max 10 m)
+  rig.advance(0.3, true);
+  rig.scan_range = std::numeric_limits<float>::infinity();
+  rig.advance(0.8, true);
+  EXPECT_EQ(rig.last_v, 0.0);
+  EXPECT_NE(rig.reason.find("returns of the last scan with any are in its view"), std::string::npos)
+      << rig.reason;
+}
+
 // Drives, then feeds everything but one input (`input` false): stopped with `reason` once it
 // is input_timeout_s old, driving again once it returns.
 void expect_stop_and_resume(Rig& rig, bool& input, const std::string& reason) {
