@@ -74,13 +74,15 @@ dwa_controller:
     acc_w: 3.0
     v_samples: 21
     w_samples: 41
-    sim_time: 1.5
+    # A look-ahead point close to the robot: the heading term then follows the plan (which
+    # keeps to the middle of the gaps) instead of cutting towards a point past the next post.
+    # The heading is judged where an arc is after sim_time, so an arc that runs past the
+    # point loses it: sim_time 1.0 s lets the robot reach 0.5 m/s, 1.5 s only 0.33 m/s.
+    # BARN's 50 worlds (docs/results.md): 82 % success at 1.5 s / 1.0 m, 96-98 % at
+    # 1.5 s / 0.5 m (mean time 30 s), 96-98 % at 1.0 s / 0.5 m (20 s), four noise seeds each.
+    sim_time: 1.0
     sim_dt: 0.05
     dist_cap: 3.0
-    # Close behind the robot: the heading term then follows the plan (which keeps to the
-    # middle of the gaps) rather than cutting towards a point past the next post. BARN's 50
-    # worlds, four noise seeds: 82 % at 1.0 m, 88 % at 0.7 m, 96-98 % at 0.5 m
-    # (docs/results.md).
     lookahead: 0.5
     xy_goal_tolerance: 0.2
     input_timeout_s: 0.5
