@@ -19,6 +19,9 @@ target_include_directories(veer_dwa PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(veer_dwa PUBLIC veer_core::veer_core Eigen3::Eigen)
+# The fast search must compute every pose as the straightforward one does, rounding for
+# rounding: no fused multiply-adds that only one of them might get.
+target_compile_options(veer_dwa PRIVATE -ffp-contract=off)
 
 install(DIRECTORY include/ DESTINATION include)
 install(TARGETS veer_dwa EXPORT veer_dwaTargets

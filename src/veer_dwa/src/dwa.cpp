@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
+
+#include "arc_trace.hpp"
 
 namespace veer::dwa {
 namespace {
@@ -34,10 +37,16 @@ std::vector<double> samples(double lo, double hi, int n, bool add_zero) {
 }
 
 // What the search asks of a distance source.
+// (on_grid: whether a distance may bound the next ones; off the grid it is max_distance,
+// which says nothing of the cells an arc may come back to.)
 struct FieldDistance {
   const DistanceField& field;
   double operator()(double x, double y) const { return field.at(x, y); }
   double resolution() const { return field.geometry().resolution; }
+  bool on_grid(double x, double y) const {
+    int mx, my;
+    return field.geometry().world_to_map(x, y, mx, my);
+  }
 };
 
 struct BruteForceDistance {
@@ -47,6 +56,10 @@ struct BruteForceDistance {
     return distance_brute_force(view, x, y, max_distance);
   }
   double resolution() const { return view.resolution(); }
+  bool on_grid(double x, double y) const {
+    int mx, my;
+    return view.world_to_map(x, y, mx, my);
+  }
 };
 
 }  // namespace
@@ -183,8 +196,14 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   // (|v| + |w| |o|) sim_dt a step. So a disc s metres clear of every obstacle cannot touch one
   // for the next (s - slack) / displacement steps: the search skips those checks (sphere
   // tracing along the arc), and its result stays exactly that of the straightforward search.
-  const double cell_slack = distance.resolution() * std::sqrt(2.0);
-  constexpr size_t kMaxDiscs = 8;
+  // (On the grid, that is: a point off it reads max_distance, and bounds nothing.) The
+  // computed poses are a few ulps off the true arc, and the tabled turn drifts by ~1e-16 a
+  // step, which |v / w| magnifies; the slack and the displacement carry margins far above
+  // both (1e-9 m plus 1e-12 of the coordinates and the radius; 1e-9 relative plus 1e-14 of
+  // the radius a step), far below anything that changes a skip in practice.
+  const double cell_slack = distance.resolution() * std::sqrt(2.0) * (1.0 + 1e-9) + 1e-9 +
+                            1e-12 * (std::abs(pose.x) + std::abs(pose.y));
+  constexpr size_t kMaxDiscs = detail::kMaxDiscs;
   if (n_discs > kMaxDiscs) throw std::logic_error("too many footprint discs");
   double disc_norm[kMaxDiscs];
   for (size_t i = 0; i < n_discs; ++i) disc_norm[i] = discs_.centres[i].norm();
@@ -199,19 +218,74 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   const int max_horizon = 3 * steps_;
   const size_t stride = static_cast<size_t>(max_horizon) + 1;
   std::vector<double> rot_c_all(stride * ws.size()), rot_s_all(rot_c_all.size());
+  // (Step by step for all w at once: each w's rotation is a chain of dependent products,
+  // and the chains of the other w fill its latency.)
+  std::vector<double> cos_d(ws.size()), sin_d(ws.size());
   for (size_t wi = 0; wi < ws.size(); ++wi) {
-    double* rc = &rot_c_all[wi * stride];
-    double* rs = &rot_s_all[wi * stride];
-    const double cos_d = std::cos(ws[wi] * c.sim_dt), sin_d = std::sin(ws[wi] * c.sim_dt);
-    rc[0] = 1.0;
-    rs[0] = 0.0;
-    for (int k = 1; k <= max_horizon; ++k) {
-      rc[k] = rc[k - 1] * cos_d - rs[k - 1] * sin_d;
-      rs[k] = rs[k - 1] * cos_d + rc[k - 1] * sin_d;
+    cos_d[wi] = std::cos(ws[wi] * c.sim_dt);
+    sin_d[wi] = std::sin(ws[wi] * c.sim_dt);
+    rot_c_all[wi * stride] = 1.0;
+    rot_s_all[wi * stride] = 0.0;
+  }
+  for (int k = 1; k <= max_horizon; ++k) {
+    for (size_t wi = 0; wi < ws.size(); ++wi) {
+      double* rc = &rot_c_all[wi * stride];
+      double* rs = &rot_s_all[wi * stride];
+      rc[k] = rc[k - 1] * cos_d[wi] - rs[k - 1] * sin_d[wi];
+      rs[k] = rs[k - 1] * cos_d[wi] + rc[k - 1] * sin_d[wi];
     }
   }
   const double c0 = std::cos(pose.yaw), s0 = std::sin(pose.yaw);
-  for (double v : vs) {
+  // The arc is followed for sim_time, and further along the same curve (up to three times
+  // as long) until dist_cap metres are covered: dist looks that far ahead, as Fox et al.'s
+  // distance along the curvature does.
+  const auto horizon_of = [&](double speed) {
+    int horizon = steps_;
+    if (speed * c.sim_dt > 0.0) {
+      horizon = std::clamp(static_cast<int>(std::ceil(cap / (speed * c.sim_dt))), steps_, max_horizon);
+    }
+    // Movers are checked over the whole prediction horizon, a robot turning on the spot too.
+    if (predict) horizon = std::max(horizon, predict_steps);
+    return horizon;
+  };
+  // The fast search traces the turning arcs side by side (detail::trace_arcs: the loop below
+  // in SIMD lanes, the same result) where the CPU allows.
+  std::vector<detail::ArcTrace> traced;
+  if constexpr (std::is_same_v<Distance, FieldDistance>) {
+    if (shortcut && !predict && detail::trace_arcs_available(distance.field)) {
+      traced.resize(vs.size() * ws.size());
+      std::vector<int> horizon(vs.size());
+      for (size_t vi = 0; vi < vs.size(); ++vi) horizon[vi] = horizon_of(std::abs(vs[vi]));
+      double disc_x[kMaxDiscs], disc_y[kMaxDiscs];
+      for (size_t i = 0; i < n_discs; ++i) {
+        disc_x[i] = discs_.centres[i].x();
+        disc_y[i] = discs_.centres[i].y();
+      }
+      detail::ArcBatch batch;
+      batch.n_v = static_cast<int>(vs.size());
+      batch.n_w = static_cast<int>(ws.size());
+      batch.v = vs.data();
+      batch.w = ws.data();
+      batch.horizon = horizon.data();
+      batch.rot_c = rot_c_all.data();
+      batch.rot_s = rot_s_all.data();
+      batch.stride = static_cast<int>(stride);
+      batch.x = pose.x;
+      batch.y = pose.y;
+      batch.c0 = c0;
+      batch.s0 = s0;
+      batch.sim_dt = c.sim_dt;
+      batch.n_discs = static_cast<int>(n_discs);
+      batch.disc_x = disc_x;
+      batch.disc_y = disc_y;
+      batch.disc_r = discs_.radii.data();
+      batch.disc_norm = disc_norm;
+      batch.cell_slack = cell_slack;
+      detail::trace_arcs(batch, distance.field, traced.data());
+    }
+  }
+  for (size_t vi = 0; vi < vs.size(); ++vi) {
+    const double v = vs[vi];
     for (size_t wi = 0; wi < ws.size(); ++wi) {
       const double w = ws[wi];
       const double* rot_c = &rot_c_all[wi * stride];
@@ -221,30 +295,29 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       cand.v = v;
       cand.w = w;
       const double radius = turning ? v / w : 0.0;
-      // The arc is followed for sim_time, and further along the same curve (up to three times
-      // as long) until dist_cap metres are covered: dist looks that far ahead, as Fox et al.'s
-      // distance along the curvature does.
       const double speed = std::abs(v);
-      int horizon = steps_;
-      if (speed * c.sim_dt > 0.0) {
-        horizon = std::clamp(static_cast<int>(std::ceil(cap / (speed * c.sim_dt))), steps_, max_horizon);
-      }
-      // Movers are checked over the whole prediction horizon, a robot turning on the spot too.
-      if (predict) horizon = std::max(horizon, predict_steps);
-      double steps_per_metre[kMaxDiscs];
-      for (size_t i = 0; i < n_discs; ++i) {
-        const double per_step = (speed + std::abs(w) * disc_norm[i]) * c.sim_dt;
-        steps_per_metre[i] = per_step > 0.0 ? 1.0 / per_step : 1e9;
+      const int horizon = horizon_of(speed);
+      double steps_per_metre[kMaxDiscs] = {}, slack = cell_slack;
+      if (shortcut) {
+        for (size_t i = 0; i < n_discs; ++i) {
+          steps_per_metre[i] = detail::steps_per_metre(speed, w, radius, disc_norm[i], c.sim_dt);
+        }
+        slack = detail::skip_slack(cell_slack, radius);
       }
       // The same for the disc of radius `reach` round base_link, which holds every disc: one
       // lookup clears them all while the robot is far from everything.
-      const double per_step_all = (speed + std::abs(w) * discs_.reach) * c.sim_dt;
-      const double steps_per_metre_all = per_step_all > 0.0 ? 1.0 / per_step_all : 1e9;
+      const double steps_per_metre_all =
+          shortcut ? detail::steps_per_metre(speed, w, radius, discs_.reach, c.sim_dt) : 0.0;
       int free_steps = 0;
       int skip_until[kMaxDiscs] = {0, 0, 0, 0, 0, 0, 0, 0};
       bool collided = false;
+      const bool was_traced = !traced.empty() && turning;
+      if (was_traced) {
+        free_steps = traced[vi * ws.size() + wi].free_steps;
+        collided = traced[vi * ws.size() + wi].collided;
+      }
       int k = 0;
-      while (true) {
+      while (!was_traced) {
         // The next step where a check is due: every step with prediction (the movers move),
         // else the first step at which some disc's skip runs out.
         int next = k + 1;
@@ -272,8 +345,8 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
         }
         if (shortcut && n_discs > 1) {
           const double s_all = distance(x, y) - discs_.reach;
-          if (s_all > cell_slack) {
-            const int until = k + static_cast<int>(std::min((s_all - cell_slack) * steps_per_metre_all, 1e6));
+          if (s_all > slack && distance.on_grid(x, y)) {
+            const int until = k + static_cast<int>(std::min((s_all - slack) * steps_per_metre_all, 1e6));
             for (size_t i = 0; i < n_discs; ++i) skip_until[i] = std::max(skip_until[i], until);
             if (!predict) continue;
           }
@@ -287,8 +360,8 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
           const double s_i = distance(dx, dy) - discs_.radii[i];
           if (s_i <= 0.0) {
             hit = true;
-          } else if (shortcut && s_i > cell_slack) {
-            skip_until[i] = k + static_cast<int>(std::min((s_i - cell_slack) * steps_per_metre[i], 1e6));
+          } else if (shortcut && s_i > slack && distance.on_grid(dx, dy)) {
+            skip_until[i] = k + static_cast<int>(std::min((s_i - slack) * steps_per_metre[i], 1e6));
           }
         }
         if (!hit && predict && t <= c.prediction_time) {

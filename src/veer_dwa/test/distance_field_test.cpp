@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "test_maps.hpp"
 
@@ -28,6 +29,59 @@ TEST(DistanceField, EqualsTheBruteForceBitForBit) {
       }
     }
   }
+}
+
+TEST(DistanceField, EqualsTheBruteForceOnOddShapes) {
+  // One row, one column, everything an obstacle, one obstacle in a corner, caps of nothing
+  // and of more than the grid (the square roots then taken cell by cell), unknown cells.
+  struct Case {
+    int nx, ny;
+    double density, cap;
+    bool unknown;
+  };
+  const std::vector<Case> cases{{1, 50, 0.1, 1.0, false},  {50, 1, 0.1, 1.0, false},
+                                {1, 1, 1.0, 1.0, false},   {23, 17, 1.0, 0.3, false},
+                                {30, 20, 0.0, 0.5, false}, {31, 29, 0.05, 0.0, false},
+                                {31, 29, 0.05, 100.0, false}, {40, 33, 0.03, 0.7, true}};
+  std::mt19937 rng(8);
+  for (size_t t = 0; t < cases.size(); ++t) {
+    const Case& k = cases[t];
+    TestMap map(k.nx, k.ny, 0.05, 0.3, -0.2);
+    std::bernoulli_distribution obstacle(k.density), unknown(0.02);
+    for (auto& c : map.costs) {
+      c = obstacle(rng) ? core::kLethalObstacle : (k.unknown && unknown(rng)) ? core::kNoInformation : 0;
+    }
+    if (t == 4) map.costs[map.geometry.index(29, 19)] = core::kLethalObstacle;  // a corner
+    const DistanceField field(map.view(), k.cap, k.unknown);
+    for (int my = 0; my < k.ny; ++my) {
+      for (int mx = 0; mx < k.nx; ++mx) {
+        const Eigen::Vector2d c = map.geometry.map_to_world(mx, my);
+        ASSERT_EQ(field.cell(mx, my), distance_brute_force(map.view(), c.x(), c.y(), k.cap, k.unknown))
+            << "case " << t << " cell " << mx << ", " << my;
+      }
+    }
+    EXPECT_EQ(field.cells()[map.geometry.cell_count()], k.cap) << "the off-grid cell";
+  }
+}
+
+TEST(DistanceField, APointOnACellBorderReadsTheCellOfTheCostmap) {
+  // (x - origin) / resolution, as GridGeometry::world_to_map divides, and not a product with
+  // 1 / resolution, which truncates to another cell for some borders (0.15 / 0.05 is
+  // 2.9999999999999996, 0.15 * 20 is 3).
+  TestMap map(60, 60, 0.05, 0.0, 0.0);
+  std::mt19937 rng(2);
+  std::bernoulli_distribution obstacle(0.05);
+  for (auto& c : map.costs) c = obstacle(rng) ? core::kLethalObstacle : 0;
+  const DistanceField field(map.view(), 1.0);
+  int differ = 0;
+  for (int i = -2; i <= 62; ++i) {
+    for (int j = -2; j <= 62; ++j) {
+      const double x = 0.05 * i, y = 0.05 * j;
+      ASSERT_EQ(field.at(x, y), distance_brute_force(map.view(), x, y, 1.0)) << x << ", " << y;
+      differ += static_cast<int>(x * 20.0) != static_cast<int>(x / 0.05);
+    }
+  }
+  EXPECT_GT(differ, 0) << "no border where the two roundings differ: the test sees nothing";
 }
 
 TEST(DistanceField, ExactDistancesToOneObstacle) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "../src/arc_trace.hpp"
 #include "test_maps.hpp"
 
 namespace veer::dwa {
@@ -279,6 +280,164 @@ TEST(Dwa, TheFieldGivesTheSameResultAsTheStraightforwardSearch) {
     EXPECT_EQ(a.w, b.w);
     EXPECT_EQ(a.admissible, b.admissible);
   }
+}
+
+// Every candidate of the fast search (the SIMD lanes where the CPU has them, else the scalar
+// loop; both are run) equals the straightforward search's, bit for bit.
+void expect_same_as_reference(const Dwa& dwa, const TestMap& map, const Pose2& pose, double v0,
+                              double w0, const Eigen::Vector2d& target, const std::string& what) {
+  const DistanceField field(map.view(), dwa.field_max_distance(map.geometry.resolution));
+  std::vector<Candidate> slow;
+  const DwaResult b = dwa.compute_reference(pose, v0, w0, target, map.view(), {}, std::nullopt, &slow);
+  for (const bool lanes : {true, false}) {
+    detail::set_trace_arcs_enabled(lanes);
+    std::vector<Candidate> fast;
+    const DwaResult a = dwa.compute(pose, v0, w0, target, field, {}, std::nullopt, &fast);
+    detail::set_trace_arcs_enabled(true);
+    ASSERT_EQ(fast.size(), slow.size()) << what;
+    for (size_t i = 0; i < fast.size(); ++i) {
+      const Candidate &f = fast[i], &s = slow[i];
+      EXPECT_EQ(f.admissible, s.admissible) << what << " lanes " << lanes << " v " << f.v << " w " << f.w;
+      EXPECT_EQ(f.collides, s.collides) << what << " lanes " << lanes << " v " << f.v << " w " << f.w;
+      EXPECT_EQ(f.collision_distance, s.collision_distance) << what << " lanes " << lanes << " v " << f.v << " w " << f.w;
+      EXPECT_EQ(f.dist, s.dist) << what << " lanes " << lanes;
+      EXPECT_EQ(f.heading, s.heading) << what << " lanes " << lanes;
+      EXPECT_EQ(f.score, s.score) << what << " lanes " << lanes;
+      EXPECT_EQ(f.end.x, s.end.x) << what << " lanes " << lanes;
+      EXPECT_EQ(f.end.y, s.end.y) << what << " lanes " << lanes;
+    }
+    EXPECT_EQ(a.found, b.found) << what;
+    EXPECT_EQ(a.v, b.v) << what;
+    EXPECT_EQ(a.w, b.w) << what;
+    EXPECT_EQ(a.admissible, b.admissible) << what;
+  }
+}
+
+TEST(Dwa, TheFastSearchEqualsTheStraightforwardOneOnRandomScenes) {
+  // Small maps, so that many arcs leave the grid (and some come back), poses anywhere on and
+  // off it, round and polygonal footprints (1, 3 and 4 discs), reversing, windows that hold
+  // w = 0 or not.
+  const std::vector<core::Footprint> footprints{
+      core::Footprint::circle(0.18), kPaperFootprint,
+      core::Footprint::polygon({{0.45, 0.15}, {-0.35, 0.15}, {-0.35, -0.15}, {0.45, -0.15}})};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 24; ++trial) {
+    DwaConfig c = paper_config();
+    c.v_samples = 5 + trial % 4;
+    c.w_samples = 7 + trial % 5;
+    c.dist_cap = 1.0;  // a small field cap keeps the brute force quick
+    c.acc_v = 3.0;
+    c.acc_w = 6.0;
+    if (trial % 3 == 0) c.min_v = -0.3;
+    const Dwa dwa(c, footprints[trial % footprints.size()]);
+    TestMap map(50 + trial, 40 + 2 * trial, 0.05, -1.0 + 0.01 * trial, -1.0);
+    std::bernoulli_distribution obstacle(0.002 + 0.002 * (trial % 6));
+    for (auto& cost : map.costs) cost = obstacle(rng) ? core::kLethalObstacle : 0;
+    const double size_x = map.geometry.size_x * 0.05, size_y = map.geometry.size_y * 0.05;
+    const Pose2 pose{map.geometry.origin.x() - 0.3 + (size_x + 0.6) * unit(rng),
+                     map.geometry.origin.y() - 0.3 + (size_y + 0.6) * unit(rng),
+                     -3.0 + 6.0 * unit(rng)};
+    const double v0 = c.min_v + (c.max_v - c.min_v) * unit(rng), w0 = -1.0 + 2.0 * unit(rng);
+    expect_same_as_reference(dwa, map, pose, v0, w0, {pose.x + 2.0, pose.y + 1.0},
+                             "trial " + std::to_string(trial));
+  }
+}
+
+TEST(Dwa, AnArcThatLeavesTheGridAndComesBackIsCheckedWhereItComesBack) {
+  // Off the grid the field reads max_distance, free, but that says nothing of the cells the
+  // arc comes back to: a tight circle out over the east edge of the map and back into a post.
+  DwaConfig c = paper_config();
+  c.v_samples = 1;
+  c.w_samples = 1;
+  c.dist_cap = 1.5;
+  const Dwa dwa(c, core::Footprint::circle(0.08));
+  TestMap map(40, 40, 0.05, 0.0, 0.0);
+  map.box(1.65, 1.55, 1.75, 1.65);  // where the circle of radius 0.3 round (1.9, 1.3) comes back
+  const Pose2 pose{1.9, 1.0, 0.0};
+  expect_same_as_reference(dwa, map, pose, 0.3, 1.0, {0.0, 2.0}, "out and back");
+  std::vector<Candidate> all;
+  const DistanceField field(map.view(), dwa.field_max_distance(0.05));
+  dwa.compute(pose, 0.3, 1.0, {0.0, 2.0}, field, {}, std::nullopt, &all);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_TRUE(all[0].collides) << "the post where the arc comes back onto the grid";
+}
+
+TEST(Dwa, PosesOnCellBordersReadTheCellsTheCostmapDoes) {
+  // Points on cell borders, where (x - origin) * (1 / resolution) and (x - origin) /
+  // resolution may truncate to different cells (0.15 / 0.05 is 2.9999999999999996): the fast
+  // search reads the cell the costmap's world_to_map gives, as the brute force does.
+  DwaConfig c = paper_config();
+  c.v_samples = 4;
+  c.w_samples = 5;
+  c.dist_cap = 1.0;
+  const Dwa dwa(c, kPaperFootprint);
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 6; ++trial) {
+    TestMap map(60, 60, 0.05, 0.0, 0.0);
+    std::bernoulli_distribution obstacle(0.03);
+    for (auto& cost : map.costs) cost = obstacle(rng) ? core::kLethalObstacle : 0;
+    const Pose2 pose{0.15 * (trial + 5), 0.15 * (trial + 4), trial % 2 ? 0.0 : 1.5707963267948966};
+    expect_same_as_reference(dwa, map, pose, 0.3, 0.0, {2.5, 2.5}, "border " + std::to_string(trial));
+  }
+}
+
+TEST(Dwa, TheLanesReadTheCellOfAPointOnACellBorderAsTheCostmapDoes) {
+  // A disc centre exactly on a cell border, x = 0.15 with the origin at 0: world_to_map
+  // divides, 0.15 / 0.05 = 2.9999999999999996, cell 2, which is within the disc's radius of
+  // the obstacle in cell 1 (0.05 m); a product with 1 / 0.05 would give cell 3 (0.1 m): clear.
+  TestMap map(10, 10, 0.05, 0.0, 0.0);
+  map.costs[map.geometry.index(1, 2)] = core::kLethalObstacle;
+  const DistanceField field(map.view(), 1.0);
+  if (!detail::trace_arcs_available(field)) GTEST_SKIP() << "no SIMD lanes on this CPU";
+  int ix, iy;
+  ASSERT_TRUE(map.geometry.world_to_map(0.15, 0.125, ix, iy));
+  ASSERT_EQ(ix, 2);
+  ASSERT_EQ(static_cast<int>(0.15 * (1.0 / 0.05)), 3);
+  // A turn table that does not turn, so every step is the pose itself.
+  const std::vector<double> rot_c(4, 1.0), rot_s(4, 0.0);
+  const double v = 0.1, w = 1.0, x = 0.0, y = 0.0, r = 0.07, norm = 0.0;
+  const int horizon = 3;
+  detail::ArcBatch b;
+  b.n_v = b.n_w = 1;
+  b.v = &v;
+  b.w = &w;
+  b.horizon = &horizon;
+  b.rot_c = rot_c.data();
+  b.rot_s = rot_s.data();
+  b.stride = 4;
+  b.x = 0.15;
+  b.y = 0.125;
+  b.sim_dt = 0.05;
+  b.n_discs = 1;
+  b.disc_x = &x;
+  b.disc_y = &y;
+  b.disc_r = &r;
+  b.disc_norm = &norm;
+  b.cell_slack = 0.05 * std::sqrt(2.0);
+  detail::ArcTrace t;
+  detail::trace_arcs(b, field, &t);
+  EXPECT_TRUE(t.collided);
+  EXPECT_EQ(t.free_steps, 0);
+  EXPECT_LE(field.at(0.15, 0.125) - r, 0.0) << "the brute force's cell, as the lanes read it";
+}
+
+TEST(Dwa, ALongCycleOfTheLanesEqualsTheReference) {
+  // More arcs than lanes, for many w, over a dense field (the benchmark's kind of scene).
+  DwaConfig c = paper_config();
+  c.v_samples = 30;
+  c.w_samples = 31;
+  c.dist_cap = 1.2;
+  c.acc_v = 3.0;
+  c.acc_w = 6.0;
+  const Dwa dwa(c, kPaperFootprint);
+  TestMap map(80, 80, 0.05, -2.0, -2.0);
+  std::mt19937 rng(21);
+  std::bernoulli_distribution obstacle(0.01);
+  for (auto& cost : map.costs) cost = obstacle(rng) ? core::kLethalObstacle : 0;
+  for (int my = 36; my < 44; ++my)
+    for (int mx = 36; mx < 44; ++mx) map.costs[map.geometry.index(mx, my)] = 0;
+  expect_same_as_reference(dwa, map, {0.0, 0.0, 0.4}, 0.5, 0.0, {1.5, 1.0}, "long cycle");
 }
 
 TEST(Dwa, PredictionSeesWhereAMovingObstacleWillBe) {

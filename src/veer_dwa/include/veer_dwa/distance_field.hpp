@@ -27,25 +27,28 @@ class DistanceField {
   double max_distance() const { return max_distance_; }
 
   /// The distance of the cell holding (wx, wy); max_distance off the grid (the controller
-  /// treats what its local costmap does not cover as unknown, hence free).
+  /// treats what its local costmap does not cover as unknown, hence free). The cell is the
+  /// grid's own (GridGeometry::world_to_map), so that a point on a cell border reads the
+  /// cell a brute-force search of the costmap would.
   double at(double wx, double wy) const {
-    const double gx = (wx - origin_x_) * inv_resolution_;
-    const double gy = (wy - origin_y_) * inv_resolution_;
-    if (!(gx >= 0.0 && gy >= 0.0 && gx < size_x_ && gy < size_y_)) return max_distance_;
-    return distance_[static_cast<size_t>(static_cast<int>(gy)) * size_x_ + static_cast<int>(gx)];
+    int mx, my;
+    return geometry_.world_to_map(wx, wy, mx, my) ? cell(mx, my) : max_distance_;
   }
   /// The distance of cell (mx, my), which must be on the grid.
   double cell(int mx, int my) const { return distance_[static_cast<size_t>(my) * size_x_ + mx]; }
+  /// The cells row by row (index my * size_x + mx), followed by one more cell holding
+  /// max_distance: the value of every point off the grid, so that a lookup can select its
+  /// index instead of branching.
+  const double* cells() const { return distance_.data(); }
 
  private:
   core::GridGeometry geometry_{};
   double max_distance_{0.0};
-  double origin_x_{0.0}, origin_y_{0.0}, inv_resolution_{1.0};
   int size_x_{0}, size_y_{0};
   std::vector<double> distance_;
   // Scratch of the transform.
-  std::vector<double> column_, f_, z_;
-  std::vector<int> v_;
+  std::vector<int64_t> column_, f_, v_, z_num_, z_den_;
+  std::vector<double> sqrt_table_;
 };
 
 /// The same distance by searching every cell within max_distance: the baseline that the
