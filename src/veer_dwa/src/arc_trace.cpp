@@ -23,20 +23,11 @@ namespace {
 constexpr int kWidth = 4;
 constexpr int kGroups = 4;
 constexpr int kLanes = kWidth * kGroups;
-constexpr int kBounds = kMaxDiscs + 1;
 
 // A gather of four doubles (the masked form, whose every lane is written: no undefined start).
 __attribute__((target("avx2"))) inline __m256d gather(const double* base, __m128i index) {
-#ifndef VEER_GATHER
   const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
   return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, index, all, 8);
-#else
-  alignas(16) int32_t i[4];
-  _mm_store_si128(reinterpret_cast<__m128i*>(i), index);
-  const __m128d lo = _mm_loadh_pd(_mm_load_sd(base + i[0]), base + i[1]);
-  const __m128d hi = _mm_loadh_pd(_mm_load_sd(base + i[2]), base + i[3]);
-  return _mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1);
-#endif
 }
 
 // The grid as the lanes see it.
@@ -105,7 +96,7 @@ __attribute__((target("avx2"))) inline __m128i clear_steps(__m256d s, __m256d sl
 // scalar loop. Arrays by lane, so that a group of four loads as a register.
 struct Lanes {
   int vi[kLanes], wi[kLanes];
-  alignas(32) double radius[kLanes], slack[kLanes], steps_per_metre[kBounds][kLanes];
+  alignas(32) double radius[kLanes], slack[kLanes], steps_per_metre[kMaxDiscs][kLanes];
   alignas(16) int32_t k[kLanes], turn[kLanes], horizon[kLanes], live[kLanes];
   alignas(16) int32_t skip_until[kMaxDiscs][kLanes];
 };
@@ -117,7 +108,8 @@ __attribute__((target("avx2"))) inline int round4(const ArcBatch& b, const Grid&
                                                   int l0) {
   const __m128i kv = _mm_load_si128(reinterpret_cast<const __m128i*>(s.k + l0));
   const __m128i turn = _mm_add_epi32(kv, _mm_load_si128(reinterpret_cast<const __m128i*>(s.turn + l0)));
-  // The pose after k steps: the scalar loop's expressions, operation for operation.
+  // The pose after k steps: the scalar loop's expressions, operation for operation. (The
+  // turn tables by plain loads: faster here than two gathers.)
   const __m256d c0 = _mm256_set1_pd(b.c0), s0 = _mm256_set1_pd(b.s0);
   __m256d rc, rs;
   {

@@ -252,7 +252,8 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   // in SIMD lanes, the same result) where the CPU allows.
   std::vector<detail::ArcTrace> traced;
   if constexpr (std::is_same_v<Distance, FieldDistance>) {
-    if (shortcut && !predict && detail::trace_arcs_available(distance.field)) {
+    if (shortcut && !predict && detail::trace_arcs_available(distance.field) &&
+        stride * ws.size() < (static_cast<size_t>(1) << 31)) {  // the lanes' 32-bit indices
       traced.resize(vs.size() * ws.size());
       std::vector<int> horizon(vs.size());
       for (size_t vi = 0; vi < vs.size(); ++vi) horizon[vi] = horizon_of(std::abs(vs[vi]));
