@@ -57,12 +57,13 @@ struct ArcTrace {
   bool collided{false};
 };
 
-/// Whether trace_arcs() can run here: on a CPU with AVX2, for a field of fewer than 2^31
+/// Whether trace_arcs() can run here: on a CPU with AVX2 (and allowed), for a field of fewer than 2^31
 /// cells (the lanes index it with 32-bit integers) and fewer than 2^20 a side (see lookup()).
 bool trace_arcs_available(const DistanceField& field);
 
-/// Lets the tests switch the lanes off (on by default), to check the scalar loop too.
-void set_trace_arcs_enabled(bool enabled);
+/// Lets the tests choose the lanes, to check each: 0 none (the scalar loop), 1 AVX2 only,
+/// 2 (the default) the best the CPU has (AVX2 with AVX-512's encodings, or AVX2).
+void set_trace_arcs(int lanes);
 
 /// Traces the batch's turning arcs into out[vi * n_w + wi] (the straight ones are left).
 void trace_arcs(const ArcBatch& batch, const DistanceField& field, ArcTrace* out);

@@ -282,18 +282,18 @@ TEST(Dwa, TheFieldGivesTheSameResultAsTheStraightforwardSearch) {
   }
 }
 
-// Every candidate of the fast search (the SIMD lanes where the CPU has them, else the scalar
-// loop; both are run) equals the straightforward search's, bit for bit.
+// Every candidate of the fast search (each kind of SIMD lanes the CPU has, and the scalar
+// loop) equals the straightforward search's, bit for bit.
 void expect_same_as_reference(const Dwa& dwa, const TestMap& map, const Pose2& pose, double v0,
                               double w0, const Eigen::Vector2d& target, const std::string& what) {
   const DistanceField field(map.view(), dwa.field_max_distance(map.geometry.resolution));
   std::vector<Candidate> slow;
   const DwaResult b = dwa.compute_reference(pose, v0, w0, target, map.view(), {}, std::nullopt, &slow);
-  for (const bool lanes : {true, false}) {
-    detail::set_trace_arcs_enabled(lanes);
+  for (const int lanes : {2, 1, 0}) {  // the best lanes, AVX2's, none
+    detail::set_trace_arcs(lanes);
     std::vector<Candidate> fast;
     const DwaResult a = dwa.compute(pose, v0, w0, target, field, {}, std::nullopt, &fast);
-    detail::set_trace_arcs_enabled(true);
+    detail::set_trace_arcs(2);
     ASSERT_EQ(fast.size(), slow.size()) << what;
     for (size_t i = 0; i < fast.size(); ++i) {
       const Candidate &f = fast[i], &s = slow[i];
@@ -415,10 +415,14 @@ TEST(Dwa, TheLanesReadTheCellOfAPointOnACellBorderAsTheCostmapDoes) {
   b.disc_r = &r;
   b.disc_norm = &norm;
   b.cell_slack = 0.05 * std::sqrt(2.0);
-  detail::ArcTrace t;
-  detail::trace_arcs(b, field, &t);
-  EXPECT_TRUE(t.collided);
-  EXPECT_EQ(t.free_steps, 0);
+  for (const int lanes : {2, 1}) {
+    detail::set_trace_arcs(lanes);
+    detail::ArcTrace t;
+    detail::trace_arcs(b, field, &t);
+    detail::set_trace_arcs(2);
+    EXPECT_TRUE(t.collided) << "lanes " << lanes;
+    EXPECT_EQ(t.free_steps, 0) << "lanes " << lanes;
+  }
   EXPECT_LE(field.at(0.15, 0.125) - r, 0.0) << "the brute force's cell, as the lanes read it";
 }
 
