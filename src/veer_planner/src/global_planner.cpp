@@ -156,7 +156,14 @@ PlanResult GlobalPlanner::plan(const veer::core::CostmapView& costmap, const Pos
 
   result.poses = resample_polyline(points, costmap.resolution(), goal_used.yaw);
   if (std::string e = check_path(result.poses, space, costmap.resolution()); !e.empty()) {
-    return fail("the planned path failed the costmap check: " + e);
+    // A corner of the grid search that no shortcut removed may be a turn on the spot that
+    // touches (the grid search does not check turns): cut such corners, then check again.
+    std::vector<Eigen::Vector2d> cut = points;
+    if (!repair_turns(cut, space)) return fail("the planned path failed the costmap check: " + e);
+    result.poses = resample_polyline(cut, costmap.resolution(), goal_used.yaw);
+    if (std::string again = check_path(result.poses, space, costmap.resolution()); !again.empty()) {
+      return fail("the planned path failed the costmap check: " + again);
+    }
   }
   result.ok = true;
   result.length = 0.0;

@@ -38,6 +38,32 @@ bool polyline_valid(const std::vector<Eigen::Vector2d>& points, const CostmapSpa
   return true;
 }
 
+bool repair_turns(std::vector<Eigen::Vector2d>& points, const CostmapSpace& space) {
+  if (!space.heading_matters()) return true;
+  const double res = space.resolution();
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    const Eigen::Vector2d p = points[i - 1], v = points[i], n = points[i + 1];
+    if (space.turn_valid(v, heading(p, v), heading(v, n))) continue;
+    const double room = 0.5 * std::min((v - p).norm(), (n - v).norm());
+    bool cut = false;
+    for (int k = 1; k <= 8 && k * res <= room && !cut; ++k) {
+      const double d = k * res;
+      const Eigen::Vector2d a = v + (p - v).normalized() * d;
+      const Eigen::Vector2d b = v + (n - v).normalized() * d;
+      if (!space.motion_valid(a, b) || !space.turn_valid(a, heading(p, a), heading(a, b)) ||
+          !space.turn_valid(b, heading(a, b), heading(b, n))) {
+        continue;
+      }
+      points[i] = a;
+      points.insert(points.begin() + static_cast<std::ptrdiff_t>(i) + 1, b);
+      ++i;  // b's turn is valid; the next corner is n
+      cut = true;
+    }
+    if (!cut) return false;
+  }
+  return true;
+}
+
 std::vector<Eigen::Vector2d> shortcut_polyline(const std::vector<Eigen::Vector2d>& points,
                                                const CostmapSpace& space) {
   if (points.size() <= 2) return points;

@@ -8,6 +8,7 @@
 
 #include "test_maps.hpp"
 #include "veer_planner/grid_astar.hpp"
+#include "veer_planner/path_check.hpp"
 
 namespace veer::planner {
 namespace {
@@ -67,6 +68,35 @@ TEST(PathSmoothing, TighteningWrapsTheCornerOfAnObstacle) {
   ASSERT_TRUE(valid(points, space));
   EXPECT_LE(polyline_length(points), before + 1e-12);
   EXPECT_NEAR(polyline_length(points), optimum, 1e-3);
+}
+
+TEST(PathSmoothing, ACornerWhoseTurnOnTheSpotTouchesIsCutIntoTwoSmallerTurns) {
+  // A long thin robot (1.0 m x 0.2 m) going right, then up, at (1.5, 1.5): turning on the
+  // spot there swings its rear through the cell at (1.15, 1.15), which neither leg touches.
+  std::vector<std::string> rows(60, std::string(60, '.'));
+  rows[59 - 23][23] = '#';
+  const auto m = from_text(rows, 0.05);
+  const auto view = m.view();
+  const Footprint thin = Footprint::polygon({{0.5, 0.1}, {-0.5, 0.1}, {-0.5, -0.1}, {0.5, -0.1}});
+  const CostmapSpace space(view, thin, 0.0, true);
+  std::vector<Eigen::Vector2d> points{{0.2, 1.5}, {1.5, 1.5}, {1.5, 2.8}};
+  ASSERT_TRUE(valid(points, space));
+  ASSERT_FALSE(polyline_valid(points, space)) << "the corner's turn should touch the cell";
+  ASSERT_TRUE(repair_turns(points, space));
+  EXPECT_TRUE(polyline_valid(points, space));
+  ASSERT_EQ(points.size(), 4u);
+  EXPECT_EQ(points.front(), Eigen::Vector2d(0.2, 1.5));
+  EXPECT_EQ(points.back(), Eigen::Vector2d(1.5, 2.8));
+  EXPECT_NEAR(points[1].y(), 1.5, 1e-12);  // on the first leg
+  EXPECT_NEAR(points[2].x(), 1.5, 1e-12);  // on the second
+  // The resampled path passes the planner's final check.
+  EXPECT_EQ(check_path(resample_polyline(points, 0.05, 0.0), space, 0.05), "");
+
+  // A disc robot turns freely: nothing to cut.
+  std::vector<Eigen::Vector2d> disc{{0.2, 1.5}, {1.5, 1.5}, {1.5, 2.8}};
+  const CostmapSpace disc_space(view, Footprint::circle(0.1), 0.0, true);
+  EXPECT_TRUE(repair_turns(disc, disc_space));
+  EXPECT_EQ(disc.size(), 3u);
 }
 
 TEST(PathSmoothing, ResampleSpacingAndHeadings) {

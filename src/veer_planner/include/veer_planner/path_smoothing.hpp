@@ -36,6 +36,15 @@ std::vector<Eigen::Vector2d> shortcut_polyline(const std::vector<Eigen::Vector2d
 void tighten_polyline(std::vector<Eigen::Vector2d>& points, const CostmapSpace& space,
                       std::chrono::steady_clock::time_point deadline, int max_sweeps = 30);
 
+/// For a polygon footprint: every interior point whose turn on the spot is not turn_valid is
+/// cut into two points on its segments, d before and d after it (d from one cell up to eight
+/// cells or half the shorter segment), so that the turn becomes two smaller ones; the first d
+/// whose chord and two turns are valid is taken. The motions along the old segments stay
+/// (the new points are on them) and no other turn changes. Returns false when some corner
+/// could not be cut (`points` then holds the corners cut so far); true, with `points`
+/// unchanged, for a disc footprint.
+bool repair_turns(std::vector<Eigen::Vector2d>& points, const CostmapSpace& space);
+
 /// Poses along the polyline `points` (at least one point), consecutive poses at most
 /// `max_spacing` metres apart (> 0), each heading along its segment; the last pose heads
 /// `goal_yaw`. Points that repeat the one before are dropped.
