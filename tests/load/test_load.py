@@ -135,10 +135,10 @@ class Soak(unittest.TestCase):
         self.assertEqual(sum(soak["outcomes"].values()), 20)
         self.assertEqual(soak["goals_succeeded"], soak["outcomes"].get("succeeded"))
         self.assertEqual(soak["collisions"], soak["outcomes"].get("collided", 0))
-        # A soak is about memory; the goals must be driven, not all reached. How many are
-        # reached varies (4 to 20 of 20 measured: after some goals the stack stops making
-        # progress and aborts, open in issue 9), so this asks only that it navigates at all.
-        self.assertGreaterEqual(soak["goals_succeeded"], 1, soak["outcomes"])
+        # The BARN stack reaches every goal of the 1000-goal run (docs/benchmarks.md); a
+        # little slack for a machine on which one goal in the twenty turns out otherwise.
+        self.assertGreaterEqual(soak["goals_succeeded"], 18, soak["outcomes"])
+        self.assertEqual(soak["collisions"], 0, soak["outcomes"])
         self.assertEqual([m["goal"] for m in soak["memory"]], [0, 5, 10, 15, 20])
         # The goals alternate between the world's goal and its start: after a success the
         # next goal is the other end; after a collision the robot is back at the start.
