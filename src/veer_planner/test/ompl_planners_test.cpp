@@ -40,7 +40,8 @@ void expect_valid(const PlanResult& r, const veer::core::CostmapView& view, cons
   ASSERT_GE(r.poses.size(), 2u);
   EXPECT_NEAR(r.poses.back().x, goal.x, 1e-9);
   EXPECT_NEAR(r.poses.back().y, goal.y, 1e-9);
-  const CostmapSpace space(view, veer::core::Footprint::circle(0.0), 0.0, true);
+  const veer::core::Footprint point = veer::core::Footprint::circle(0.0);
+  const CostmapSpace space(view, point, 0.0, true);
   EXPECT_EQ(check_path(r.poses, space, view.resolution()), "");
   // Out of the trap and round an arm (see global_planner_test).
   EXPECT_GT(r.length, 13.8);

@@ -94,7 +94,8 @@ TEST(PathSmoothing, ACornerWhoseTurnOnTheSpotTouchesIsCutIntoTwoSmallerTurns) {
 
   // A disc robot turns freely: nothing to cut.
   std::vector<Eigen::Vector2d> disc{{0.2, 1.5}, {1.5, 1.5}, {1.5, 2.8}};
-  const CostmapSpace disc_space(view, Footprint::circle(0.1), 0.0, true);
+  const Footprint disc_footprint = Footprint::circle(0.1);
+  const CostmapSpace disc_space(view, disc_footprint, 0.0, true);
   EXPECT_TRUE(repair_turns(disc, disc_space));
   EXPECT_EQ(disc.size(), 3u);
 }

@@ -33,6 +33,9 @@ class CostmapSpace {
  public:
   CostmapSpace(const veer::core::CostmapView& view, const veer::core::Footprint& footprint,
                double cost_weight, bool allow_unknown);
+  /// A temporary footprint would not outlive the space (it keeps a pointer to it).
+  CostmapSpace(const veer::core::CostmapView& view, veer::core::Footprint&& footprint,
+               double cost_weight, bool allow_unknown) = delete;
   CostmapSpace(const CostmapSpace&) = delete;
   CostmapSpace& operator=(const CostmapSpace&) = delete;
 
