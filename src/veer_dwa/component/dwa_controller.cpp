@@ -295,7 +295,7 @@ class DwaController : public veer::Component {
     }
     scan_problem_.clear();
     last_scan_ = node().now();
-    remember_returns(m);
+    const bool fresh = remember_returns(m);
     if (!track_) return;
     const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
     if (!view) return;
@@ -308,24 +308,19 @@ class DwaController : public veer::Component {
       warn("scan: ignoring a scan whose ranges do not match its angles");
       return;
     }
-    veer::StampedTransform laser;
+    if (!fresh || returns_frame_ != frame) {
+      warn("scan: no transform for tracking from '" + m.header().frame_id() + "' to '" + frame + "'");
+      return;
+    }
     std::optional<veer::StampedTransform> to_map;
     try {
-      laser = tf_.lookup(frame, m.header().frame_id(), veer::Time{0});
       if (map_) to_map = tf_.lookup(map_->header().frame_id(), frame, veer::Time{0});
     } catch (const veer::TransformError& e) {
       warn(std::string("scan: no transform for tracking: ") + e.what());
       return;
     }
-    std::vector<Eigen::Vector2d> points;
-    points.reserve(n);
-    for (size_t i = 0; i < n; ++i) {
-      const float r = m.ranges()[i];
-      if (!std::isfinite(r) || r < m.range_min() || r > m.range_max()) continue;
-      const double a = m.angle_min() + static_cast<double>(i) * m.angle_increment();
-      const Eigen::Vector3d q = laser.transform * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
-      points.emplace_back(q.x(), q.y());
-    }
+    // The scan's returns in the costmap's frame, as remember_returns() just made them.
+    const std::vector<Eigen::Vector2d>& points = returns_;
     const double t = veer::Time::from_msg(m.header().stamp().sec(), m.header().stamp().nanosec()).seconds();
     std::function<bool(const Eigen::Vector2d&)> is_static;
     if (to_map) {
@@ -341,15 +336,16 @@ class DwaController : public veer::Component {
   }
 
   // The returns of a scan, kept in the local costmap's frame (odom, `returns_frame_`): what
-  // a later scan of only +inf is checked against.
-  void remember_returns(const sensor_msgs::msg::LaserScan& m) {
+  // a later scan of only +inf is checked against, and what the tracker clusters. False (and
+  // the last returns kept) without a costmap or a transform.
+  bool remember_returns(const sensor_msgs::msg::LaserScan& m) {
     const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
-    if (!view) return;
+    if (!view) return false;
     veer::StampedTransform laser;
     try {
       laser = tf_.lookup(view->frame_id(), m.header().frame_id(), veer::Time{0});
     } catch (const veer::TransformError&) {
-      return;  // the stop on a missing pose says why
+      return false;  // the stop on a missing pose says why
     }
     returns_frame_ = view->frame_id();
     returns_.clear();
@@ -360,6 +356,7 @@ class DwaController : public veer::Component {
       const Eigen::Vector3d q = laser.transform * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
       returns_.emplace_back(q.x(), q.y());
     }
+    return true;
   }
 
   // How many remembered returns the laser of `m` should see now: within its angles and
