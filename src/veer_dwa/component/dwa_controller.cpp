@@ -106,6 +106,11 @@ class DwaController : public veer::Component {
         "dwa/track_markers", veer::qos::default_profile());
     plan_sub_ = n.create_subscription<nav_msgs::msg::Path>(
         "plan", veer::qos::default_profile(), [this](const nav_msgs::msg::Path& m) { on_plan(m); });
+    if (!movers_topic_.empty()) {
+      movers_sub_ = n.create_subscription<veer_msgs::msg::MovingObstacleArray>(
+          movers_topic_, veer::qos::sensor_data(),
+          [this](const veer_msgs::msg::MovingObstacleArray& m) { on_movers(m); });
+    }
     if (use_navigator_) {
       nav_sub_ = n.create_subscription<veer_msgs::msg::NavigationStatus>(
           "navigation/status", veer::qos::default_profile(),
@@ -169,6 +174,10 @@ class DwaController : public veer::Component {
     c.predict_moving_obstacles =
         p.declare<bool>("predict_moving_obstacles", false,
                         "Check arcs against moving obstacles' predicted positions.");
+    c.moving_continuations = p.declare<bool>(
+        "moving_continuations", c.moving_continuations,
+        "With prediction: an arc is admissible only if holding, braking or speeding up along it "
+        "keeps clear of the movers for prediction_time.");
     c.moving_margin = p.declare<double>(
         "moving_margin", c.moving_margin,
         "With prediction: added to each mover's radius when arcs are checked against it (m).",
@@ -204,6 +213,11 @@ class DwaController : public veer::Component {
     stamped_ = p.declare<bool>("cmd_vel_stamped", false, "Publish TwistStamped on cmd_vel.");
     track_ = p.declare<bool>("track_moving_obstacles", true,
                              "Track moving obstacles from the scans (needed for prediction).");
+    movers_topic_ = p.declare<std::string>(
+        "moving_obstacles_topic", "",
+        "With prediction: take the moving obstacles from this veer_msgs/MovingObstacleArray "
+        "topic (an external tracker, or the simulator's sim/moving_obstacles) instead of the "
+        "tracker's.");
     tracker_config_.cluster_gap = p.declare<double>("tracker.cluster_gap", 0.15,
                                                     "Gap between beams' points that splits clusters (m).", pos(10));
     tracker_config_.max_cluster_radius = p.declare<double>(
@@ -214,6 +228,12 @@ class DwaController : public veer::Component {
     tracker_config_.moving_speed = p.declare<double>(
         "tracker.moving_speed", 0.08, "Slower tracks count as standing (m/s).",
         FloatingPointRange{0.0, 100.0});
+    tracker_config_.process_noise = p.declare<double>(
+        "tracker.process_noise", tracker_config_.process_noise,
+        "White acceleration of the tracks' constant-velocity model (m/s^2).", pos(100));
+    tracker_config_.measurement_noise = p.declare<double>(
+        "tracker.measurement_noise", tracker_config_.measurement_noise,
+        "Standard deviation of a cluster's centroid (m).", pos(100));
     tracker_config_.confirm_hits = static_cast<int>(p.declare<int64_t>(
         "tracker.confirm_hits", 3, "Updates before a track counts.", IntegerRange{1, 1000}));
     try {
@@ -655,7 +675,9 @@ class DwaController : public veer::Component {
     }
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<veer::dwa::MovingObstacle> moving;
-    if (config_.predict_moving_obstacles && tracks_frame_ == frame) {
+    if (config_.predict_moving_obstacles && !movers_topic_.empty()) {
+      external_movers(frame, now, moving);
+    } else if (config_.predict_moving_obstacles && tracks_frame_ == frame) {
       for (const auto& tr : tracker_->moving(now.seconds())) {
         moving.push_back({tr.position, tr.velocity, tr.radius});
       }
@@ -680,7 +702,15 @@ class DwaController : public veer::Component {
                                          << " moving; -> v " << r.v << " w " << r.w << ", "
                                          << r.admissible << "/" << r.candidates
                                          << " admissible, dist " << r.best.dist << " heading "
-                                         << r.best.heading << " score " << r.best.score);
+                                         << r.best.heading << " score " << r.best.score
+                                         << " mover_t " << r.best.mover_collision_time
+                                         << " escape_t " << r.best.escape_time << " via "
+                                         << static_cast<int>(r.best.continuation));
+    for (const auto& m : moving) {
+      VEER_DEBUG(node().logger(), "  mover at (" << m.position.x() << ", " << m.position.y()
+                                                 << ") v (" << m.velocity.x() << ", "
+                                                 << m.velocity.y() << ") r " << m.radius);
+    }
     send(r.v, r.w);
     publish_diagnostics(r, ms, r.stop_reason);
     publish_local_plan(now, frame, pose, r);
@@ -819,6 +849,44 @@ class DwaController : public veer::Component {
   std::string scan_problem_;  // why the latest scan was no scan, or empty
   std::vector<Eigen::Vector2d> returns_;  // of the last scan with any, in returns_frame_
   std::string returns_frame_;
+  // The last moving_obstacles_topic message, kept as it came.
+  void on_movers(const veer_msgs::msg::MovingObstacleArray& m) { movers_msg_ = m; }
+
+  // The movers of the last moving_obstacles_topic message in `frame`, predicted to `now`;
+  // none when it is older than tracker.lifetime or cannot be transformed (with a warning).
+  void external_movers(const std::string& frame, const veer::Time& now,
+                       std::vector<veer::dwa::MovingObstacle>& out) {
+    if (!movers_msg_) return;
+    const auto& h = movers_msg_->header();
+    const double age = now.seconds() - veer::Time::from_msg(h.stamp().sec(), h.stamp().nanosec()).seconds();
+    if (age > tracker_config_.lifetime) {
+      warn("moving obstacles on '" + movers_topic_ + "' are " + std::to_string(age) +
+           " s old: none are predicted");
+      return;
+    }
+    Eigen::Isometry3d to_frame = Eigen::Isometry3d::Identity();
+    try {
+      to_frame = tf_.lookup(frame, h.frame_id(), veer::Time{0}).transform;
+    } catch (const veer::TransformError& e) {
+      warn("moving obstacles on '" + movers_topic_ + "': " + e.what());
+      return;
+    }
+    for (const auto& o : movers_msg_->obstacles()) {
+      const Eigen::Vector3d v = to_frame.linear() * Eigen::Vector3d(o.velocity().x(), o.velocity().y(), 0.0);
+      const Eigen::Vector3d p =
+          to_frame * Eigen::Vector3d(o.position().x(), o.position().y(), 0.0) + v * std::max(0.0, age);
+      if (!p.allFinite() || !v.allFinite() || !std::isfinite(o.radius()) || o.radius() < 0.0) {
+        warn("moving obstacles on '" + movers_topic_ + "': ignoring one with a non-finite or "
+             "negative value");
+        continue;
+      }
+      out.push_back({p.head<2>(), v.head<2>(), o.radius()});
+    }
+  }
+
+  std::string movers_topic_;
+  std::optional<veer_msgs::msg::MovingObstacleArray> movers_msg_;
+  std::shared_ptr<veer::Subscription<veer_msgs::msg::MovingObstacleArray>> movers_sub_;
   bool commanded_{false};
   std::string last_warning_;
   bool track_{true};

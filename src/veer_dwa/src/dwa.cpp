@@ -190,6 +190,7 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   const std::vector<double> ws = samples(win.w_lo, win.w_hi, c.w_samples, true);
   const double cap = c.dist_cap;
   const bool predict = c.predict_moving_obstacles && !moving.empty();
+  const bool continuations = predict && c.moving_continuations;
   const size_t n_discs = discs_.centres.size();
   // A disc's distance (measured at its cell's centre) changes by at most its displacement
   // plus a cell diagonal between two poses, and its centre moves at most
@@ -317,6 +318,10 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
         free_steps = traced[vi * ws.size() + wi].free_steps;
         collided = traced[vi * ws.size() + wi].collided;
       }
+      // With continuations, once the held arc meets a predicted mover it goes on, checked
+      // against the static obstacles only, so that the continuations know how far the curve
+      // is free of them.
+      bool met_mover = false;
       int k = 0;
       while (!was_traced) {
         // The next step where a check is due: every step with prediction (the movers move),
@@ -365,7 +370,7 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
             skip_until[i] = k + static_cast<int>(std::min((s_i - slack) * steps_per_metre[i], 1e6));
           }
         }
-        if (!hit && predict && t <= c.prediction_time) {
+        if (!hit && predict && t <= c.prediction_time && !met_mover) {
           bool hit_mover = false;
           for (const MovingObstacle& m : moving) {
             const Eigen::Vector2d p = m.position + m.velocity * t;
@@ -378,8 +383,12 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
             if (hit_mover) break;
           }
           if (hit_mover) {
-            hit = true;
             cand.mover_collision_time = t;
+            if (continuations) {
+              met_mover = true;
+            } else {
+              hit = true;
+            }
           }
         }
         if (hit) {
@@ -388,6 +397,14 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
           break;
         }
       }
+      // Static obstacles alone: free for static_free_steps (all of the horizon when not
+      // collided_static). With continuations the movers are judged by the continuations
+      // (below), and an arc that is admissible has one that keeps clear of them: its dist in
+      // space-time, under that continuation, is its static clearance. (An arc that meets a
+      // mover when held would otherwise lose dist to one that merely goes slower and meets
+      // it after prediction_time: the robot crept, and was caught in a crossing lane.)
+      const int static_free_steps = free_steps;
+      const bool collided_static = collided;
       // The pose the heading is judged at: the end of sim_time, or the last free pose.
       const int k_end = std::min(free_steps, steps_);
       const double t_end = k_end * c.sim_dt;
@@ -400,7 +417,7 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
         cand.end = {pose.x + v * t_end * c0, pose.y + v * t_end * s0, th};
       }
       const double t_free = free_steps * c.sim_dt;
-      cand.collides = collided;
+      cand.collides = collided || std::isfinite(cand.mover_collision_time);
       cand.collision_distance =
           collided ? speed * t_free + discs_.circumscribed_radius * std::abs(w) * t_free : kInf;
       cand.dist = std::min(cap, cand.collision_distance);
@@ -409,12 +426,31 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       // (With reaction_time 0 this is the paper's eq. 1 exactly; with a control period or more
       // an arc admissible now leaves a braking arc admissible next cycle, so the robot does
       // not drive itself to where nothing is.)
-      const double room = std::max(0.0, cand.dist - c.reaction_time * (speed + std::abs(w) * discs_.circumscribed_radius));
+      // (With continuations the movers have their own check below: eq. 1 is about braking
+      // for the static obstacles.)
+      const double t_static = static_free_steps * c.sim_dt;
+      const double eq1_dist =
+          continuations ? std::min(cap, collided_static ? speed * t_static +
+                                                              discs_.circumscribed_radius *
+                                                                  std::abs(w) * t_static
+                                                        : kInf)
+                        : cand.dist;
+      const double room = std::max(0.0, eq1_dist - c.reaction_time * (speed + std::abs(w) * discs_.circumscribed_radius));
       cand.admissible = speed <= std::sqrt(2.0 * room * c.dec_v) &&
                         std::abs(w) <= std::sqrt(2.0 * room * c.acc_w);
-      // Braking does not save the robot from something that comes at it: an arc that meets a
-      // moving obstacle's predicted position sooner than moving_safety_time is out.
-      if (cand.mover_collision_time < c.moving_safety_time) cand.admissible = false;
+      if (continuations) {
+        // Holding the arc is a safe way on only when it meets nothing, static or moving,
+        // within prediction_time (an arc cut short by a wall must brake, and braking must
+        // keep clear of the movers too).
+        if (std::isfinite(cand.mover_collision_time) ||
+            (collided_static && t_static <= c.prediction_time)) {
+          escape(cand, pose, distance, moving, collided_static ? t_static : kInf);
+        }
+      } else if (cand.mover_collision_time < c.moving_safety_time) {
+        // Braking does not save the robot from something that comes at it: an arc that meets
+        // a moving obstacle's predicted position sooner than moving_safety_time is out.
+        cand.admissible = false;
+      }
       // The angle between the heading at the end (ce, se) and the direction to the target.
       const double tx = target.x() - cand.end.x, ty = target.y() - cand.end.y;
       const double angle = std::atan2(ce * ty - se * tx, ce * tx + se * ty);
@@ -429,12 +465,14 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   DwaResult r;
   r.candidates = static_cast<int>(candidates.size());
   bool clear_of_movers = false;
-  for (const Candidate& k : candidates) {
+  for (Candidate& k : candidates) {
+    // With continuations: an arc from which every way on meets something is out.
+    if (continuations && std::isfinite(k.escape_time)) k.admissible = false;
     if (!k.admissible) continue;
     ++r.admissible;
     if (!std::isfinite(k.mover_collision_time)) clear_of_movers = true;
   }
-  if (clear_of_movers) {
+  if (clear_of_movers && !continuations) {
     for (Candidate& k : candidates) {
       if (k.admissible && std::isfinite(k.mover_collision_time)) {
         k.admissible = false;
@@ -467,13 +505,16 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   } else {
     // Nothing admissible. When what makes the arcs inadmissible is a moving obstacle, get out
     // of its way: the arc whose first collision is with the mover, as late as possible.
+    // (With continuations: the arc whose best way on meets something latest.)
+    const auto latest = [&](const Candidate& k) {
+      return continuations ? k.escape_time : k.mover_collision_time;
+    };
     int evade = -1;
     for (size_t i = 0; i < candidates.size(); ++i) {
       const Candidate& k = candidates[i];
       if (!std::isfinite(k.mover_collision_time)) continue;
-      if (evade < 0 || k.mover_collision_time > candidates[evade].mover_collision_time ||
-          (k.mover_collision_time == candidates[evade].mover_collision_time &&
-           k.heading > candidates[evade].heading)) {
+      if (evade < 0 || latest(k) > latest(candidates[evade]) ||
+          (latest(k) == latest(candidates[evade]) && k.heading > candidates[evade].heading)) {
         evade = static_cast<int>(i);
       }
     }
@@ -482,8 +523,12 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       r.v = r.best.v;
       r.w = r.best.w;
       r.evading = true;
-      r.stop_reason = "evading a moving obstacle predicted to meet every arc within " +
-                      std::to_string(c.moving_safety_time) + " s";
+      r.stop_reason =
+          continuations
+              ? "evading a moving obstacle: every arc of the window, held, braked or sped up, "
+                "meets it or an obstacle within " + std::to_string(c.prediction_time) + " s"
+              : "evading a moving obstacle predicted to meet every arc within " +
+                    std::to_string(c.moving_safety_time) + " s";
     } else {
       // Brake at the limits, straight.
       r.v = v0 > 0.0 ? std::max(0.0, v0 - c.dec_v * c.control_period)
@@ -496,6 +541,111 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
   }
   if (all) *all = std::move(candidates);
   return r;
+}
+
+template <class Distance>
+void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
+                 const std::vector<MovingObstacle>& moving, double t_static) const {
+  const DwaConfig& c = config_;
+  const double v = cand.v, w = cand.w;
+  const bool turning = std::abs(w) > 1e-9;
+  const double radius = turning ? v / w : 0.0;
+  const double c0 = std::cos(pose.yaw), s0 = std::sin(pose.yaw);
+  // Braking follows the arc's curve (the same curvature; a turn on the spot slows its turn):
+  // after t seconds the robot is where the held arc is after tau(t) <= t, so the held arc's
+  // trace says where it meets a static obstacle.
+  const bool driving = std::abs(v) > 1e-9;
+  const double u0 = driving ? std::abs(v) : std::abs(w);
+  const double a_down = driving ? c.dec_v : c.acc_w;
+  const double delay = std::max(c.control_period, c.reaction_time);
+  const auto collides_at = [&](double t, double tau) {
+    const double th = pose.yaw + w * tau;
+    const double ch = std::cos(th), sh = std::sin(th);
+    double x, y;
+    if (turning) {
+      x = pose.x + radius * (sh - s0);
+      y = pose.y - radius * (ch - c0);
+    } else {
+      x = pose.x + v * tau * c0;
+      y = pose.y + v * tau * s0;
+    }
+    for (size_t i = 0; i < discs_.centres.size(); ++i) {
+      const Eigen::Vector2d& o = discs_.centres[i];
+      const double dx = x + ch * o.x() - sh * o.y();
+      const double dy = y + sh * o.x() + ch * o.y();
+      if (tau > t_static) return true;
+      for (const MovingObstacle& m : moving) {
+        const Eigen::Vector2d p = m.position + m.velocity * t;
+        if (std::hypot(dx - p.x(), dy - p.y()) <= discs_.radii[i] + m.radius + c.moving_margin) {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  const int steps = static_cast<int>(std::floor(c.prediction_time / c.sim_dt + 1e-9));
+  // The first contact of braking, +inf when it keeps clear for prediction_time.
+  const auto first_contact = [&](auto tau_of) {
+    for (int k = 1; k <= steps; ++k) {
+      const double t = k * c.sim_dt;
+      if (collides_at(t, tau_of(t))) return t;
+    }
+    return kInf;
+  };
+  cand.escape_time = std::min(cand.mover_collision_time, t_static);
+  cand.continuation = Candidate::Continuation::kHold;
+  if (u0 > 1e-9) {  // (standing still, braking and holding are the same)
+    const double brake = first_contact([&](double t) {
+      if (t <= delay) return t;
+      const double s = t - delay, stop = u0 / a_down;
+      return delay + (s < stop ? s - a_down * s * s / (2.0 * u0) : 0.5 * u0 / a_down);
+    });
+    if (brake > cand.escape_time) {
+      cand.escape_time = brake;
+      cand.continuation = Candidate::Continuation::kBrake;
+    }
+  }
+  if (!std::isfinite(cand.escape_time)) return;
+  // Speeding up: v grows at acc_v (forwards from a standstill) to its limit while w holds,
+  // so the curve opens; stepped arc by arc, each step's static obstacles looked up.
+  const double sign = v < 0.0 ? -1.0 : 1.0;
+  const double v_limit = v < 0.0 ? c.min_v : c.max_v;
+  if (std::abs(v_limit) <= std::abs(v) * (1.0 + 1e-9)) return;
+  double x = pose.x, y = pose.y, th = pose.yaw, speed_up = kInf;
+  for (int k = 1; k <= steps && !std::isfinite(speed_up); ++k) {
+    const double t = k * c.sim_dt;
+    const auto v_at = [&](double tt) {
+      return tt <= delay ? v
+                         : sign * std::min(std::abs(v_limit), std::abs(v) + c.acc_v * (tt - delay));
+    };
+    const double vm = 0.5 * (v_at(t - c.sim_dt) + v_at(t));  // the step's mean speed
+    if (turning) {
+      const double th1 = th + w * c.sim_dt;
+      x += vm / w * (std::sin(th1) - std::sin(th));
+      y -= vm / w * (std::cos(th1) - std::cos(th));
+      th = th1;
+    } else {
+      x += vm * c.sim_dt * std::cos(th);
+      y += vm * c.sim_dt * std::sin(th);
+    }
+    const double ch = std::cos(th), sh = std::sin(th);
+    for (size_t i = 0; i < discs_.centres.size() && !std::isfinite(speed_up); ++i) {
+      const Eigen::Vector2d& o = discs_.centres[i];
+      const double dx = x + ch * o.x() - sh * o.y();
+      const double dy = y + sh * o.x() + ch * o.y();
+      if (distance(dx, dy) - discs_.radii[i] <= 0.0) speed_up = t;
+      for (const MovingObstacle& m : moving) {
+        const Eigen::Vector2d p = m.position + m.velocity * t;
+        if (std::hypot(dx - p.x(), dy - p.y()) <= discs_.radii[i] + m.radius + c.moving_margin) {
+          speed_up = t;
+        }
+      }
+    }
+  }
+  if (speed_up > cand.escape_time) {
+    cand.escape_time = speed_up;
+    cand.continuation = Candidate::Continuation::kSpeedUp;
+  }
 }
 
 core::CostmapView without_moving_obstacles(const core::CostmapView& view,

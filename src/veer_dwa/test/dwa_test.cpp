@@ -513,6 +513,7 @@ TEST(Dwa, AnArcClearOfEveryMoverIsPreferred) {
   // it for the whole prediction, and are taken instead of the faster, better-heading one.
   DwaConfig c = paper_config();
   c.predict_moving_obstacles = true;
+  c.moving_continuations = false;  // the older rule
   c.acc_v = 20.0;  // a window that spans every velocity: slow and turning arcs are offered
   c.acc_w = 40.0;
   TestMap map(200, 200, 0.05, -5.0, -5.0);
@@ -536,6 +537,109 @@ TEST(Dwa, AnArcClearOfEveryMoverIsPreferred) {
   // Without the mover, the robot keeps its speed and line.
   const DwaResult free = Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.5, 0.0, {4.0, 0.0}, field);
   EXPECT_GT(free.v, r.v);
+}
+
+TEST(Dwa, StandingInAMoversWayIsSafeOnlyWhileTheRobotCanStillLeave) {
+  // The robot stands; a disc comes at it from the left at 0.4 m/s. Standing (and braking,
+  // which is the same) meets it; speeding up gets the robot out of its way in time while the
+  // disc is 2 m off, and no longer when it is 0.9 m off: then the robot evades.
+  DwaConfig c = paper_config();
+  c.predict_moving_obstacles = true;
+  TestMap map(200, 200, 0.05, -5.0, -5.0);
+  const DistanceField field(map.view(), 4.0);
+  const auto standing = [](const std::vector<Candidate>& all) {
+    for (const Candidate& k : all) {
+      if (k.v == 0.0 && k.w == 0.0) return k;
+    }
+    ADD_FAILURE() << "no standing candidate";
+    return Candidate{};
+  };
+  std::vector<Candidate> all;
+  const std::vector<MovingObstacle> far{{{0.0, 2.0}, {0.0, -0.4}, 0.25}};
+  DwaResult r = Dwa(c, kPaperFootprint)
+                    .compute({0, 0, 0}, 0.0, 0.0, {4.0, 0.0}, field, far, std::nullopt, &all);
+  ASSERT_TRUE(r.found) << r.stop_reason;
+  Candidate k = standing(all);
+  EXPECT_TRUE(std::isfinite(k.mover_collision_time)) << "standing, it meets the disc";
+  EXPECT_TRUE(k.admissible);
+  EXPECT_EQ(k.continuation, Candidate::Continuation::kSpeedUp);
+  for (const Candidate& a : all) {
+    if (a.admissible) EXPECT_FALSE(std::isfinite(a.escape_time)) << a.v << ", " << a.w;
+  }
+  const std::vector<MovingObstacle> near{{{0.0, 0.9}, {0.0, -0.4}, 0.25}};
+  r = Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.0, 0.0, {4.0, 0.0}, field, near, std::nullopt, &all);
+  EXPECT_FALSE(r.found);
+  EXPECT_TRUE(r.evading) << r.stop_reason;
+  k = standing(all);
+  EXPECT_FALSE(k.admissible);
+  EXPECT_TRUE(std::isfinite(k.escape_time));
+  // The evasion is the way out that meets the disc latest.
+  for (const Candidate& a : all) EXPECT_LE(a.escape_time, r.best.escape_time);
+}
+
+// The robot driven by the DWA in closed loop, with perfect knowledge of movers that keep
+// their velocity (and unicycle kinematics at the commanded velocity), on an empty map: the
+// closest distance between the footprint's discs and a mover over `seconds`, and where the
+// robot got to.
+struct ClosedLoop {
+  double closest{std::numeric_limits<double>::infinity()};
+  Pose2 end;
+};
+ClosedLoop drive_among_movers(const DwaConfig& c, std::vector<MovingObstacle> movers,
+                              Eigen::Vector2d target, double seconds) {
+  TestMap map(400, 200, 0.05, -5.0, -5.0);
+  const DistanceField field(map.view(), 4.0);
+  const Dwa dwa(c, kPaperFootprint);
+  ClosedLoop out;
+  Pose2 pose{0.0, 0.0, 0.0};
+  double v = 0.0, w = 0.0;
+  const double dt = c.control_period;
+  for (double t = 0.0; t < seconds; t += dt) {
+    const DwaResult r = dwa.compute(pose, v, w, target, field, movers);
+    v = r.v;
+    w = r.w;
+    pose.x += v * std::cos(pose.yaw) * dt;
+    pose.y += v * std::sin(pose.yaw) * dt;
+    pose.yaw += w * dt;
+    for (MovingObstacle& m : movers) {
+      m.position += m.velocity * dt;
+      for (size_t i = 0; i < dwa.discs().centres.size(); ++i) {
+        const Eigen::Vector2d& o = dwa.discs().centres[i];
+        const Eigen::Vector2d p(pose.x + std::cos(pose.yaw) * o.x() - std::sin(pose.yaw) * o.y(),
+                                pose.y + std::sin(pose.yaw) * o.x() + std::cos(pose.yaw) * o.y());
+        out.closest = std::min(out.closest, (p - m.position).norm() - dwa.discs().radii[i] - m.radius);
+      }
+    }
+  }
+  out.end = pose;
+  return out;
+}
+
+TEST(Dwa, ItWaitsBeforeACrossingLaneAndNotInIt) {
+  // From a standstill towards (6, 0), while a box-sized disc crosses the robot's line 2.4 m
+  // ahead, from the left at 0.4 m/s: the robot, accelerating at 0.3 m/s^2, reaches the lane
+  // just as the disc does. It must not be there then, and must cross once the disc has gone.
+  DwaConfig c = paper_config();
+  c.predict_moving_obstacles = true;
+  // (The check is exact, so the robot passes as close as the margin lets it: the kinematics
+  // here are stepped, the check's curves are not; a margin of 5 cm covers that.)
+  c.moving_margin = 0.05;
+  const std::vector<MovingObstacle> crossing{{{2.4, 2.2}, {0.0, -0.4}, 0.25}};
+  const ClosedLoop with = drive_among_movers(c, crossing, {6.0, 0.0}, 16.0);
+  EXPECT_GT(with.closest, 0.0) << "the robot touched the mover";
+  EXPECT_GT(with.end.x, 4.0) << "the robot did not cross the lane after the mover had passed";
+}
+
+TEST(Dwa, ItGetsOutOfAMoversWayFromAStandstill) {
+  // The robot stands in a disc's way (coming from the left at 0.35 m/s, 2.2 m off): it must
+  // drive out of the lane before the disc arrives, although its target lies in the lane.
+  DwaConfig c = paper_config();
+  c.predict_moving_obstacles = true;
+  // Its target is just ahead, inside the lane, so that nothing but the mover makes it go.
+  c.moving_margin = 0.05;
+  const std::vector<MovingObstacle> coming{{{0.0, 2.2}, {0.0, -0.35}, 0.25}};
+  const ClosedLoop with = drive_among_movers(c, coming, {0.6, 0.0}, 12.0);
+  EXPECT_GT(with.closest, 0.0) << "the robot touched the mover";
 }
 
 TEST(WithoutMovingObstacles, FreesTheCellsAMoverExplainsAndNoOthers) {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "veer_runtime/error.hpp"
+#include "veer_sim/motion.hpp"
 #include "veer_sim/world_loader.hpp"
 
 namespace veer_sim {
@@ -136,6 +137,8 @@ void Simulator::create_endpoints(Robot& r) {
   r.scan_pub = n.create_publisher<sensor_msgs::msg::LaserScan>(p + "scan", veer::qos::sensor_data());
   r.obstacles_pub = n.create_publisher<visualization_msgs::msg::MarkerArray>(
       p + "sim/obstacles", veer::qos::default_profile());
+  r.moving_pub = n.create_publisher<veer_msgs::msg::MovingObstacleArray>(
+      p + "sim/moving_obstacles", veer::qos::sensor_data());
   r.status_pub = n.create_publisher<veer_msgs::msg::SimulationStatus>(
       p + "sim/status", veer::QoS{}.transient_local().keep_last(1));
   // Outside a fleet /tf and /tf_static; in one, each robot's own tree on NAME/tf, as Nav2's
@@ -424,7 +427,41 @@ void Simulator::on_wall_tick() {
 
 void Simulator::publish_due(Robot& r, const veer::sim::StepEvents& events) {
   if (events.odometry) publish_odometry(r);
-  if (events.scan) publish_scan(r);
+  if (events.scan) {
+    publish_scan(r);
+    publish_moving_obstacles(r);
+  }
+}
+
+// The moving obstacles as they truly are, with each scan: every one's centre and velocity
+// (a central difference of its motion over 10 ms) in the map frame, and the radius of the
+// disc that holds it. What a perfect tracker would report (docs/simulator.md); the
+// controller can take it instead of its own (docs/dwa.md, moving_obstacles_topic).
+void Simulator::publish_moving_obstacles(Robot& r) {
+  const double t = r.sim->time();
+  veer_msgs::msg::MovingObstacleArray array;
+  veer::set_header(array.header(), veer::Time{r.sim->time_ns()}, map_frame_);
+  const auto& movers = r.sim->world().dynamic_obstacles;
+  for (size_t i = 0; i < movers.size(); ++i) {
+    const auto& o = movers[i];
+    constexpr double h = 0.005;
+    const Eigen::Vector2d c = veer::sim::dynamic_obstacle_center(o, t);
+    const Eigen::Vector2d v = (veer::sim::dynamic_obstacle_center(o, t + h) -
+                               veer::sim::dynamic_obstacle_center(o, std::max(0.0, t - h))) /
+                              (t + h - std::max(0.0, t - h));
+    veer_msgs::msg::MovingObstacle m;
+    m.id(static_cast<uint32_t>(i));
+    m.position().x(c.x());
+    m.position().y(c.y());
+    m.velocity().x(v.x());
+    m.velocity().y(v.y());
+    m.radius(o.shape == veer::sim::DynamicObstacle::Shape::Circle
+                 ? o.radius
+                 : 0.5 * std::hypot(o.width, o.height));
+    m.hits(1);
+    array.obstacles().push_back(m);
+  }
+  r.moving_pub->publish(array);
 }
 
 void Simulator::publish_clock() {

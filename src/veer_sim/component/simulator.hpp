@@ -43,6 +43,7 @@
 #include <nav_msgs/msg/odometry.hpp>
 #include <rosgraph_msgs/msg/clock.hpp>
 #include <sensor_msgs/msg/laser_scan.hpp>
+#include <veer_msgs/msg/moving_obstacle_array.hpp>
 #include <veer_msgs/msg/navigation_status.hpp>
 #include <veer_msgs/msg/simulation_status.hpp>
 #include <visualization_msgs/msg/marker_array.hpp>
@@ -99,6 +100,7 @@ class Simulator : public veer::Component {
     std::shared_ptr<veer::Publisher<nav_msgs::msg::Odometry>> odom_pub, truth_pub;
     std::shared_ptr<veer::Publisher<sensor_msgs::msg::LaserScan>> scan_pub;
     std::shared_ptr<veer::Publisher<visualization_msgs::msg::MarkerArray>> obstacles_pub;
+    std::shared_ptr<veer::Publisher<veer_msgs::msg::MovingObstacleArray>> moving_pub;
     std::shared_ptr<veer::Publisher<veer_msgs::msg::SimulationStatus>> status_pub;
     std::shared_ptr<veer::Publisher<nav_msgs::msg::OccupancyGrid>> map_pub;
     std::unique_ptr<veer::TransformBroadcaster> tf;
@@ -127,6 +129,7 @@ class Simulator : public veer::Component {
   void publish_scan(Robot& r);
   void publish_static_transforms(Robot& r);
   void publish_obstacles(Robot& r);
+  void publish_moving_obstacles(Robot& r);
   void publish_status(Robot& r);
   void publish_map(Robot& r);
   void on_wall_tick();

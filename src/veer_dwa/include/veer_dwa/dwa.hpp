@@ -75,6 +75,14 @@ struct DwaConfig {
   /// that leaves nothing, the robot evades: the arc that meets the mover latest.
   double moving_safety_time{1.5};
   double moving_margin{0.0};  ///< m, added to every mover's radius in the checks
+  /// With prediction: an arc is admissible only if the robot, having driven it for
+  /// reaction_time (at least a control period), can go on in a way that keeps clear of every
+  /// predicted mover and static obstacle for prediction_time: holding the arc, braking along
+  /// its curve to a standstill (and standing), or speeding up to max_v (min_v backwards)
+  /// with its w held (an inevitable-collision-state check over those three continuations). The arc whose
+  /// continuations all collide latest is the evasion when none is admissible. Off: the
+  /// older rule (moving_safety_time, arcs clear of movers preferred).
+  bool moving_continuations{true};
   // Moving obstacles: their predicted positions enter dist in space-time.
   bool predict_moving_obstacles{false};
 
@@ -126,6 +134,12 @@ struct Candidate {
   /// Admissible, but set aside (and counted inadmissible) because other admissible arcs meet
   /// no mover within prediction_time.
   bool deferred{false};
+  /// With moving_continuations: the latest first collision (with a predicted mover or a
+  /// static obstacle) over the arc's continuations (+inf: one keeps clear for
+  /// prediction_time), and which one that is.
+  double escape_time{std::numeric_limits<double>::infinity()};
+  enum class Continuation : uint8_t { kHold, kBrake, kSpeedUp };
+  Continuation continuation{Continuation::kHold};
   double score{0.0};              ///< G, normalized; 0 when inadmissible
   Pose2 end;                      ///< the last pose before any collision
 };
@@ -185,6 +199,13 @@ class Dwa {
   DwaResult search(const Pose2& pose, double v0, double w0, const Eigen::Vector2d& target,
                    const Distance& distance, bool shortcut, const std::vector<MovingObstacle>& moving,
                    std::optional<double> max_v_now, std::vector<Candidate>* all) const;
+
+  /// With moving_continuations: the candidate's escape_time and continuation, from the
+  /// robot at `pose`; the held arc is free of static obstacles until t_static (+inf: over
+  /// prediction_time).
+  template <class Distance>
+  void escape(Candidate& cand, const Pose2& pose, const Distance& distance,
+              const std::vector<MovingObstacle>& moving, double t_static) const;
 
   DwaConfig config_;
   FootprintDiscs discs_;
