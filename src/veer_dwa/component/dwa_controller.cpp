@@ -178,6 +178,10 @@ class DwaController : public veer::Component {
         "moving_continuations", c.moving_continuations,
         "With prediction: an arc is admissible only if holding, braking or speeding up along it "
         "keeps clear of the movers for prediction_time.");
+    c.moving_growth = p.declare<double>(
+        "moving_growth", c.moving_growth,
+        "With prediction: each mover's radius also grows by this times the time ahead (m/s).",
+        FloatingPointRange{0.0, 10.0});
     c.moving_margin = p.declare<double>(
         "moving_margin", c.moving_margin,
         "With prediction: added to each mover's radius when arcs are checked against it (m).",
@@ -349,7 +353,7 @@ class DwaController : public veer::Component {
         return on_static_map({q.x(), q.y()});
       };
     }
-    tracker_->update(t, points, is_static);
+    tracker_->update(t, points, is_static, returns_origin_);
     tracks_frame_ = frame;
     tracks_time_ = t;
     publish_tracks(m.header().stamp().sec(), m.header().stamp().nanosec());
@@ -368,6 +372,7 @@ class DwaController : public veer::Component {
       return false;  // the stop on a missing pose says why
     }
     returns_frame_ = view->frame_id();
+    returns_origin_ = laser.transform.translation().head<2>();
     returns_.clear();
     for (size_t i = 0; i < m.ranges().size(); ++i) {
       const float r = m.ranges()[i];
@@ -884,6 +889,7 @@ class DwaController : public veer::Component {
     }
   }
 
+  Eigen::Vector2d returns_origin_{0.0, 0.0};  // where the laser was, in returns_frame_
   std::string movers_topic_;
   std::optional<veer_msgs::msg::MovingObstacleArray> movers_msg_;
   std::shared_ptr<veer::Subscription<veer_msgs::msg::MovingObstacleArray>> movers_sub_;

@@ -88,6 +88,8 @@ void DwaConfig::validate() const {
           "must not be negative");
   require(std::isfinite(moving_margin) && moving_margin >= 0.0, "moving_margin",
           "must not be negative");
+  require(std::isfinite(moving_growth) && moving_growth >= 0.0, "moving_growth",
+          "must not be negative");
   require(std::isfinite(moving_safety_time) && moving_safety_time >= 0.0, "moving_safety_time",
           "must not be negative");
 }
@@ -378,7 +380,7 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
               const Eigen::Vector2d& o = discs_.centres[i];
               const double dx = x + ch * o.x() - sh * o.y() - p.x();
               const double dy = y + sh * o.x() + ch * o.y() - p.y();
-              hit_mover = std::hypot(dx, dy) <= discs_.radii[i] + m.radius + c.moving_margin;
+              hit_mover = std::hypot(dx, dy) <= discs_.radii[i] + m.radius + c.moving_margin + c.moving_growth * t;
             }
             if (hit_mover) break;
           }
@@ -576,7 +578,7 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
       if (tau > t_static) return true;
       for (const MovingObstacle& m : moving) {
         const Eigen::Vector2d p = m.position + m.velocity * t;
-        if (std::hypot(dx - p.x(), dy - p.y()) <= discs_.radii[i] + m.radius + c.moving_margin) {
+        if (std::hypot(dx - p.x(), dy - p.y()) <= discs_.radii[i] + m.radius + c.moving_margin + c.moving_growth * t) {
           return true;
         }
       }
@@ -636,7 +638,7 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
       if (distance(dx, dy) - discs_.radii[i] <= 0.0) speed_up = t;
       for (const MovingObstacle& m : moving) {
         const Eigen::Vector2d p = m.position + m.velocity * t;
-        if (std::hypot(dx - p.x(), dy - p.y()) <= discs_.radii[i] + m.radius + c.moving_margin) {
+        if (std::hypot(dx - p.x(), dy - p.y()) <= discs_.radii[i] + m.radius + c.moving_margin + c.moving_growth * t) {
           speed_up = t;
         }
       }

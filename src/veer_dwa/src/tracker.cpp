@@ -44,7 +44,7 @@ std::vector<Cluster> cluster_points(const std::vector<Eigen::Vector2d>& points, 
     double r = 0.0;
     for (size_t i = begin; i < end; ++i) r = std::max(r, (points[i] - c).norm());
     if (r > max_radius) return;
-    out.push_back({c, r, n});
+    out.push_back({c, r, n, begin});
   };
   for (size_t i = 1; i <= points.size(); ++i) {
     if (i == points.size() || (points[i] - points[i - 1]).norm() > gap) {
@@ -55,10 +55,34 @@ std::vector<Cluster> cluster_points(const std::vector<Eigen::Vector2d>& points, 
   return out;
 }
 
+Cluster behind_the_visible_side(const Cluster& cluster, const std::vector<Eigen::Vector2d>& points,
+                                const Eigen::Vector2d& sensor) {
+  const Eigen::Vector2d ray = cluster.centroid - sensor;
+  const double range = ray.norm();
+  if (!(range > 1e-6) || cluster.points < 2) return cluster;
+  const Eigen::Vector2d along = ray / range, across(-along.y(), along.x());
+  const size_t end = std::min(points.size(), cluster.first + static_cast<size_t>(cluster.points));
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (size_t i = cluster.first; i < end; ++i) {
+    const double s = (points[i] - cluster.centroid).dot(across);
+    lo = std::min(lo, s);
+    hi = std::max(hi, s);
+  }
+  const double half_width = 0.5 * (hi - lo);
+  Cluster out = cluster;
+  out.centroid = cluster.centroid + along * (2.0 / M_PI) * half_width;
+  out.radius = half_width;
+  for (size_t i = cluster.first; i < end; ++i) {
+    out.radius = std::max(out.radius, (points[i] - out.centroid).norm());
+  }
+  return out;
+}
+
 Tracker::Tracker(TrackerConfig config) : config_((config.validate(), config)) {}
 
 void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
-                     const std::function<bool(const Eigen::Vector2d&)>& is_static) {
+                     const std::function<bool(const Eigen::Vector2d&)>& is_static,
+                     const std::optional<Eigen::Vector2d>& sensor) {
   const double dt = started_ ? std::max(0.0, t - last_t_) : 0.0;
   started_ = true;
   last_t_ = t;
@@ -96,6 +120,10 @@ void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
                                     return on_map * 2 > samples || is_static(c.centroid);
                                   }),
                    clusters.end());
+  }
+
+  if (sensor) {
+    for (Cluster& c : clusters) c = behind_the_visible_side(c, points, *sensor);
   }
 
   // Greedy nearest-neighbour association within the gate, closest pairs first.

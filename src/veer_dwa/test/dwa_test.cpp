@@ -545,6 +545,7 @@ TEST(Dwa, StandingInAMoversWayIsSafeOnlyWhileTheRobotCanStillLeave) {
   // disc is 2 m off, and no longer when it is 0.9 m off: then the robot evades.
   DwaConfig c = paper_config();
   c.predict_moving_obstacles = true;
+  c.moving_continuations = true;
   TestMap map(200, 200, 0.05, -5.0, -5.0);
   const DistanceField field(map.view(), 4.0);
   const auto standing = [](const std::vector<Candidate>& all) {
@@ -621,6 +622,7 @@ TEST(Dwa, ItWaitsBeforeACrossingLaneAndNotInIt) {
   // just as the disc does. It must not be there then, and must cross once the disc has gone.
   DwaConfig c = paper_config();
   c.predict_moving_obstacles = true;
+  c.moving_continuations = true;
   // (The check is exact, so the robot passes as close as the margin lets it: the kinematics
   // here are stepped, the check's curves are not; a margin of 5 cm covers that.)
   c.moving_margin = 0.05;
@@ -635,6 +637,7 @@ TEST(Dwa, ItGetsOutOfAMoversWayFromAStandstill) {
   // drive out of the lane before the disc arrives, although its target lies in the lane.
   DwaConfig c = paper_config();
   c.predict_moving_obstacles = true;
+  c.moving_continuations = true;
   // Its target is just ahead, inside the lane, so that nothing but the mover makes it go.
   c.moving_margin = 0.05;
   const std::vector<MovingObstacle> coming{{{0.0, 2.2}, {0.0, -0.35}, 0.25}};

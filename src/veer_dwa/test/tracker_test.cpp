@@ -81,6 +81,28 @@ TEST(Tracker, TwoCrossingMoversKeepTheirTracksAndLostOnesExpire) {
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
+TEST(Tracker, PlacesADiscsCentreBehindTheSideTheLaserSees) {
+  // A 0.3 m disc 2.5 m from the laser: the centroid of its visible half lies about 2r/pi
+  // (0.19 m) in front of its centre; moved back, the centre is within a few cm.
+  std::mt19937 rng(7);
+  const Eigen::Vector2d centre(2.0, 1.5);
+  const auto pts = disc_points(centre, 0.3, rng, 0.005);
+  const auto clusters = cluster_points(pts, 0.15, 3, 0.6);
+  ASSERT_EQ(clusters.size(), 1u);
+  EXPECT_GT((clusters[0].centroid - centre).norm(), 0.15) << "the test sees no bias";
+  const Cluster c = behind_the_visible_side(clusters[0], pts, {0.0, 0.0});
+  EXPECT_LT((c.centroid - centre).norm(), 0.04) << c.centroid.transpose();
+  EXPECT_NEAR(c.radius, 0.3, 0.05);
+  for (const auto& p : pts) EXPECT_LE((p - c.centroid).norm(), c.radius + 1e-12);
+  // And the tracker does the same when told where the laser is.
+  Tracker tracker(TrackerConfig{});
+  for (int k = 0; k <= 25; ++k) {
+    tracker.update(k * 0.04, disc_points(centre, 0.3, rng, 0.005), {}, Eigen::Vector2d(0.0, 0.0));
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_LT((tracker.tracks()[0].position - centre).norm(), 0.04);
+}
+
 TEST(TrackerConfig, RejectsBadValues) {
   TrackerConfig c;
   c.gate = 0.0;

@@ -75,14 +75,17 @@ struct DwaConfig {
   /// that leaves nothing, the robot evades: the arc that meets the mover latest.
   double moving_safety_time{1.5};
   double moving_margin{0.0};  ///< m, added to every mover's radius in the checks
+  /// m/s: and this times the prediction's time ahead (its velocity's uncertainty).
+  double moving_growth{0.0};
   /// With prediction: an arc is admissible only if the robot, having driven it for
   /// reaction_time (at least a control period), can go on in a way that keeps clear of every
   /// predicted mover and static obstacle for prediction_time: holding the arc, braking along
   /// its curve to a standstill (and standing), or speeding up to max_v (min_v backwards)
   /// with its w held (an inevitable-collision-state check over those three continuations). The arc whose
-  /// continuations all collide latest is the evasion when none is admissible. Off: the
-  /// older rule (moving_safety_time, arcs clear of movers preferred).
-  bool moving_continuations{true};
+  /// continuations all collide latest is the evasion when none is admissible. Off (the
+  /// default): the older rule (moving_safety_time, arcs clear of movers preferred); on, paper
+  /// case 3 collides (docs/dwa.md).
+  bool moving_continuations{false};
   // Moving obstacles: their predicted positions enter dist in space-time.
   bool predict_moving_obstacles{false};
 

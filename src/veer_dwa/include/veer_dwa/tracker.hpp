@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,7 +32,15 @@ struct Cluster {
   Eigen::Vector2d centroid{0.0, 0.0};
   double radius{0.0};
   int points{0};
+  size_t first{0};  ///< index of its first point in the input
 };
+
+/// A laser sees only the near side of an object: the centroid of a disc's visible half lies
+/// 2r/pi in front of its centre. The cluster's centre moved that far away from `sensor`, with
+/// r half the cluster's width across the line of sight, and its radius grown to hold the
+/// points from there (and at least r). `points` are those the cluster was cut from.
+Cluster behind_the_visible_side(const Cluster& cluster, const std::vector<Eigen::Vector2d>& points,
+                                const Eigen::Vector2d& sensor);
 
 /// Cuts points (in scan order, NaN-free) into clusters at gaps wider than `gap`, keeps those
 /// of at least `min_points` and radius at most `max_radius`.
@@ -58,8 +67,11 @@ class Tracker {
   /// One scan's points at time `t` (seconds, increasing), all in one fixed frame (odom).
   /// `is_static`, when given, says whether a point lies on the static map; clusters whose
   /// points mostly do are not tracked.
+  /// `sensor`, when given, is where the laser was (in the same frame): each cluster's centre
+  /// is then placed behind its visible side (behind_the_visible_side).
   void update(double t, const std::vector<Eigen::Vector2d>& points,
-              const std::function<bool(const Eigen::Vector2d&)>& is_static = {});
+              const std::function<bool(const Eigen::Vector2d&)>& is_static = {},
+              const std::optional<Eigen::Vector2d>& sensor = std::nullopt);
 
   /// Every live track.
   const std::vector<Track>& tracks() const { return tracks_; }
