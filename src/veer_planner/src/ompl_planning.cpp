@@ -197,6 +197,13 @@ OmplOutcome plan_with_ompl(const std::string& name, const CostmapSpace& space,
   problem->setStartAndGoalStates(from, to);
   problem->setOptimizationObjective(setting.objective);
   ob::PlannerPtr planner = it->second(setting.si);
+  // OMPL 1.5's LazyPRM (and LazyPRMstar) frees the states of its roadmap in clear() only, not in
+  // its destructor (ompl/ompl#833): each plan's roadmap leaked. Every planner is cleared before
+  // it goes (the solution path holds copies of its states).
+  struct ClearAtExit {
+    ob::Planner& planner;
+    ~ClearAtExit() { planner.clear(); }
+  } clear_at_exit{*planner};
   planner->setProblemDefinition(problem);
   planner->setup();
   const ob::PlannerStatus status = planner->solve(until(deadline));
