@@ -13,8 +13,12 @@ Container::Container(std::shared_ptr<Context> context) : context_(std::move(cont
 }
 
 Container::~Container() {
-  // Instances before libraries: loader_ is destroyed after components_ is cleared.
+  // Instances before libraries: loader_ is destroyed after components_ is cleared. So is the
+  // work they left queued on the executor (Executor::discard_tasks): destroyed after the
+  // libraries, it ran code that was no longer mapped (found by ASan: a SEGV in ~Context at the
+  // end of a `veer launch` process).
   while (!components_.empty()) components_.pop_back();
+  context_->executor().discard_tasks();
 }
 
 Component& Container::load(const ComponentSpec& spec) {

@@ -149,6 +149,15 @@ void Executor::shutdown() {
 
 void Executor::reset() { shutdown_.store(false); }
 
+void Executor::discard_tasks() {
+  std::deque<std::function<void()>> discarded;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    discarded.swap(tasks_);
+  }
+  // Destroyed here, outside the lock.
+}
+
 void Executor::install_signal_handlers() {
   if (g_handlers_installed.exchange(true)) return;
   std::signal(SIGINT, on_signal);

@@ -135,6 +135,32 @@ TEST(Container, TwoComponentsTalkIntraProcess) {
   EXPECT_EQ(heard[2], "hi: 3");
 }
 
+// A message for a component that the container's end leaves undelivered: the queued delivery
+// holds a weak_ptr to the component's subscription, made in the component's library. It has to
+// go before the library does (the context, and its executor, outlive the container).
+TEST(Container, WorkLeftQueuedGoesBeforeTheLibraries) {
+  FakePrefix prefix;
+  auto ctx = no_dds();
+  {
+    Container container(ctx);
+    container.loader().load_library(
+        (prefix.root / "lib" / fs::path(VEER_DEMO_COMPONENTS_LIB).filename()).string());
+    container.load(make_spec("", "veer_demo::Listener", "listener"));
+    NodeOptions options;
+    options.name = "sender";
+    options.parameter_services = false;
+    Node sender(ctx, options);
+    auto pub = sender.create_publisher<std_msgs::msg::String>("chatter", qos::default_profile());
+    std_msgs::msg::String message;
+    message.data("never delivered");
+    pub->publish(message);
+  }
+  // Before Container::~Container discarded it, the delivery was still queued here, and
+  // destroying it called into the unloaded library (a SEGV under ASan).
+  EXPECT_EQ(ctx->executor().spin_until_idle(), 0u);
+  ctx.reset();
+}
+
 TEST(Container, UnknownWrongTypedOrOutOfRangeParametersStopTheStart) {
   FakePrefix prefix;
   auto ctx = no_dds();

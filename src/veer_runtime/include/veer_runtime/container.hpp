@@ -28,7 +28,8 @@ struct ComponentSpec {
 class Container {
  public:
   explicit Container(std::shared_ptr<Context> context);
-  /// Components go first, then the libraries they came from.
+  /// Components go first, then the work they left queued on the executor, then the libraries
+  /// they came from.
   ~Container();
   Container(const Container&) = delete;
   Container& operator=(const Container&) = delete;

@@ -47,6 +47,11 @@ class Executor {
   bool is_shut_down() const { return shutdown_.load(); }
   /// Clears a previous shutdown so the executor can spin again.
   void reset();
+  /// Destroys every queued task without running it. A Container calls it once its components
+  /// are gone and before it unloads their libraries: a queued delivery holds a weak_ptr to a
+  /// component's subscription, whose control block's code is in the component's library
+  /// (std::make_shared in node.hpp). Work queued for other components goes too.
+  void discard_tasks();
 
   /// Wakes a waiting spin (a sim clock calls this when time moves).
   void notify();
