@@ -357,6 +357,24 @@ static const type_entry *find_type(const char *ros_name) {
   exit(1);
 }
 
+/* What the probe allocates for its topics (descriptor copies, names): kept until the
+ * participant is deleted, then freed (free_owned), so that LeakSanitizer sees no leak. */
+static void *g_owned[64];
+static size_t g_nowned;
+
+static void *owned(void *p) {
+  if (p == NULL || g_nowned == sizeof g_owned / sizeof g_owned[0]) {
+    fprintf(stderr, "veer_cyclone_probe: out of memory or too many topics\n");
+    exit(1);
+  }
+  g_owned[g_nowned++] = p;
+  return p;
+}
+
+static void free_owned(void) {
+  while (g_nowned > 0) free(g_owned[--g_nowned]);
+}
+
 /* pkg/msg/Name (or pkg/srv/Name_Request) -> pkg::msg::dds_::Name_ */
 static char *dds_type_name(const char *ros_name) {
   char pkg[128], sub[16], name[128];
@@ -364,7 +382,7 @@ static char *dds_type_name(const char *ros_name) {
     fprintf(stderr, "veer_cyclone_probe: bad type name '%s'\n", ros_name);
     exit(1);
   }
-  char *out = malloc(strlen(ros_name) + 16);
+  char *out = owned(malloc(strlen(ros_name) + 16));
   sprintf(out, "%s::%s::dds_::%s_", pkg, sub, name);
   return out;
 }
@@ -372,7 +390,7 @@ static char *dds_type_name(const char *ros_name) {
 /* The idlc descriptor under the ROS 2 DDS type name. */
 static const dds_topic_descriptor_t *ros_descriptor(const dds_topic_descriptor_t *d,
                                                      const char *ros_name) {
-  dds_topic_descriptor_t *c = malloc(sizeof *c);
+  dds_topic_descriptor_t *c = owned(malloc(sizeof *c));
   memcpy(c, d, sizeof *c);
   const char *name = dds_type_name(ros_name);
   memcpy((char *)c + offsetof(dds_topic_descriptor_t, m_typename), &name, sizeof name);
@@ -430,7 +448,7 @@ static dds_time_t deadline_from_now(double s) { return dds_time() + (dds_duratio
 
 /* /cmd_vel -> rt/cmd_vel */
 static char *rt_name(const char *topic) {
-  char *out = malloc(strlen(topic) + 4);
+  char *out = owned(malloc(strlen(topic) + 4));
   sprintf(out, "rt%s%s", topic[0] == '/' ? "" : "/", topic);
   return out;
 }
@@ -858,5 +876,6 @@ int main(int argc, char **argv) {
     usage();
   }
   dds_delete(g_participant);
+  free_owned();
   return rc;
 }
