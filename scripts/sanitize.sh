@@ -57,9 +57,13 @@ if [ "$what" = all ] || [ "$what" = test ]; then
   # (StatisticsReaderImpl / StatisticsWriterImpl, inside libfastrtps.so.2.9), so every test that
   # deletes a DDS endpoint would abort on it (docs/sanitizers.md). ASan has no per-library
   # suppression for this check; VEER_SANITIZE_STRICT=1 keeps it on.
+  # fast_unwind_on_malloc=0: the slow unwinder records an allocation's whole stack, also through
+  # libraries built without frame pointers (libfastrtps, libcrypto, libompl), where the fast one
+  # stops; scripts/lsan.supp's PKIDH::begin_handshake_reply entry needs it (docs/sanitizers.md
+  # has what it costs).
   local_mismatch=0
   if [ "${VEER_SANITIZE_STRICT:-0}" = 1 ]; then local_mismatch=1; fi
-  export ASAN_OPTIONS="halt_on_error=1:abort_on_error=0:exitcode=86:detect_leaks=1:new_delete_type_mismatch=$local_mismatch:check_initialization_order=1:log_path=$REPORTS/asan"
+  export ASAN_OPTIONS="halt_on_error=1:abort_on_error=0:exitcode=86:detect_leaks=1:new_delete_type_mismatch=$local_mismatch:check_initialization_order=1:fast_unwind_on_malloc=0:log_path=$REPORTS/asan"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87:log_path=$REPORTS/ubsan"
   export LSAN_OPTIONS="suppressions=$VEER_ROOT/scripts/lsan.supp:print_suppressions=0"
   select=()
