@@ -269,6 +269,23 @@ class NavigationStackTest(ScenarioBase):
         # It stepped aside for the box: off the line y = 3 by more than the box's half width.
         self.assertGreater(max(abs(float(row["y"]) - 3.0) for row in rows), 0.25)
 
+    def test_the_simulators_true_movers_drive_the_prediction(self):
+        # moving_07: a disc comes out from behind a post onto the robot's line. With the
+        # simulator's true movers on sim/moving_obstacles (moving_obstacles_topic) and the
+        # continuations, the robot waits for it and reaches the goal; the movers it predicts
+        # are the simulator's (dwa/tracks is the tracker's and not used).
+        params = os.path.join(self.tmp.name, "oracle.yaml")
+        with open(params, "w") as f:
+            f.write("dwa_controller:\n  ros__parameters:\n    predict_moving_obstacles: true\n"
+                    "    moving_continuations: true\n"
+                    "    moving_obstacles_topic: /sim/moving_obstacles\n")
+        proc, r, _ = self.run_world(os.path.join(HERE, "moving", "moving_07.yaml"), "--stack", NAV,
+                                    "--params", os.path.join(REPO, "params", "robot_paper.yaml"),
+                                    params, timeout=300)
+        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
+        self.assertEqual(r["collisions"], 0)
+        self.assertNotIn("old: none are predicted", proc.stderr)
+
     def test_paper_case_3_static_and_moving_obstacles_succeeds(self):
         proc, r, _ = self.paper_case(3)
         self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
