@@ -62,6 +62,19 @@ struct BruteForceDistance {
   }
 };
 
+// Whether a footprint disc of radius `r` at (x, y) meets a mover's predicted disc (grown by
+// moving_margin and moving_growth t) at time t ahead.
+bool meets_mover(const std::vector<MovingObstacle>& moving, double x, double y, double r,
+                 double t, const DwaConfig& c) {
+  for (const MovingObstacle& m : moving) {
+    const Eigen::Vector2d p = m.position + m.velocity * t;
+    if (std::hypot(x - p.x(), y - p.y()) <= r + m.radius + c.moving_margin + c.moving_growth * t) {
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 void DwaConfig::validate() const {
@@ -374,15 +387,10 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
         }
         if (!hit && predict && t <= c.prediction_time && !met_mover) {
           bool hit_mover = false;
-          for (const MovingObstacle& m : moving) {
-            const Eigen::Vector2d p = m.position + m.velocity * t;
-            for (size_t i = 0; i < n_discs && !hit_mover; ++i) {
-              const Eigen::Vector2d& o = discs_.centres[i];
-              const double dx = x + ch * o.x() - sh * o.y() - p.x();
-              const double dy = y + sh * o.x() + ch * o.y() - p.y();
-              hit_mover = std::hypot(dx, dy) <= discs_.radii[i] + m.radius + c.moving_margin + c.moving_growth * t;
-            }
-            if (hit_mover) break;
+          for (size_t i = 0; i < n_discs && !hit_mover; ++i) {
+            const Eigen::Vector2d& o = discs_.centres[i];
+            hit_mover = meets_mover(moving, x + ch * o.x() - sh * o.y(), y + sh * o.x() + ch * o.y(),
+                                    discs_.radii[i], t, c);
           }
           if (hit_mover) {
             cand.mover_collision_time = t;
@@ -571,16 +579,12 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
       x = pose.x + v * tau * c0;
       y = pose.y + v * tau * s0;
     }
+    if (tau > t_static) return true;
     for (size_t i = 0; i < discs_.centres.size(); ++i) {
       const Eigen::Vector2d& o = discs_.centres[i];
-      const double dx = x + ch * o.x() - sh * o.y();
-      const double dy = y + sh * o.x() + ch * o.y();
-      if (tau > t_static) return true;
-      for (const MovingObstacle& m : moving) {
-        const Eigen::Vector2d p = m.position + m.velocity * t;
-        if (std::hypot(dx - p.x(), dy - p.y()) <= discs_.radii[i] + m.radius + c.moving_margin + c.moving_growth * t) {
-          return true;
-        }
+      if (meets_mover(moving, x + ch * o.x() - sh * o.y(), y + sh * o.x() + ch * o.y(),
+                      discs_.radii[i], t, c)) {
+        return true;
       }
     }
     return false;
@@ -635,12 +639,9 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
       const Eigen::Vector2d& o = discs_.centres[i];
       const double dx = x + ch * o.x() - sh * o.y();
       const double dy = y + sh * o.x() + ch * o.y();
-      if (distance(dx, dy) - discs_.radii[i] <= 0.0) speed_up = t;
-      for (const MovingObstacle& m : moving) {
-        const Eigen::Vector2d p = m.position + m.velocity * t;
-        if (std::hypot(dx - p.x(), dy - p.y()) <= discs_.radii[i] + m.radius + c.moving_margin + c.moving_growth * t) {
-          speed_up = t;
-        }
+      if (distance(dx, dy) - discs_.radii[i] <= 0.0 ||
+          meets_mover(moving, dx, dy, discs_.radii[i], t, c)) {
+        speed_up = t;
       }
     }
   }
