@@ -62,6 +62,14 @@ struct BruteForceDistance {
   }
 };
 
+// Where base_link is on the arc (v, w) from `pose` when its heading has turned to (ch, sh)
+// after t seconds (radius v / w when turning; c0, s0 the heading at the start).
+Eigen::Vector2d arc_point(const Pose2& pose, double v, double radius, bool turning, double t,
+                          double ch, double sh, double c0, double s0) {
+  if (turning) return {pose.x + radius * (sh - s0), pose.y - radius * (ch - c0)};
+  return {pose.x + v * t * c0, pose.y + v * t * s0};
+}
+
 // Whether a footprint disc of radius `r` at (x, y) meets a mover's predicted disc (grown by
 // moving_margin and moving_growth t) at time t ahead.
 bool meets_mover(const std::vector<MovingObstacle>& moving, double x, double y, double r,
@@ -356,14 +364,8 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
         const double t = k * c.sim_dt;
         const double ch = c0 * rot_c[k] - s0 * rot_s[k];
         const double sh = s0 * rot_c[k] + c0 * rot_s[k];
-        double x, y;
-        if (turning) {
-          x = pose.x + radius * (sh - s0);
-          y = pose.y - radius * (ch - c0);
-        } else {
-          x = pose.x + v * t * c0;
-          y = pose.y + v * t * s0;
-        }
+        const Eigen::Vector2d at = arc_point(pose, v, radius, turning, t, ch, sh, c0, s0);
+        const double x = at.x(), y = at.y();
         if (shortcut && n_discs > 1) {
           const double s_all = distance(x, y) - discs_.reach;
           if (s_all > slack && distance.on_grid(x, y)) {
@@ -569,17 +571,11 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
   const double a_down = driving ? c.dec_v : c.acc_w;
   const double delay = std::max(c.control_period, c.reaction_time);
   const auto collides_at = [&](double t, double tau) {
+    if (tau > t_static) return true;
     const double th = pose.yaw + w * tau;
     const double ch = std::cos(th), sh = std::sin(th);
-    double x, y;
-    if (turning) {
-      x = pose.x + radius * (sh - s0);
-      y = pose.y - radius * (ch - c0);
-    } else {
-      x = pose.x + v * tau * c0;
-      y = pose.y + v * tau * s0;
-    }
-    if (tau > t_static) return true;
+    const Eigen::Vector2d at = arc_point(pose, v, radius, turning, tau, ch, sh, c0, s0);
+    const double x = at.x(), y = at.y();
     for (size_t i = 0; i < discs_.centres.size(); ++i) {
       const Eigen::Vector2d& o = discs_.centres[i];
       if (meets_mover(moving, x + ch * o.x() - sh * o.y(), y + sh * o.x() + ch * o.y(),
@@ -590,22 +586,18 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
     return false;
   };
   const int steps = static_cast<int>(std::floor(c.prediction_time / c.sim_dt + 1e-9));
-  // The first contact of braking, +inf when it keeps clear for prediction_time.
-  const auto first_contact = [&](auto tau_of) {
-    for (int k = 1; k <= steps; ++k) {
-      const double t = k * c.sim_dt;
-      if (collides_at(t, tau_of(t))) return t;
-    }
-    return kInf;
-  };
   cand.escape_time = std::min(cand.mover_collision_time, t_static);
   cand.continuation = Candidate::Continuation::kHold;
   if (u0 > 1e-9) {  // (standing still, braking and holding are the same)
-    const double brake = first_contact([&](double t) {
-      if (t <= delay) return t;
-      const double s = t - delay, stop = u0 / a_down;
-      return delay + (s < stop ? s - a_down * s * s / (2.0 * u0) : 0.5 * u0 / a_down);
-    });
+    // Braking's first contact, +inf when it keeps clear for prediction_time.
+    double brake = kInf;
+    for (int k = 1; k <= steps && !std::isfinite(brake); ++k) {
+      const double t = k * c.sim_dt, s = t - delay, stop = u0 / a_down;
+      const double tau = t <= delay ? t
+                                    : delay + (s < stop ? s - a_down * s * s / (2.0 * u0)
+                                                        : 0.5 * u0 / a_down);
+      if (collides_at(t, tau)) brake = t;
+    }
     if (brake > cand.escape_time) {
       cand.escape_time = brake;
       cand.continuation = Candidate::Continuation::kBrake;
