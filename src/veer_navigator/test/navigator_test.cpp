@@ -204,7 +204,14 @@ TEST(ControllerReport, InputStopsAreToldFromBlockedOnes) {
   EXPECT_EQ(kNoAdmissible.stop, ControllerStop::kBlocked);
   EXPECT_EQ(veer::nav::classify_controller_cycle(
                 861, 0, "evading a moving obstacle predicted to meet every arc within 1.5 s").stop,
-            ControllerStop::kBlocked);
+            ControllerStop::kEvading);
+  EXPECT_EQ(veer::nav::classify_controller_cycle(
+                861, 0, "evading a moving obstacle: every arc of the window, held, braked or "
+                        "sped up, meets it or an obstacle within 4.000000 s").stop,
+            ControllerStop::kEvading);
+  EXPECT_EQ(veer::nav::classify_controller_cycle(861, 3, "evading a moving obstacle").stop,
+            ControllerStop::kOther)
+      << "with admissible arcs the controller is not evading";
   EXPECT_EQ(veer::nav::classify_controller_cycle(
                 1, 0, "turning to the goal's heading would touch an obstacle").stop,
             ControllerStop::kBlocked);
@@ -212,6 +219,36 @@ TEST(ControllerReport, InputStopsAreToldFromBlockedOnes) {
   EXPECT_EQ(veer::nav::classify_controller_cycle(0, 0, "").stop, ControllerStop::kNone)
       << "a turn in place towards the goal's heading";
   EXPECT_EQ(veer::nav::classify_controller_cycle(861, 3, "something").stop, ControllerStop::kOther);
+}
+
+TEST(Navigator, AControllerEvadingAMoverRunsNoRecoveryButTheProgressCheckHolds) {
+  NavigatorConfig c;
+  c.controller_patience = 1.0;
+  c.progress_time = 6.0;
+  Navigator nav(c);
+  nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
+  nav.on_plan(0.0);
+  const ControllerReport evading = veer::nav::classify_controller_cycle(
+      861, 0, "evading a moving obstacle: every arc of the window, held, braked or sped up, "
+              "meets it or an obstacle within 4.000000 s");
+  // Four times the patience, waiting for a mover to pass: no recovery (a turn on the spot or
+  // backing up, blind to the movers, would undo the evasion), and the reason says why.
+  double t = 0.0;
+  for (; t < 4.0; t += 0.05) {
+    nav.on_controller_cycle(evading, t);
+    nav.step(t, Pose2D{0.02 * t, 0, 0}, kFree);
+    ASSERT_EQ(nav.state(), State::kControlling) << "at " << t << " s: " << nav.reason();
+  }
+  EXPECT_EQ(nav.reason(), "controller: " + evading.reason);
+  EXPECT_EQ(nav.recoveries(), 0);
+  // An evasion that never ends is still no progress.
+  for (; t < 8.0 && nav.state() == State::kControlling; t += 0.05) {
+    nav.on_controller_cycle(evading, t);
+    nav.step(t, Pose2D{0.02 * t, 0, 0}, kFree);
+  }
+  EXPECT_EQ(nav.state(), State::kRecovering);
+  EXPECT_NE(nav.reason().find("no progress"), std::string::npos) << nav.reason();
+  EXPECT_GT(t, c.progress_time - 0.1);
 }
 
 TEST(Navigator, AControllerStoppedOnASensorFaultSaysWhyAndRunsNoRecovery) {

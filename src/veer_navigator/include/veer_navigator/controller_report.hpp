@@ -5,11 +5,17 @@
 // The convention, kept by veer_dwa's DwaController (src/veer_dwa/component/dwa_controller.cpp,
 // whose tests check it) without a field of its own in the message:
 //
+//   candidates > 0, admissible == 0,       kEvading: no arc keeps clear of a moving obstacle
+//     stop_reason "evading a moving ..."   and the controller drives the one that meets it
+//                                          latest: the robot is acting, not stuck, and a
+//                                          recovery (a turn on the spot, backing up) that
+//                                          does not see the movers would only undo it; the
+//                                          progress check still holds
 //   candidates > 0, admissible == 0        kBlocked: the window held no admissible velocity
-//                                          (stop_reason "no admissible velocity: ...",
-//                                          "evading a moving obstacle ...", or "turning to the
-//                                          goal's heading would touch an obstacle"): the robot
-//                                          may be stuck, recoveries may help
+//                                          (stop_reason "no admissible velocity: ...", or
+//                                          "turning to the goal's heading would touch an
+//                                          obstacle"): the robot may be stuck, recoveries may
+//                                          help
 //   candidates == 0, stop_reason not empty kInput: the controller stopped before its search,
 //                                          on an input that is missing, stale or invalid
 //                                          ("no odometry for 0.5 s", "odometry on '/odom' is
@@ -26,7 +32,7 @@
 
 namespace veer::nav {
 
-enum class ControllerStop { kNone, kInput, kBlocked, kOther };
+enum class ControllerStop { kNone, kInput, kEvading, kBlocked, kOther };
 
 struct ControllerReport {
   ControllerStop stop{ControllerStop::kNone};
@@ -37,6 +43,10 @@ struct ControllerReport {
 inline ControllerReport classify_controller_cycle(uint32_t candidates, uint32_t admissible,
                                                   const std::string& stop_reason) {
   if (candidates > 0 && admissible == 0) {
+    static const std::string kEvadingPrefix = "evading a moving obstacle";
+    if (stop_reason.compare(0, kEvadingPrefix.size(), kEvadingPrefix) == 0) {
+      return {ControllerStop::kEvading, stop_reason};
+    }
     return {ControllerStop::kBlocked,
             stop_reason.empty() ? std::string("no admissible velocity") : stop_reason};
   }
