@@ -286,6 +286,17 @@ class NavigationStackTest(ScenarioBase):
         self.assertEqual(r["collisions"], 0)
         self.assertNotIn("old: none are predicted", proc.stderr)
 
+    def test_the_moving_obstacles_preset_gets_past_a_mover_from_the_tracker(self):
+        # moving_07 again, with the tracker's movers and params/moving_obstacles.yaml
+        # (continuations, moving_growth, reversing): it succeeds on the four noise seeds
+        # measured, where prediction alone collides on all four (docs/results.md).
+        proc, r, _ = self.run_world(os.path.join(HERE, "moving", "moving_07.yaml"), "--stack", NAV,
+                                    "--params", os.path.join(REPO, "params", "robot_paper.yaml"),
+                                    os.path.join(REPO, "params", "moving_obstacles.yaml"),
+                                    timeout=300)
+        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
+        self.assertEqual(r["collisions"], 0)
+
     def test_paper_case_3_static_and_moving_obstacles_succeeds(self):
         proc, r, _ = self.paper_case(3)
         self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])

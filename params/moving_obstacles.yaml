@@ -1,0 +1,20 @@
+# Moving obstacles, with the paper robot: put after params/robot_paper.yaml.
+#   veer scenario suite tests/scenario/moving --out runs/moving \
+#     --params params/robot_paper.yaml params/moving_obstacles.yaml
+# The tracker's movers predicted with the continuations (docs/dwa.md): 77 % of the 24 moving
+# worlds over four noise seeds, against 53 % with prediction alone and 21 % for plain DWA
+# (docs/results.md). Not the paper robot's defaults: with it paper case 2 collides
+# (moving_growth widens the oncoming box until no arc keeps clear of it).
+dwa_controller:
+  ros__parameters:
+    predict_moving_obstacles: true
+    # An arc is admissible only if holding, braking or speeding up along it keeps clear of
+    # every mover for prediction_time.
+    moving_continuations: true
+    # Each tracked mover's disc grows 0.15 m per second ahead: the error of a tracked
+    # velocity (p90 0.2 m/s, docs/results.md).
+    moving_growth: 0.15
+    # Backing away at up to 0.2 m/s (the paper robot's reverse limit, params/robot_paper.yaml's
+    # simulator): the way out of a mover's line when nothing ahead keeps clear. Without it
+    # the same settings succeed in 68 %.
+    min_v: -0.2
