@@ -2,7 +2,7 @@
 #   veer scenario suite tests/scenario/moving --out runs/moving \
 #     --params params/robot_paper.yaml params/moving_obstacles.yaml
 # The tracker's movers predicted with the continuations (docs/dwa.md): 77 % of the 24 moving
-# worlds over four noise seeds, against 53 % with prediction alone and 21 % for plain DWA
+# worlds over four noise seeds, against 53 % with prediction alone and 21 % for plain DWA (seed 0)
 # (docs/results.md). Not the paper robot's defaults: with it paper case 2 collides
 # (moving_growth widens the oncoming box until no arc keeps clear of it).
 dwa_controller:

@@ -34,7 +34,8 @@
 // reads it so, veer_navigator/controller_report.hpp): a stop on a missing, stale or invalid
 // input (everything above, before the DWA search) has a stop_reason and candidates == 0; a
 // stop with no admissible velocity (the search's, or the final turn that would touch an
-// obstacle) has candidates > 0 and admissible == 0.
+// obstacle) has candidates > 0 and admissible == 0; an evasion is such a stop whose
+// stop_reason begins with veer::dwa::kEvadingReason.
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -536,11 +536,11 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
       r.w = r.best.w;
       r.evading = true;
       r.stop_reason =
-          continuations
-              ? "evading a moving obstacle: every arc of the window, held, braked or sped up, "
-                "meets it or an obstacle within " + std::to_string(c.prediction_time) + " s"
-              : "evading a moving obstacle predicted to meet every arc within " +
-                    std::to_string(c.moving_safety_time) + " s";
+          std::string(kEvadingReason) +
+          (continuations ? ": every arc of the window, held, braked or sped up, meets it or an "
+                           "obstacle within " + std::to_string(c.prediction_time) + " s"
+                         : " predicted to meet every arc within " +
+                               std::to_string(c.moving_safety_time) + " s");
     } else {
       // Brake at the limits, straight.
       r.v = v0 > 0.0 ? std::max(0.0, v0 - c.dec_v * c.control_period)

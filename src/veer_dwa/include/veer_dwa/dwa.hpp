@@ -147,13 +147,18 @@ struct Candidate {
   Pose2 end;                      ///< the last pose before any collision
 };
 
+/// How an evasion's stop_reason begins: the navigator tells an evasion from a blocked window
+/// by it (veer_navigator/controller_report.hpp), and runs no recovery during one.
+inline constexpr const char* kEvadingReason = "evading a moving obstacle";
+
 struct DwaResult {
   bool found{false};   ///< An admissible candidate exists.
   double v{0.0}, w{0.0};  ///< The command: the best candidate, or braking when none.
   int candidates{0};
   int admissible{0};
   Candidate best{};
-  std::string stop_reason;  ///< Why it brakes or evades, when it does.
+  /// Why it brakes or evades, when it does; an evasion's begins with kEvadingReason.
+  std::string stop_reason;
   bool evading{false};      ///< Nothing admissible; the command gets out of a mover's way.
 };
 

@@ -29,6 +29,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace veer::nav {
 
@@ -43,8 +44,9 @@ struct ControllerReport {
 inline ControllerReport classify_controller_cycle(uint32_t candidates, uint32_t admissible,
                                                   const std::string& stop_reason) {
   if (candidates > 0 && admissible == 0) {
-    static const std::string kEvadingPrefix = "evading a moving obstacle";
-    if (stop_reason.compare(0, kEvadingPrefix.size(), kEvadingPrefix) == 0) {
+    // veer_dwa's kEvadingReason (veer_dwa/dwa.hpp; this package does not depend on it).
+    constexpr std::string_view kEvading = "evading a moving obstacle";
+    if (std::string_view(stop_reason).substr(0, kEvading.size()) == kEvading) {
       return {ControllerStop::kEvading, stop_reason};
     }
     return {ControllerStop::kBlocked,
