@@ -241,6 +241,9 @@ class DwaController : public veer::Component {
         "Standard deviation of a cluster's centroid (m).", pos(100));
     tracker_config_.confirm_hits = static_cast<int>(p.declare<int64_t>(
         "tracker.confirm_hits", 3, "Updates before a track counts.", IntegerRange{1, 1000}));
+    tracker_config_.split_merged = p.declare<bool>(
+        "tracker.split_merged", tracker_config_.split_merged,
+        "Cut a cluster that two confirmed tracks share into one for each.");
     try {
       c.validate();
       tracker_ = std::make_unique<veer::dwa::Tracker>(tracker_config_);

@@ -122,6 +122,8 @@ void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
                    clusters.end());
   }
 
+  if (config_.split_merged) clusters = split_merged(clusters, points);
+
   if (sensor) {
     for (Cluster& c : clusters) c = behind_the_visible_side(c, points, *sensor);
   }
@@ -181,6 +183,84 @@ void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
                                [&](const Track& tr) { return t - tr.last_seen > config_.lifetime; }),
                 tracks_.end());
+}
+
+std::vector<Cluster> Tracker::split_merged(const std::vector<Cluster>& clusters,
+                                           const std::vector<Eigen::Vector2d>& points) const {
+  std::vector<Cluster> out;
+  out.reserve(clusters.size());
+  for (const Cluster& c : clusters) {
+    // The two confirmed tracks nearest the cluster whose predicted discs it touches.
+    int a = -1, b = -1;
+    double da = std::numeric_limits<double>::infinity(), db = da;
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+      const Track& tr = tracks_[i];
+      if (!tr.confirmed) continue;
+      const double d = (tr.position - c.centroid).norm();
+      if (d > config_.gate || d > c.radius + tr.radius) continue;
+      if (d < da) {
+        b = a;
+        db = da;
+        a = static_cast<int>(i);
+        da = d;
+      } else if (d < db) {
+        b = static_cast<int>(i);
+        db = d;
+      }
+    }
+    const size_t end = std::min(points.size(), c.first + static_cast<size_t>(c.points));
+    const auto piece = [&](size_t from, size_t to) {  // points [from, to)
+      Cluster p;
+      p.first = from;
+      p.points = static_cast<int>(to - from);
+      p.centroid.setZero();
+      for (size_t i = from; i < to; ++i) p.centroid += points[i];
+      p.centroid /= p.points;
+      for (size_t i = from; i < to; ++i) p.radius = std::max(p.radius, (points[i] - p.centroid).norm());
+      return p;
+    };
+    const Eigen::Vector2d pa = a >= 0 ? tracks_[a].position : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d pb = b >= 0 ? tracks_[b].position : Eigen::Vector2d::Zero();
+    // Two tracks, apart by more than either's radius, and a cluster wider than either: two
+    // movers the clustering has run together.
+    const bool merged = b >= 0 && (pa - pb).norm() > std::max(tracks_[a].radius, tracks_[b].radius) &&
+                        c.radius > 1.2 * std::max(tracks_[a].radius, tracks_[b].radius);
+    if (!merged) {
+      out.push_back(c);
+      continue;
+    }
+    // Cut the run of points (in scan order) where it best parts into the points nearer the
+    // one track and those nearer the other: the cut with the fewest points on the wrong side,
+    // the one track's side first or the other's.
+    int best_wrong = std::numeric_limits<int>::max();
+    size_t cut = c.first;
+    for (const bool a_first : {true, false}) {
+      // wrong(k) = points before k nearer the second track + points from k nearer the first.
+      int wrong = 0;
+      for (size_t i = c.first; i < end; ++i) {
+        const bool nearer_a = (points[i] - pa).norm() <= (points[i] - pb).norm();
+        wrong += (nearer_a == a_first) ? 1 : 0;  // all after the cut at c.first
+      }
+      for (size_t k = c.first; k <= end; ++k) {
+        if (k > c.first) {
+          const bool nearer_a = (points[k - 1] - pa).norm() <= (points[k - 1] - pb).norm();
+          wrong += (nearer_a == a_first) ? -1 : 1;
+        }
+        if (wrong < best_wrong) {
+          best_wrong = wrong;
+          cut = k;
+        }
+      }
+    }
+    const int min_points = config_.min_cluster_points;
+    if (static_cast<int>(cut - c.first) < min_points || static_cast<int>(end - cut) < min_points) {
+      out.push_back(c);
+      continue;
+    }
+    out.push_back(piece(c.first, cut));
+    out.push_back(piece(cut, end));
+  }
+  return out;
 }
 
 std::vector<Track> Tracker::moving(double t) const {

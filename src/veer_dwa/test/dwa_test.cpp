@@ -565,7 +565,9 @@ TEST(Dwa, StandingInAMoversWayIsSafeOnlyWhileTheRobotCanStillLeave) {
   EXPECT_TRUE(k.admissible);
   EXPECT_EQ(k.continuation, Candidate::Continuation::kSpeedUp);
   for (const Candidate& a : all) {
-    if (a.admissible) EXPECT_FALSE(std::isfinite(a.escape_time)) << a.v << ", " << a.w;
+    if (a.admissible) {
+      EXPECT_FALSE(std::isfinite(a.escape_time)) << a.v << ", " << a.w;
+    }
   }
   const std::vector<MovingObstacle> near{{{0.0, 0.9}, {0.0, -0.4}, 0.25}};
   r = Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.0, 0.0, {4.0, 0.0}, field, near, std::nullopt, &all);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace veer::dwa {
@@ -101,6 +102,68 @@ TEST(Tracker, PlacesADiscsCentreBehindTheSideTheLaserSees) {
   }
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_LT((tracker.tracks()[0].position - centre).norm(), 0.04);
+}
+
+// A scan from a laser at the origin (0.25 degree beams, all round) of discs (centre, radius):
+// each beam's nearest hit, with noise, in scan order; beams that hit nothing are left out.
+std::vector<Eigen::Vector2d> scan_of_discs(const std::vector<std::pair<Eigen::Vector2d, double>>& discs,
+                                           std::mt19937& rng, double noise = 0.01) {
+  std::normal_distribution<double> n(0.0, noise);
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 1440; ++i) {
+    const double a = -M_PI + i * (M_PI / 720.0);
+    const Eigen::Vector2d u(std::cos(a), std::sin(a));
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [c, r] : discs) {
+      const double b = u.dot(c), disc = b * b - (c.squaredNorm() - r * r);
+      if (disc >= 0.0 && b - std::sqrt(disc) > 0.0) best = std::min(best, b - std::sqrt(disc));
+    }
+    if (std::isfinite(best)) pts.push_back(u * (best + n(rng)));
+  }
+  return pts;
+}
+
+// Two discs in lanes 0.44 m apart along the line of sight pass each other side by side; the
+// largest error of each one's tracked velocity while they are within 1 m of each other.
+std::pair<double, double> passing_side_by_side(bool split) {
+  TrackerConfig config;
+  config.split_merged = split;
+  Tracker tracker(config);
+  std::mt19937 rng(8);
+  const Eigen::Vector2d va(0.3, 0.0), vb(-0.3, 0.0);
+  double worst_a = 0.0, worst_b = 0.0;
+  for (int k = 0; k <= 200; ++k) {  // 8 s at 25 Hz
+    const double t = k * 0.04;
+    const Eigen::Vector2d a = Eigen::Vector2d(1.8, -0.22) + va * t;
+    const Eigen::Vector2d b = Eigen::Vector2d(4.2, 0.22) + vb * t;
+    tracker.update(t, scan_of_discs({{a, 0.2}, {b, 0.2}}, rng), {}, Eigen::Vector2d(0.0, 0.0));
+    if ((a - b).norm() > 1.0 || t < 1.0) continue;
+    // Each disc's error is that of the track nearest it (the whole speed when none is near).
+    const auto moving = tracker.moving(t);
+    const auto error = [&](const Eigen::Vector2d& at, const Eigen::Vector2d& v) {
+      double d = 0.5, e = v.norm();
+      for (const Track& tr : moving) {
+        if ((tr.position - at).norm() < d) {
+          d = (tr.position - at).norm();
+          e = (tr.velocity - v).norm();
+        }
+      }
+      return e;
+    };
+    worst_a = std::max(worst_a, error(a, va));
+    worst_b = std::max(worst_b, error(b, vb));
+  }
+  return {worst_a, worst_b};
+}
+
+TEST(Tracker, TwoMoversPassingSideBySideKeepTheirVelocities) {
+  // Run together, the two discs are one cluster between their tracks; cut in two, each keeps
+  // its own velocity within 0.1 m/s.
+  const auto [merged_a, merged_b] = passing_side_by_side(false);
+  EXPECT_GT(std::max(merged_a, merged_b), 0.2) << "the clusters did not merge: the test sees nothing";
+  const auto [split_a, split_b] = passing_side_by_side(true);
+  EXPECT_LT(split_a, 0.1);
+  EXPECT_LT(split_b, 0.1);
 }
 
 TEST(TrackerConfig, RejectsBadValues) {

@@ -22,6 +22,10 @@ struct TrackerConfig {
   double lifetime{1.0};            ///< s: a track unseen this long is dropped
   int confirm_hits{3};             ///< updates before a track counts
   double moving_speed{0.08};       ///< m/s: slower confirmed tracks are treated as standing
+  /// A cluster that touches the predicted discs of two confirmed tracks, apart and both
+  /// narrower than it, is two movers run together: it is cut in two where its points part
+  /// between them (Tracker::split_merged).
+  bool split_merged{true};
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
@@ -79,6 +83,13 @@ class Tracker {
   std::vector<Track> moving(double t) const;
 
   void reset() { tracks_.clear(); }
+
+  /// The clusters with each that two confirmed tracks' predictions share cut in two: where,
+  /// in scan order, its points part best into those nearer the one track and those nearer
+  /// the other (when each part keeps min_cluster_points). The tracks are as predicted to the
+  /// scan's time.
+  std::vector<Cluster> split_merged(const std::vector<Cluster>& clusters,
+                                    const std::vector<Eigen::Vector2d>& points) const;
   const TrackerConfig& config() const { return config_; }
 
  private:
