@@ -267,6 +267,17 @@ class DwaController : public veer::Component {
     map_ = m;
   }
 
+  // Whether a point of the frame that `to_map` takes to the map's lies on the static map
+  // (on_static_map); empty without a transform.
+  std::function<bool(const Eigen::Vector2d&)> static_map_test(
+      const std::optional<veer::StampedTransform>& to_map) const {
+    if (!to_map) return {};
+    return [this, tr = *to_map](const Eigen::Vector2d& p) {
+      const Eigen::Vector3d q = tr.transform * Eigen::Vector3d(p.x(), p.y(), 0.0);
+      return on_static_map({q.x(), q.y()});
+    };
+  }
+
   // True when the point (in the map's frame) lies on an occupied cell of the static map, or
   // next to one.
   bool on_static_map(const Eigen::Vector2d& p) const {
@@ -350,14 +361,7 @@ class DwaController : public veer::Component {
     // The scan's returns in the costmap's frame, as remember_returns() just made them.
     const std::vector<Eigen::Vector2d>& points = returns_;
     const double t = veer::Time::from_msg(m.header().stamp().sec(), m.header().stamp().nanosec()).seconds();
-    std::function<bool(const Eigen::Vector2d&)> is_static;
-    if (to_map) {
-      is_static = [this, &to_map](const Eigen::Vector2d& p) {
-        const Eigen::Vector3d q = to_map->transform * Eigen::Vector3d(p.x(), p.y(), 0.0);
-        return on_static_map({q.x(), q.y()});
-      };
-    }
-    tracker_->update(t, points, is_static, returns_origin_);
+    tracker_->update(t, points, static_map_test(to_map), returns_origin_);
     tracks_frame_ = frame;
     tracks_time_ = t;
     publish_tracks(m.header().stamp().sec(), m.header().stamp().nanosec());
@@ -692,9 +696,18 @@ class DwaController : public veer::Component {
       }
     }
     // With prediction the movers are checked where they will be, not in the cells the
-    // costmap holds for them now.
-    const veer::core::CostmapView static_view =
-        veer::dwa::without_moving_obstacles(*view, moving, mask_lag_, mask_margin_, masked_);
+    // costmap holds for them now; but a cell the static map holds (when there is one) stays,
+    // though a mover passes beside it.
+    std::optional<veer::StampedTransform> costmap_to_map;
+    if (map_ && !moving.empty()) {
+      try {
+        costmap_to_map = tf_.lookup(map_->header().frame_id(), frame, veer::Time{0});
+      } catch (const veer::TransformError&) {
+        // No transform to the map: the movers' cells are freed as without one.
+      }
+    }
+    const veer::core::CostmapView static_view = veer::dwa::without_moving_obstacles(
+        *view, moving, mask_lag_, mask_margin_, masked_, static_map_test(costmap_to_map));
     field_.update(static_view, dwa_->field_max_distance(view->resolution()));
     // Slow down so as to stop at the goal.
     const double v_goal = std::sqrt(2.0 * config_.dec_v * std::max(0.0, to_goal - 0.5 * xy_tolerance_));

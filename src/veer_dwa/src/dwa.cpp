@@ -643,9 +643,10 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
   }
 }
 
-core::CostmapView without_moving_obstacles(const core::CostmapView& view,
-                                           const std::vector<MovingObstacle>& moving, double lag,
-                                           double margin, std::vector<uint8_t>& buffer) {
+core::CostmapView without_moving_obstacles(
+    const core::CostmapView& view, const std::vector<MovingObstacle>& moving, double lag,
+    double margin, std::vector<uint8_t>& buffer,
+    const std::function<bool(const Eigen::Vector2d&)>& keep) {
   if (view.empty() || moving.empty()) return view;
   const core::GridGeometry& g = view.geometry();
   buffer.assign(view.data(), view.data() + g.cell_count());
@@ -668,7 +669,7 @@ core::CostmapView without_moving_obstacles(const core::CostmapView& view,
         if (cost != core::kLethalObstacle) continue;
         const Eigen::Vector2d p = g.map_to_world(mx, my);
         const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        if ((p - (a + u * ab)).norm() <= reach) cost = core::kFreeSpace;
+        if ((p - (a + u * ab)).norm() <= reach && !(keep && keep(p))) cost = core::kFreeSpace;
       }
     }
   }

@@ -677,6 +677,25 @@ TEST(WithoutMovingObstacles, FreesTheCellsAMoverExplainsAndNoOthers) {
   EXPECT_EQ(f.cost_at(1.0, 0.0), core::kLethalObstacle);
 }
 
+TEST(WithoutMovingObstacles, KeepsTheCellsTheStaticMapHoldsBesideAMover) {
+  // A disc passes right beside a post: the post's near edge is within the mask's margin of
+  // it. Without a map the edge opens; with the static map's test it stays.
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  map.box(0.9, -0.1, 1.1, 0.1);    // the mover's cells now
+  map.box(1.3, -0.1, 1.5, 0.1);    // a post, its near edge 0.05 m from the mover's disc
+  const std::vector<MovingObstacle> moving{{{1.0, 0.0}, {0.0, 0.4}, 0.2}};
+  const auto post = [](const Eigen::Vector2d& p) {
+    return p.x() >= 1.25 && p.x() <= 1.55 && std::abs(p.y()) <= 0.15;
+  };
+  std::vector<uint8_t> buffer;
+  const core::CostmapView open = without_moving_obstacles(map.view(), moving, 0.5, 0.15, buffer);
+  EXPECT_EQ(open.cost_at(1.32, 0.0), core::kFreeSpace) << "the test sees no overlap";
+  const core::CostmapView kept =
+      without_moving_obstacles(map.view(), moving, 0.5, 0.15, buffer, post);
+  EXPECT_EQ(kept.cost_at(1.32, 0.0), core::kLethalObstacle);
+  EXPECT_EQ(kept.cost_at(1.0, 0.0), core::kFreeSpace) << "the mover's own cells still open";
+}
+
 TEST(DwaConfig, RejectsBadValuesByName) {
   auto expect_bad = [](DwaConfig c, const char* field) {
     try {

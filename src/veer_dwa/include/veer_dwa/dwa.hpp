@@ -34,6 +34,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -108,10 +109,13 @@ struct MovingObstacle {
 /// (which the returned view points into): the cells within `margin` of the capsule each mover
 /// swept over the last `lag` seconds (its current disc, and the trail a costmap fed by older
 /// scans still holds). With prediction on, the controller checks the movers at their
-/// predicted positions instead of their current cells. Unknown cells stay unknown.
-core::CostmapView without_moving_obstacles(const core::CostmapView& view,
-                                           const std::vector<MovingObstacle>& moving, double lag,
-                                           double margin, std::vector<uint8_t>& buffer);
+/// predicted positions instead of their current cells. Unknown cells stay unknown, and so do
+/// the cells for whose centre `keep` (when given) is true: those the static map holds, which
+/// a mover passing beside a post must not open.
+core::CostmapView without_moving_obstacles(
+    const core::CostmapView& view, const std::vector<MovingObstacle>& moving, double lag,
+    double margin, std::vector<uint8_t>& buffer,
+    const std::function<bool(const Eigen::Vector2d&)>& keep = {});
 
 /// The discs that cover a footprint: their centres in base_link and radii. A disc footprint
 /// is one disc; a polygon is covered by discs along its longer axis of its bounding box, each
