@@ -288,8 +288,9 @@ class NavigationStackTest(ScenarioBase):
 
     def test_the_moving_obstacles_preset_gets_past_a_mover_from_the_tracker(self):
         # moving_07 again, with the tracker's movers and params/moving_obstacles.yaml
-        # (continuations, moving_growth, reversing): it succeeds on the four noise seeds
-        # measured, where prediction alone collides on all four (docs/results.md).
+        # (continuations, moving_growth, reversing, 5 s ahead): it succeeds on the default
+        # seed and two others of the four measured (seed 1 collides; at 4 s all four
+        # succeeded), where prediction alone collides on all four (docs/results.md).
         proc, r, _ = self.run_world(os.path.join(HERE, "moving", "moving_07.yaml"), "--stack", NAV,
                                     "--params", os.path.join(REPO, "params", "robot_paper.yaml"),
                                     os.path.join(REPO, "params", "moving_obstacles.yaml"),
