@@ -17,6 +17,17 @@ void require(bool ok, const char* field, const char* reason) {
 
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 
+// The cluster of points [from, to): their centroid and the radius about it that holds them.
+Cluster cluster_of(const std::vector<Eigen::Vector2d>& points, size_t from, size_t to) {
+  Cluster c;
+  c.first = from;
+  c.points = static_cast<int>(to - from);
+  for (size_t i = from; i < to; ++i) c.centroid += points[i];
+  c.centroid /= c.points;
+  for (size_t i = from; i < to; ++i) c.radius = std::max(c.radius, (points[i] - c.centroid).norm());
+  return c;
+}
+
 }  // namespace
 
 void TrackerConfig::validate() const {
@@ -36,15 +47,9 @@ std::vector<Cluster> cluster_points(const std::vector<Eigen::Vector2d>& points, 
   std::vector<Cluster> out;
   size_t begin = 0;
   auto close = [&](size_t end) {  // points [begin, end)
-    const int n = static_cast<int>(end - begin);
-    if (n < min_points) return;
-    Eigen::Vector2d c = Eigen::Vector2d::Zero();
-    for (size_t i = begin; i < end; ++i) c += points[i];
-    c /= n;
-    double r = 0.0;
-    for (size_t i = begin; i < end; ++i) r = std::max(r, (points[i] - c).norm());
-    if (r > max_radius) return;
-    out.push_back({c, r, n, begin});
+    if (static_cast<int>(end - begin) < min_points) return;
+    const Cluster c = cluster_of(points, begin, end);
+    if (c.radius <= max_radius) out.push_back(c);
   };
   for (size_t i = 1; i <= points.size(); ++i) {
     if (i == points.size() || (points[i] - points[i - 1]).norm() > gap) {
@@ -209,16 +214,6 @@ std::vector<Cluster> Tracker::split_merged(const std::vector<Cluster>& clusters,
       }
     }
     const size_t end = std::min(points.size(), c.first + static_cast<size_t>(c.points));
-    const auto piece = [&](size_t from, size_t to) {  // points [from, to)
-      Cluster p;
-      p.first = from;
-      p.points = static_cast<int>(to - from);
-      p.centroid.setZero();
-      for (size_t i = from; i < to; ++i) p.centroid += points[i];
-      p.centroid /= p.points;
-      for (size_t i = from; i < to; ++i) p.radius = std::max(p.radius, (points[i] - p.centroid).norm());
-      return p;
-    };
     const Eigen::Vector2d pa = a >= 0 ? tracks_[a].position : Eigen::Vector2d::Zero();
     const Eigen::Vector2d pb = b >= 0 ? tracks_[b].position : Eigen::Vector2d::Zero();
     // Two tracks, apart by more than either's radius, and a cluster wider than either: two
@@ -232,20 +227,17 @@ std::vector<Cluster> Tracker::split_merged(const std::vector<Cluster>& clusters,
     // Cut the run of points (in scan order) where it best parts into the points nearer the
     // one track and those nearer the other: the cut with the fewest points on the wrong side,
     // the one track's side first or the other's.
+    std::vector<bool> nearer_a(end - c.first);
+    for (size_t i = c.first; i < end; ++i) {
+      nearer_a[i - c.first] = (points[i] - pa).norm() <= (points[i] - pb).norm();
+    }
     int best_wrong = std::numeric_limits<int>::max();
     size_t cut = c.first;
     for (const bool a_first : {true, false}) {
       // wrong(k) = points before k nearer the second track + points from k nearer the first.
-      int wrong = 0;
-      for (size_t i = c.first; i < end; ++i) {
-        const bool nearer_a = (points[i] - pa).norm() <= (points[i] - pb).norm();
-        wrong += (nearer_a == a_first) ? 1 : 0;  // all after the cut at c.first
-      }
+      int wrong = static_cast<int>(std::count(nearer_a.begin(), nearer_a.end(), a_first));
       for (size_t k = c.first; k <= end; ++k) {
-        if (k > c.first) {
-          const bool nearer_a = (points[k - 1] - pa).norm() <= (points[k - 1] - pb).norm();
-          wrong += (nearer_a == a_first) ? -1 : 1;
-        }
+        if (k > c.first) wrong += nearer_a[k - 1 - c.first] == a_first ? -1 : 1;
         if (wrong < best_wrong) {
           best_wrong = wrong;
           cut = k;
@@ -257,8 +249,8 @@ std::vector<Cluster> Tracker::split_merged(const std::vector<Cluster>& clusters,
       out.push_back(c);
       continue;
     }
-    out.push_back(piece(c.first, cut));
-    out.push_back(piece(cut, end));
+    out.push_back(cluster_of(points, c.first, cut));
+    out.push_back(cluster_of(points, cut, end));
   }
   return out;
 }
