@@ -12,6 +12,8 @@ VEER_PACKAGES=(
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-metadata
   python3-colcon-library-path python3-colcon-bash
+  python3-colcon-output python3-colcon-parallel-executor python3-colcon-package-selection
+  python3-colcon-recursive-crawl
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   cyclonedds-dev cyclonedds-tools iproute2 openssl
   clang libclang-rt-14-dev
