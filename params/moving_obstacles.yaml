@@ -1,16 +1,17 @@
 # Moving obstacles, with the paper robot: put after params/robot_paper.yaml.
 #   veer scenario suite tests/scenario/moving --out runs/moving \
 #     --params params/robot_paper.yaml params/moving_obstacles.yaml
-# The tracker's movers predicted with the continuations (docs/dwa.md), over four noise seeds
-# (docs/results.md, session 8): 92 % of the 24 worlds of tests/scenario/moving_clear (the
-# movers' lanes clear of the posts) and 78 % of tests/scenario/moving, against 23 % and 21 %
-# for plain DWA. Not the paper robot's defaults: with it paper case 2 collides (moving_growth
-# widens the oncoming box until no arc keeps clear of it).
+# The tracker's movers predicted with the continuations (docs/dwa.md; docs/results.md,
+# sessions 8 and 9): 89 % of the 24 worlds of tests/scenario/moving_clear (the movers' lanes
+# clear of the posts) over eight noise seeds, with 9 % collisions, and 78 % of
+# tests/scenario/moving over four, against 23 % and 21 % for plain DWA. Not the paper
+# robot's defaults: with it paper case 2 collides (moving_growth widens the oncoming box
+# until no arc keeps clear of it).
 dwa_controller:
   ros__parameters:
     predict_moving_obstacles: true
-    # Movers predicted 5 s ahead (4 s by default): 92 % against 82 % on moving_clear, 78 %
-    # against 75 % on moving; 3 s gave 68 % on moving.
+    # Movers predicted 5 s ahead (4 s by default): 92 % against 82 % on moving_clear (seeds
+    # 0 to 3), 78 % against 75 % on moving; 3 s gave 68 % on moving.
     prediction_time: 5.0
     # An arc is admissible only if holding, braking or speeding up along it keeps clear of
     # every mover for prediction_time.
