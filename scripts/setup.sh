@@ -5,6 +5,10 @@ set -euo pipefail
 
 VEER_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
+# colcon's extensions are named one by one: the install skips recommends, and colcon without
+# them lacks the options the scripts use (console_cohesion+, --parallel-workers, --base-paths)
+# and, without colcon-ros, reads no package.xml, so a test does not get the PATH and prefix
+# of the packages it depends on (`veer` not found).
 VEER_PACKAGES=(
   build-essential cmake git python3 python3-lark
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
@@ -13,7 +17,8 @@ VEER_PACKAGES=(
   colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-metadata
   python3-colcon-library-path python3-colcon-bash
   python3-colcon-output python3-colcon-parallel-executor python3-colcon-package-selection
-  python3-colcon-recursive-crawl
+  python3-colcon-recursive-crawl python3-colcon-ros python3-colcon-defaults
+  python3-colcon-package-information python3-colcon-pkg-config python3-colcon-python-setup-py
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   cyclonedds-dev cyclonedds-tools iproute2 openssl
   clang libclang-rt-14-dev
