@@ -123,6 +123,9 @@ class Soak(unittest.TestCase):
     """`veer scenario soak` for 20 goals: the properties of the 1000-goal run."""
 
     def test_twenty_goals_and_no_growth(self):
+        # Like the other tests on the shared data: a clone without ../shared beside it skips.
+        if not os.path.exists(SOAK_WORLD):
+            self.skipTest("no shared BARN data at " + SOAK_WORLD)
         with tempfile.TemporaryDirectory(prefix="veer-soak-") as tmp:
             env = dict(os.environ)
             env.pop("ROS_DOMAIN_ID", None)
