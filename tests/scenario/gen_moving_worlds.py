@@ -96,7 +96,7 @@ def world_text(index, rng, clear_lanes=False, solid_movers=False):
     lines.append("dynamic_obstacles:")
     movers = []  # (lane, reach) of those drawn so far
     for _ in range(rng.randint(2, 5)):
-        for attempt in range(1000):
+        for _ in range(1000):
             x = rng.uniform(2.8, 8.0)
             speed = rng.uniform(0.1, 0.5)
             y0, y1 = (0.6, 5.4) if rng.random() < 0.5 else (5.4, 0.6)
