@@ -183,6 +183,14 @@ class DwaController : public veer::Component {
         "moving_growth", c.moving_growth,
         "With prediction: each mover's radius also grows by this times the time ahead (m/s).",
         FloatingPointRange{0.0, 10.0});
+    c.moving_turn_back = p.declare<bool>(
+        "moving_turn_back", c.moving_turn_back,
+        "With prediction: a mover predicted into a wall or post turns back there the way it "
+        "came.");
+    c.moving_turn_back_clearance = p.declare<double>(
+        "moving_turn_back_clearance", c.moving_turn_back_clearance,
+        "With moving_turn_back: how far short of the wall or post a mover turns back (m).",
+        FloatingPointRange{0.0, 10.0});
     c.moving_margin = p.declare<double>(
         "moving_margin", c.moving_margin,
         "With prediction: added to each mover's radius when arcs are checked against it (m).",
@@ -709,6 +717,11 @@ class DwaController : public veer::Component {
     const veer::core::CostmapView static_view = veer::dwa::without_moving_obstacles(
         *view, moving, mask_lag_, mask_margin_, masked_, static_map_test(costmap_to_map));
     field_.update(static_view, dwa_->field_max_distance(view->resolution()));
+    if (config_.moving_turn_back) {
+      veer::dwa::turn_back_at_obstacles(moving, field_, config_.prediction_time, config_.sim_dt,
+                                        config_.moving_turn_back_clearance,
+                                        static_map_test(costmap_to_map));
+    }
     // Slow down so as to stop at the goal.
     const double v_goal = std::sqrt(2.0 * config_.dec_v * std::max(0.0, to_goal - 0.5 * xy_tolerance_));
     const bool want_markers = markers_every_ > 0 && (cycles_ % markers_every_) == 0;

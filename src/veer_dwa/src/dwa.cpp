@@ -75,7 +75,7 @@ Eigen::Vector2d arc_point(const Pose2& pose, double v, double radius, bool turni
 bool meets_mover(const std::vector<MovingObstacle>& moving, double x, double y, double r,
                  double t, const DwaConfig& c) {
   for (const MovingObstacle& m : moving) {
-    const Eigen::Vector2d p = m.position + m.velocity * t;
+    const Eigen::Vector2d p = m.at(t);
     if (std::hypot(x - p.x(), y - p.y()) <= r + m.radius + c.moving_margin + c.moving_growth * t) {
       return true;
     }
@@ -640,6 +640,53 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
   if (speed_up > cand.escape_time) {
     cand.escape_time = speed_up;
     cand.continuation = Candidate::Continuation::kSpeedUp;
+  }
+}
+
+namespace {
+// Whether `is_static` holds at some point of the circle of radius r about p (32 of them):
+// where the nearest obstacle, r off, is one of the static map's.
+bool static_within(const std::function<bool(const Eigen::Vector2d&)>& is_static,
+                   const Eigen::Vector2d& p, double r) {
+  constexpr int kRays = 32;
+  for (int i = 0; i < kRays; ++i) {
+    const double a = 2.0 * kPi * i / kRays;
+    if (is_static(p + r * Eigen::Vector2d(std::cos(a), std::sin(a)))) return true;
+  }
+  return false;
+}
+}  // namespace
+
+void turn_back_at_obstacles(std::vector<MovingObstacle>& moving, const DistanceField& field,
+                            double horizon, double dt, double clearance,
+                            const std::function<bool(const Eigen::Vector2d&)>& is_static) {
+  if (!(dt > 0.0) || !std::isfinite(dt) || !std::isfinite(horizon) || horizon < 0.0 ||
+      !std::isfinite(clearance) || clearance < 0.0) {
+    throw std::invalid_argument(
+        "turn_back_at_obstacles: dt must be positive and finite, horizon and clearance finite and "
+        "not negative (got dt " + std::to_string(dt) + ", horizon " + std::to_string(horizon) +
+        ", clearance " + std::to_string(clearance) + ")");
+  }
+  const core::GridGeometry& g = field.geometry();
+  const auto on_grid = [&](const Eigen::Vector2d& p) {
+    int mx, my;
+    return g.world_to_map(p.x(), p.y(), mx, my);
+  };
+  for (MovingObstacle& m : moving) {
+    m.turn_back = kInf;
+    if (m.velocity.squaredNorm() == 0.0 || !on_grid(m.position)) continue;
+    const double contact =
+        std::min(m.radius + clearance, 0.5 * field.at(m.position.x(), m.position.y()));
+    const int steps = static_cast<int>(std::floor(horizon / dt + 1e-9));
+    for (int k = 1; k <= steps; ++k) {
+      const Eigen::Vector2d p = m.position + m.velocity * (k * dt);
+      if (!on_grid(p)) break;
+      const double d = field.at(p.x(), p.y());
+      if (d <= contact && (!is_static || static_within(is_static, p, d + g.resolution))) {
+        m.turn_back = (k - 1) * dt;
+        break;
+      }
+    }
   }
 }
 

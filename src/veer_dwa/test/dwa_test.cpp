@@ -696,6 +696,46 @@ TEST(WithoutMovingObstacles, KeepsTheCellsTheStaticMapHoldsBesideAMover) {
   EXPECT_EQ(kept.cost_at(1.0, 0.0), core::kFreeSpace) << "the mover's own cells still open";
 }
 
+TEST(TurnBackAtObstacles, AMoverHeadingForAWallTurnsBackThereAndNoOtherDoes) {
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  map.box(1.5, -2.5, 1.7, 2.5);  // a wall across x = 1.5
+  const DistanceField field(map.view(), 4.0);
+  std::vector<MovingObstacle> moving{
+      {{0.0, 0.0}, {0.5, 0.0}, 0.2},    // at the wall: its disc touches the wall's cells
+      {{1.2, -1.0}, {0.0, 0.5}, 0.2},   // along the wall, 0.3 m off it
+      {{0.0, 0.5}, {-0.3, 0.0}, 0.2},   // away from it
+      {{0.0, -0.5}, {0.0, 1.0}, 0.2},   // off the grid (nothing known there) after 3 s
+      {{0.5, 0.5}, {0.0, 0.0}, 0.2},    // standing
+  };
+  turn_back_at_obstacles(moving, field, 5.0, 0.05);
+  // The disc's edge meets the cells (centres from x = 1.525) after (1.525 - 0.2) / 0.5 s.
+  EXPECT_NEAR(moving[0].turn_back, 2.65, 0.06);
+  for (size_t i = 1; i < moving.size(); ++i) EXPECT_TRUE(std::isinf(moving[i].turn_back)) << i;
+  // Then back the way it came, at its speed.
+  const double tb = moving[0].turn_back;
+  EXPECT_LT((moving[0].at(tb + 1.0) - moving[0].at(tb - 1.0)).norm(), 1e-9);
+  EXPECT_LT(moving[0].at(tb).x(), 1.525 - 0.2 + 1e-9);
+  EXPECT_NEAR(moving[0].at(tb + 2.0).x(), moving[0].at(tb).x() - 1.0, 1e-9);
+  // With a clearance it turns back that much short of the wall: 0.3 m at 0.5 m/s, 0.6 s
+  // sooner; the mover beside the wall (0.3 m off it, within the clearance) still slides on.
+  std::vector<MovingObstacle> short_of = moving;
+  turn_back_at_obstacles(short_of, field, 5.0, 0.05, 0.3);
+  EXPECT_NEAR(short_of[0].turn_back, tb - 0.6, 0.06);
+  for (size_t i = 1; i < short_of.size(); ++i) EXPECT_TRUE(std::isinf(short_of[i].turn_back)) << i;
+  // Told what the static map holds, only its obstacles turn a mover back: a wall the map
+  // does not hold (say another mover's cells) does not, one the map holds does.
+  std::vector<MovingObstacle> unmapped = moving, mapped = moving;
+  turn_back_at_obstacles(unmapped, field, 5.0, 0.05, 0.3, [](const Eigen::Vector2d&) { return false; });
+  EXPECT_TRUE(std::isinf(unmapped[0].turn_back));
+  turn_back_at_obstacles(mapped, field, 5.0, 0.05, 0.3,
+                         [](const Eigen::Vector2d& p) { return p.x() >= 1.5 && p.x() <= 1.7; });
+  EXPECT_NEAR(mapped[0].turn_back, short_of[0].turn_back, 1e-9);
+  EXPECT_THROW(turn_back_at_obstacles(moving, field, 5.0, 0.05, -0.1), std::invalid_argument);
+  EXPECT_THROW(turn_back_at_obstacles(moving, field, 5.0, 0.05, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(turn_back_at_obstacles(moving, field, 5.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(turn_back_at_obstacles(moving, field, std::nan(""), 0.05), std::invalid_argument);
+}
+
 TEST(DwaConfig, RejectsBadValuesByName) {
   auto expect_bad = [](DwaConfig c, const char* field) {
     try {

@@ -87,6 +87,12 @@ struct DwaConfig {
   /// default): the older rule (moving_safety_time, arcs clear of movers preferred); on, paper
   /// case 3 collides (docs/dwa.md).
   bool moving_continuations{false};
+  /// With prediction: a mover whose straight-line prediction runs into a static obstacle
+  /// (the controller's distance field: walls, posts) turns back there the way it came,
+  /// rather than passing through it (MovingObstacle::turn_back, turn_back_at_obstacles).
+  bool moving_turn_back{false};
+  /// m: how far short of the obstacle a mover turns back.
+  double moving_turn_back_clearance{0.0};
   // Moving obstacles: their predicted positions enter dist in space-time.
   bool predict_moving_obstacles{false};
 
@@ -98,12 +104,31 @@ struct DwaConfig {
 using Pose2 = veer::core::Pose2D;
 
 /// A moving obstacle as the tracker sees it, in the costmap's frame: a disc moving at
-/// constant velocity from `position` at the cycle's time.
+/// constant velocity from `position` at the cycle's time, until `turn_back` seconds ahead
+/// (when it meets a static obstacle), then back the way it came at the same speed.
 struct MovingObstacle {
   Eigen::Vector2d position{0.0, 0.0};
   Eigen::Vector2d velocity{0.0, 0.0};
   double radius{0.0};
+  double turn_back{std::numeric_limits<double>::infinity()};
+
+  /// Its predicted centre `t` seconds ahead.
+  Eigen::Vector2d at(double t) const {
+    return position + velocity * (t <= turn_back ? t : 2.0 * turn_back - t);
+  }
 };
+
+/// Sets each mover's turn_back: the first time within `horizon`, in steps of `dt`, at which
+/// its disc would touch a static obstacle of `field` on its straight line (no mover is
+/// predicted through a wall or a post). A mover already that near one (sliding along a
+/// wall) turns only where its line comes half as near again; off the field's grid nothing is
+/// known and nothing turns it.
+/// With `clearance`, a mover turns back as its disc comes that near the obstacle. With
+/// `is_static` (whether a point lies on the static map), only an obstacle of the static map
+/// turns it back: not the cells of another mover, or of anything the map does not hold.
+void turn_back_at_obstacles(std::vector<MovingObstacle>& moving, const DistanceField& field,
+                            double horizon, double dt, double clearance = 0.0,
+                            const std::function<bool(const Eigen::Vector2d&)>& is_static = {});
 
 /// The costmap with the lethal cells that the moving obstacles explain set free, in `buffer`
 /// (which the returned view points into): the cells within `margin` of the capsule each mover
