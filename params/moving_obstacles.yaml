@@ -1,10 +1,11 @@
 # Moving obstacles, with the paper robot: put after params/robot_paper.yaml.
 #   veer scenario suite tests/scenario/moving --out runs/moving \
 #     --params params/robot_paper.yaml params/moving_obstacles.yaml
-# The tracker's movers predicted with the continuations (docs/dwa.md; docs/results.md,
-# sessions 8 and 9): 89 % of the 24 worlds of tests/scenario/moving_clear (the movers' lanes
-# clear of the posts) over eight noise seeds, with 9 % collisions, and 78 % of
-# tests/scenario/moving over four, against 23 % and 21 % for plain DWA. Not the paper
+# The tracker's movers predicted with the continuations, turning back at the walls
+# (docs/dwa.md; docs/results.md, session 10), over four noise seeds: 92 % of the 24 worlds of
+# tests/scenario/moving_solid (movers that keep apart, lanes clear of the posts), with 6 %
+# collisions; 85 % (11 %) of tests/scenario/moving_clear, whose movers pass through one
+# another; 62 % of tests/scenario/moving (movers through posts); plain DWA 29 %, 23 % and 21 %. Not the paper
 # robot's defaults: with it paper case 2 collides (moving_growth widens the oncoming box
 # until no arc keeps clear of it).
 dwa_controller:
@@ -23,3 +24,8 @@ dwa_controller:
     # simulator): the way out of a mover's line when nothing ahead keeps clear. Without it
     # the same settings succeed in 68 %.
     min_v: -0.2
+    # No mover predicted through a wall or a post: it turns back 0.3 m short of it (where
+    # the generated worlds' lanes end). 92 % against 84 % on moving_solid, 85 % against 92 %
+    # on moving_clear (all of the loss in worlds whose movers pass through one another).
+    moving_turn_back: true
+    moving_turn_back_clearance: 0.3

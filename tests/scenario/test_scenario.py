@@ -286,12 +286,13 @@ class NavigationStackTest(ScenarioBase):
         self.assertEqual(r["collisions"], 0)
         self.assertNotIn("old: none are predicted", proc.stderr)
 
-    def test_the_moving_obstacles_preset_gets_past_a_mover_from_the_tracker(self):
-        # moving_07 again, with the tracker's movers and params/moving_obstacles.yaml
-        # (continuations, moving_growth, reversing, 5 s ahead): it succeeds on the default
-        # seed and two others of the four measured (seed 1 collides; at 4 s all four
-        # succeeded), where prediction alone collides on all four (docs/results.md).
-        proc, r, _ = self.run_world(os.path.join(HERE, "moving", "moving_07.yaml"), "--stack", NAV,
+    def test_the_moving_obstacles_preset_gets_past_a_mover_that_turns_back(self):
+        # A solid world (movers that keep apart), with the tracker's movers and
+        # params/moving_obstacles.yaml (continuations, moving_growth, reversing, 5 s ahead,
+        # movers turning back at the walls): a disc turns back at the end of its lane as the
+        # robot crosses beside it. The preset succeeds on all four seeds measured; without
+        # the turn-back it collided on all four (docs/results.md, session 10).
+        proc, r, _ = self.run_world(os.path.join(HERE, "moving_solid", "moving_11.yaml"), "--stack", NAV,
                                     "--params", os.path.join(REPO, "params", "robot_paper.yaml"),
                                     os.path.join(REPO, "params", "moving_obstacles.yaml"),
                                     timeout=300)
