@@ -714,13 +714,13 @@ class DwaController : public veer::Component {
         // No transform to the map: the movers' cells are freed as without one.
       }
     }
+    const auto on_static_map = static_map_test(costmap_to_map);
     const veer::core::CostmapView static_view = veer::dwa::without_moving_obstacles(
-        *view, moving, mask_lag_, mask_margin_, masked_, static_map_test(costmap_to_map));
+        *view, moving, mask_lag_, mask_margin_, masked_, on_static_map);
     field_.update(static_view, dwa_->field_max_distance(view->resolution()));
     if (config_.moving_turn_back) {
       veer::dwa::turn_back_at_obstacles(moving, field_, config_.prediction_time, config_.sim_dt,
-                                        config_.moving_turn_back_clearance,
-                                        static_map_test(costmap_to_map));
+                                        config_.moving_turn_back_clearance, on_static_map);
     }
     // Slow down so as to stop at the goal.
     const double v_goal = std::sqrt(2.0 * config_.dec_v * std::max(0.0, to_goal - 0.5 * xy_tolerance_));
