@@ -112,9 +112,45 @@ void BM_CycleStraightforward(benchmark::State& state) {
                                                 benchmark::Counter::kIsRate);
 }
 
+// A cycle of params/moving_obstacles.yaml's controller (the paper robot's 21 x 41 samples,
+// movers predicted 5 s ahead with continuations and growth) on an empty 6 m x 6 m window:
+// Arg 1, an evasion (moving_solid/moving_03 at 16.5 s: every arc meets a grown disc, and the
+// evasion checks the arcs against the predicted discs without growth, and the first it checks
+// keeps clear of them); Arg 2, an evasion from a disc 0.75 m off coming at the robot, which
+// no arc keeps clear of even without growth (every arc checked); Arg 0, the movers of Arg 1
+// 4 m further off, an ordinary cycle, the baseline.
+void BM_CycleMovers(benchmark::State& state) {
+  DwaConfig c;
+  c.predict_moving_obstacles = true;
+  c.moving_continuations = true;
+  c.prediction_time = 5.0;
+  c.moving_growth = 0.15;
+  c.min_v = -0.2;
+  const Dwa dwa(c, kFootprint);
+  core::GridGeometry g;
+  g.size_x = g.size_y = 120;
+  g.resolution = 0.05;
+  g.origin = {-3.0, -3.0};
+  const std::vector<uint8_t> costs(120 * 120, 0);
+  const DistanceField field(core::CostmapView(g, "odom", costs.data()), dwa.field_max_distance(0.05));
+  const double off = state.range(0) ? 0.0 : 4.0;
+  std::vector<MovingObstacle> movers{{{-0.05, -1.70 - off}, {0.0, 0.39}, 0.30},
+                                     {{1.05 + off, -0.06}, {0.08, -0.41}, 0.29}};
+  if (state.range(0) == 2) movers = {{{0.0, -0.75}, {0.0, 0.4}, 0.30}};
+  DwaResult r;
+  for (auto _ : state) {
+    r = dwa.compute({0.0, 0.0, 0.01}, -0.18, 0.0, {2.7, 0.17}, field, movers);
+    benchmark::DoNotOptimize(r.v);
+  }
+  if (r.evading != (state.range(0) != 0)) state.SkipWithError("not the cycle it is meant to be");
+  state.counters["trajectories"] = r.candidates;
+}
+
 // 20 x 20 = 400 trajectories (about DWB's default), 100 x 100 = 10,000 (the target).
 BENCHMARK(BM_DistanceField)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_CycleFast)->Arg(20)->Arg(100)->Unit(benchmark::kMicrosecond)->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_CycleMovers)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Repetitions(5)
     ->ReportAggregatesOnly(true);
 BENCHMARK(BM_CycleStraightforward)->Arg(20)->Unit(benchmark::kMillisecond)->Repetitions(3)
     ->Iterations(2)->ReportAggregatesOnly(true);

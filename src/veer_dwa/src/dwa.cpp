@@ -73,10 +73,10 @@ Eigen::Vector2d arc_point(const Pose2& pose, double v, double radius, bool turni
 // Whether a footprint disc of radius `r` at (x, y) meets a mover's predicted disc (grown by
 // moving_margin and moving_growth t) at time t ahead.
 bool meets_mover(const std::vector<MovingObstacle>& moving, double x, double y, double r,
-                 double t, const DwaConfig& c) {
+                 double t, const DwaConfig& c, double growth) {
   for (const MovingObstacle& m : moving) {
     const Eigen::Vector2d p = m.at(t);
-    if (std::hypot(x - p.x(), y - p.y()) <= r + m.radius + c.moving_margin + c.moving_growth * t) {
+    if (std::hypot(x - p.x(), y - p.y()) <= r + m.radius + c.moving_margin + growth * t) {
       return true;
     }
   }
@@ -392,7 +392,7 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
           for (size_t i = 0; i < n_discs && !hit_mover; ++i) {
             const Eigen::Vector2d& o = discs_.centres[i];
             hit_mover = meets_mover(moving, x + ch * o.x() - sh * o.y(), y + sh * o.x() + ch * o.y(),
-                                    discs_.radii[i], t, c);
+                                    discs_.radii[i], t, c, c.moving_growth);
           }
           if (hit_mover) {
             cand.mover_collision_time = t;
@@ -456,7 +456,8 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
         // keep clear of the movers too).
         if (std::isfinite(cand.mover_collision_time) ||
             (collided_static && t_static <= c.prediction_time)) {
-          escape(cand, pose, distance, moving, collided_static ? t_static : kInf);
+          cand.static_free_time = collided_static ? t_static : kInf;
+          escape(cand, pose, distance, moving, cand.static_free_time, c.moving_growth);
         }
       } else if (cand.mover_collision_time < c.moving_safety_time) {
         // Braking does not save the robot from something that comes at it: an arc that meets
@@ -521,13 +522,37 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
     const auto latest = [&](const Candidate& k) {
       return continuations ? k.escape_time : k.mover_collision_time;
     };
-    int evade = -1;
+    // With continuations and moving_growth, first the latest first contact with the movers
+    // where they are predicted to be (no growth): the growth stands for the tracker's error,
+    // and once every arc meets the grown discs it says more about the growth than about the
+    // movers (a mover coming back up its lane, a box passing ahead: backing away or edging
+    // forward out of the lane both meet a grown disc within a second or two, and only the
+    // prediction itself tells them apart). Then the latest grown contact, then heading.
+    // (The candidates in that order without the first key, each then checked against the
+    // predicted discs until one keeps clear of them: the same choice as checking them all.)
+    std::vector<int> order;
     for (size_t i = 0; i < candidates.size(); ++i) {
-      const Candidate& k = candidates[i];
-      if (!std::isfinite(k.mover_collision_time)) continue;
-      if (evade < 0 || latest(k) > latest(candidates[evade]) ||
-          (latest(k) == latest(candidates[evade]) && k.heading > candidates[evade].heading)) {
-        evade = static_cast<int>(i);
+      if (std::isfinite(candidates[i].mover_collision_time)) order.push_back(static_cast<int>(i));
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      const Candidate &ka = candidates[a], &kb = candidates[b];
+      return latest(ka) > latest(kb) || (latest(ka) == latest(kb) && ka.heading > kb.heading);
+    });
+    int evade = order.empty() ? -1 : order.front();
+    if (continuations && c.moving_growth > 0.0) {
+      double best_mean = -kInf;
+      for (const int i : order) {
+        Candidate k = candidates[i];
+        k.mover_collision_time = first_mover_contact(k, pose, moving, 0.0);
+        k.escape_time = kInf;
+        if (std::isfinite(k.mover_collision_time) || k.static_free_time <= c.prediction_time) {
+          escape(k, pose, distance, moving, k.static_free_time, 0.0);
+        }
+        if (k.escape_time > best_mean) {
+          best_mean = k.escape_time;
+          evade = i;
+        }
+        if (!std::isfinite(best_mean)) break;
       }
     }
     if (evade >= 0) {
@@ -557,7 +582,8 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
 
 template <class Distance>
 void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
-                 const std::vector<MovingObstacle>& moving, double t_static) const {
+                 const std::vector<MovingObstacle>& moving, double t_static,
+                 double growth) const {
   const DwaConfig& c = config_;
   const double v = cand.v, w = cand.w;
   const bool turning = std::abs(w) > 1e-9;
@@ -579,7 +605,7 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
     for (size_t i = 0; i < discs_.centres.size(); ++i) {
       const Eigen::Vector2d& o = discs_.centres[i];
       if (meets_mover(moving, x + ch * o.x() - sh * o.y(), y + sh * o.x() + ch * o.y(),
-                      discs_.radii[i], t, c)) {
+                      discs_.radii[i], t, c, growth)) {
         return true;
       }
     }
@@ -632,7 +658,7 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
       const double dx = x + ch * o.x() - sh * o.y();
       const double dy = y + sh * o.x() + ch * o.y();
       if (distance(dx, dy) - discs_.radii[i] <= 0.0 ||
-          meets_mover(moving, dx, dy, discs_.radii[i], t, c)) {
+          meets_mover(moving, dx, dy, discs_.radii[i], t, c, growth)) {
         speed_up = t;
       }
     }
@@ -641,6 +667,29 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
     cand.escape_time = speed_up;
     cand.continuation = Candidate::Continuation::kSpeedUp;
   }
+}
+
+double Dwa::first_mover_contact(const Candidate& cand, const Pose2& pose,
+                                const std::vector<MovingObstacle>& moving, double growth) const {
+  const DwaConfig& c = config_;
+  const bool turning = std::abs(cand.w) > 1e-9;
+  const double radius = turning ? cand.v / cand.w : 0.0;
+  const double c0 = std::cos(pose.yaw), s0 = std::sin(pose.yaw);
+  const int steps = static_cast<int>(std::floor(c.prediction_time / c.sim_dt + 1e-9));
+  for (int k = 1; k <= steps; ++k) {
+    const double t = k * c.sim_dt;
+    const double th = pose.yaw + cand.w * t;
+    const double ch = std::cos(th), sh = std::sin(th);
+    const Eigen::Vector2d at = arc_point(pose, cand.v, radius, turning, t, ch, sh, c0, s0);
+    for (size_t i = 0; i < discs_.centres.size(); ++i) {
+      const Eigen::Vector2d& o = discs_.centres[i];
+      if (meets_mover(moving, at.x() + ch * o.x() - sh * o.y(), at.y() + sh * o.x() + ch * o.y(),
+                      discs_.radii[i], t, c, growth)) {
+        return t;
+      }
+    }
+  }
+  return kInf;
 }
 
 namespace {

@@ -589,13 +589,13 @@ struct ClosedLoop {
   Pose2 end;
 };
 ClosedLoop drive_among_movers(const DwaConfig& c, std::vector<MovingObstacle> movers,
-                              Eigen::Vector2d target, double seconds) {
+                              Eigen::Vector2d target, double seconds,
+                              Pose2 pose = {0.0, 0.0, 0.0}, double v = 0.0) {
   TestMap map(400, 200, 0.05, -5.0, -5.0);
   const DistanceField field(map.view(), 4.0);
   const Dwa dwa(c, kPaperFootprint);
   ClosedLoop out;
-  Pose2 pose{0.0, 0.0, 0.0};
-  double v = 0.0, w = 0.0;
+  double w = 0.0;
   const double dt = c.control_period;
   for (double t = 0.0; t < seconds; t += dt) {
     const DwaResult r = dwa.compute(pose, v, w, target, field, movers);
@@ -645,6 +645,47 @@ TEST(Dwa, ItGetsOutOfAMoversWayFromAStandstill) {
   const std::vector<MovingObstacle> coming{{{0.0, 2.2}, {0.0, -0.35}, 0.25}};
   const ClosedLoop with = drive_among_movers(c, coming, {0.6, 0.0}, 12.0);
   EXPECT_GT(with.closest, 0.0) << "the robot touched the mover";
+}
+
+TEST(Dwa, WithGrowthTheEvasionKeepsClearOfWhereTheMoversWillBe) {
+  // moving_solid/moving_03 at 16.5 s, seed 0, where params/moving_obstacles.yaml collided: the
+  // robot, backing at 0.18 m/s, stands in a disc's lane; the disc has turned back at the
+  // lane's end and comes up it at 0.39 m/s, 1.7 m off, while a box crosses 1 m ahead. With
+  // the discs growing 0.15 m/s every arc meets one within 5 s, and the arc that meets the
+  // grown discs latest backs away slowly: the disc catches the robot before it is out of the
+  // lane. The evasion must first keep clear of where the movers are predicted to be (edging
+  // forward behind the box, out of the lane), and the robot must not touch either.
+  DwaConfig c = paper_config();
+  c.predict_moving_obstacles = true;
+  c.moving_continuations = true;
+  c.prediction_time = 5.0;
+  c.moving_growth = 0.15;
+  c.min_v = -0.2;
+  c.moving_margin = 0.05;
+  const std::vector<MovingObstacle> movers{{{-0.05, -1.70}, {0.0, 0.39}, 0.30},
+                                           {{1.05, -0.06}, {0.08, -0.41}, 0.29}};
+  const Pose2 start{0.0, 0.0, 0.01};
+  TestMap map(200, 200, 0.05, -5.0, -5.0);
+  const DistanceField field(map.view(), 4.0);
+  std::vector<Candidate> all;
+  const DwaResult r =
+      Dwa(c, kPaperFootprint).compute(start, -0.18, 0.0, {2.7, 0.17}, field, movers, std::nullopt, &all);
+  ASSERT_TRUE(r.evading) << "every arc meets a grown disc";
+  // Which arcs keep clear of the movers' predicted discs (no growth), held, braked or sped up:
+  DwaConfig mean = c;
+  mean.moving_growth = 0.0;
+  std::vector<Candidate> all_mean;
+  const DwaResult rm = Dwa(mean, kPaperFootprint)
+                           .compute(start, -0.18, 0.0, {2.7, 0.17}, field, movers, std::nullopt, &all_mean);
+  ASSERT_TRUE(rm.found) << "some arc keeps clear of the predicted discs";
+  bool chosen_clear = false;
+  for (const Candidate& k : all_mean) {
+    if (k.v == r.v && k.w == r.w) chosen_clear = k.admissible;
+  }
+  EXPECT_TRUE(chosen_clear) << "the evasion (" << r.v << ", " << r.w
+                            << ") meets a predicted disc";
+  const ClosedLoop loop = drive_among_movers(c, movers, {2.7, 0.17}, 8.0, start, -0.18);
+  EXPECT_GT(loop.closest, 0.0) << "the robot touched a mover";
 }
 
 TEST(WithoutMovingObstacles, FreesTheCellsAMoverExplainsAndNoOthers) {

@@ -172,6 +172,9 @@ struct Candidate {
   double escape_time{std::numeric_limits<double>::infinity()};
   enum class Continuation : uint8_t { kHold, kBrake, kSpeedUp };
   Continuation continuation{Continuation::kHold};
+  /// With moving_continuations: how long the held arc keeps clear of static obstacles
+  /// (+inf: over the horizon).
+  double static_free_time{std::numeric_limits<double>::infinity()};
   double score{0.0};              ///< G, normalized; 0 when inadmissible
   Pose2 end;                      ///< the last pose before any collision
 };
@@ -242,7 +245,12 @@ class Dwa {
   /// prediction_time).
   template <class Distance>
   void escape(Candidate& cand, const Pose2& pose, const Distance& distance,
-              const std::vector<MovingObstacle>& moving, double t_static) const;
+              const std::vector<MovingObstacle>& moving, double t_static, double growth) const;
+
+  /// The first time, within prediction_time, at which the held arc of `cand` meets a mover
+  /// whose disc grows `growth` m/s (+inf: never).
+  double first_mover_contact(const Candidate& cand, const Pose2& pose,
+                             const std::vector<MovingObstacle>& moving, double growth) const;
 
   DwaConfig config_;
   FootprintDiscs discs_;
