@@ -82,14 +82,20 @@ struct DwaConfig {
   /// reaction_time (at least a control period), can go on in a way that keeps clear of every
   /// predicted mover and static obstacle for prediction_time: holding the arc, braking along
   /// its curve to a standstill (and standing), or speeding up to max_v (min_v backwards)
-  /// with its w held (an inevitable-collision-state check over those three continuations). The arc whose
-  /// continuations all collide latest is the evasion when none is admissible. Off (the
+  /// with its w held (an inevitable-collision-state check over those three continuations).
+  /// When none is admissible the evasion is the arc whose continuations all collide latest;
+  /// with moving_growth, first latest with the movers' predicted discs without the growth,
+  /// then latest with the grown ones. Off (the
   /// default): the older rule (moving_safety_time, arcs clear of movers preferred); on, paper
   /// case 3 collides (docs/dwa.md).
   bool moving_continuations{false};
   /// With prediction: a mover whose straight-line prediction runs into a static obstacle
   /// (the controller's distance field: walls, posts) turns back there the way it came,
   /// rather than passing through it (MovingObstacle::turn_back, turn_back_at_obstacles).
+  /// Read by the controller component, which sets each mover's turn_back with
+  /// turn_back_at_obstacles (only the static map's obstacles turning it) before compute();
+  /// Dwa itself predicts every mover by its own turn_back, and a library user who wants the
+  /// turns calls turn_back_at_obstacles the same way.
   bool moving_turn_back{false};
   /// m: how far short of the obstacle a mover turns back.
   double moving_turn_back_clearance{0.0};
