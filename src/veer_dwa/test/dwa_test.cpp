@@ -777,6 +777,45 @@ TEST(TurnBackAtObstacles, AMoverHeadingForAWallTurnsBackThereAndNoOtherDoes) {
   EXPECT_THROW(turn_back_at_obstacles(moving, field, std::nan(""), 0.05), std::invalid_argument);
 }
 
+TEST(Dwa, FootprintPaddingKeepsTheRobotThatMuchFurtherFromObstacles) {
+  // A wall 1.5 m ahead: with 0.1 m of padding the straight arc meets it 0.1 m sooner (to
+  // within the field's 5 cm cells and a step's travel), and a turn on the spot beside a post
+  // that the footprint's cover clears by less than the padding is out.
+  TestMap map(100, 100, 0.05, -2.5, -2.5);
+  map.box(1.5, -2.5, 2.5, 2.5);
+  const DistanceField field(map.view(), 4.0);
+  TestMap posts(100, 100, 0.05, -2.5, -2.5);
+  posts.box(-0.05, 0.26, 0.05, 0.40);  // beside the robot's left flank, 6 cm off the cover
+  const DistanceField beside(posts.view(), 4.0);
+  DwaConfig c = paper_config();
+  const auto straight = [&](double padding) {
+    c.footprint_padding = padding;
+    std::vector<Candidate> all;
+    Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.3, 0.0, {3.0, 0.0}, field, {}, std::nullopt, &all);
+    const Candidate* best = nullptr;
+    for (const Candidate& k : all) {
+      if (std::abs(k.w) < 1e-9 && (!best || k.v > best->v)) best = &k;
+    }
+    EXPECT_NE(best, nullptr);
+    return best ? *best : Candidate{};
+  };
+  const Candidate bare = straight(0.0), padded = straight(0.1);
+  ASSERT_TRUE(std::isfinite(bare.collision_distance));
+  EXPECT_NEAR(bare.collision_distance - padded.collision_distance, 0.1, 0.05 + 0.3 * c.sim_dt);
+  const auto turn_collides = [&](double padding) {
+    c.footprint_padding = padding;
+    std::vector<Candidate> all;
+    Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.0, 0.0, {3.0, 0.0}, beside, {}, std::nullopt, &all);
+    bool collides = false;
+    for (const Candidate& k : all) {
+      if (k.v == 0.0 && k.w > 0.0) collides = collides || k.collides;
+    }
+    return collides;
+  };
+  EXPECT_FALSE(turn_collides(0.0));
+  EXPECT_TRUE(turn_collides(0.1));
+}
+
 TEST(DwaConfig, RejectsBadValuesByName) {
   auto expect_bad = [](DwaConfig c, const char* field) {
     try {
@@ -801,6 +840,11 @@ TEST(DwaConfig, RejectsBadValuesByName) {
   c = DwaConfig{};
   c.dec_v = std::nan("");
   expect_bad(c, "dec_v");
+  c = DwaConfig{};
+  c.footprint_padding = -0.01;
+  expect_bad(c, "footprint_padding");
+  c.footprint_padding = std::numeric_limits<double>::infinity();
+  expect_bad(c, "footprint_padding");
 }
 
 }  // namespace
