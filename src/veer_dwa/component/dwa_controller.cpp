@@ -191,8 +191,8 @@ class DwaController : public veer::Component {
         "moving_turn_back_clearance", c.moving_turn_back_clearance,
         "With moving_turn_back: how far short of the wall or post a mover turns back (m).",
         FloatingPointRange{0.0, 10.0});
-    c.footprint_padding = p.declare<double>(
-        "footprint_padding", c.footprint_padding,
+    c.disc_padding = p.declare<double>(
+        "disc_padding", c.disc_padding,
         "Added to each disc of the footprint's cover in the arcs' checks: room for the "
         "costmap's cells (m).",
         FloatingPointRange{0.0, 1.0});

@@ -111,7 +111,7 @@ void DwaConfig::validate() const {
           "must not be negative");
   require(std::isfinite(moving_growth) && moving_growth >= 0.0, "moving_growth",
           "must not be negative");
-  require(std::isfinite(footprint_padding) && footprint_padding >= 0.0, "footprint_padding",
+  require(std::isfinite(disc_padding) && disc_padding >= 0.0, "disc_padding",
           "must not be negative");
   require(std::isfinite(moving_safety_time) && moving_safety_time >= 0.0, "moving_safety_time",
           "must not be negative");
@@ -156,8 +156,8 @@ FootprintDiscs FootprintDiscs::cover(const core::Footprint& footprint, int max_d
 
 Dwa::Dwa(DwaConfig config, const core::Footprint& footprint)
     : config_((config.validate(), config)), discs_(FootprintDiscs::cover(footprint)) {
-  for (double& r : discs_.radii) r += config_.footprint_padding;
-  discs_.reach += config_.footprint_padding;
+  for (double& r : discs_.radii) r += config_.disc_padding;
+  discs_.reach += config_.disc_padding;
   steps_ = std::max(1, static_cast<int>(std::lround(config_.sim_time / config_.sim_dt)));
 }
 

@@ -777,7 +777,7 @@ TEST(TurnBackAtObstacles, AMoverHeadingForAWallTurnsBackThereAndNoOtherDoes) {
   EXPECT_THROW(turn_back_at_obstacles(moving, field, std::nan(""), 0.05), std::invalid_argument);
 }
 
-TEST(Dwa, FootprintPaddingKeepsTheRobotThatMuchFurtherFromObstacles) {
+TEST(Dwa, DiscPaddingKeepsTheRobotThatMuchFurtherFromObstacles) {
   // A wall 1.5 m ahead: with 0.1 m of padding the straight arc meets it 0.1 m sooner (to
   // within the field's 5 cm cells and a step's travel), and a turn on the spot beside a post
   // that the footprint's cover clears by less than the padding is out.
@@ -789,7 +789,7 @@ TEST(Dwa, FootprintPaddingKeepsTheRobotThatMuchFurtherFromObstacles) {
   const DistanceField beside(posts.view(), 4.0);
   DwaConfig c = paper_config();
   const auto straight = [&](double padding) {
-    c.footprint_padding = padding;
+    c.disc_padding = padding;
     std::vector<Candidate> all;
     Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.3, 0.0, {3.0, 0.0}, field, {}, std::nullopt, &all);
     const Candidate* best = nullptr;
@@ -803,7 +803,7 @@ TEST(Dwa, FootprintPaddingKeepsTheRobotThatMuchFurtherFromObstacles) {
   ASSERT_TRUE(std::isfinite(bare.collision_distance));
   EXPECT_NEAR(bare.collision_distance - padded.collision_distance, 0.1, 0.05 + 0.3 * c.sim_dt);
   const auto turn_collides = [&](double padding) {
-    c.footprint_padding = padding;
+    c.disc_padding = padding;
     std::vector<Candidate> all;
     Dwa(c, kPaperFootprint).compute({0, 0, 0}, 0.0, 0.0, {3.0, 0.0}, beside, {}, std::nullopt, &all);
     bool collides = false;
@@ -841,10 +841,10 @@ TEST(DwaConfig, RejectsBadValuesByName) {
   c.dec_v = std::nan("");
   expect_bad(c, "dec_v");
   c = DwaConfig{};
-  c.footprint_padding = -0.01;
-  expect_bad(c, "footprint_padding");
-  c.footprint_padding = std::numeric_limits<double>::infinity();
-  expect_bad(c, "footprint_padding");
+  c.disc_padding = -0.01;
+  expect_bad(c, "disc_padding");
+  c.disc_padding = std::numeric_limits<double>::infinity();
+  expect_bad(c, "disc_padding");
 }
 
 }  // namespace

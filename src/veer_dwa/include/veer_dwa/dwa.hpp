@@ -80,7 +80,7 @@ struct DwaConfig {
   /// measures between cell centres, so an obstacle's edge and the robot's own point each lie
   /// up to half a cell's diagonal from what it measures (a robot turning on the spot beside a
   /// post touched it with 2 to 4 cm to spare by the field).
-  double footprint_padding{0.0};
+  double disc_padding{0.0};
   /// m/s: and this times the prediction's time ahead (its velocity's uncertainty).
   double moving_growth{0.0};
   /// With prediction: an arc is admissible only if the robot, having driven it for
