@@ -754,7 +754,7 @@ class DwaController : public veer::Component {
     send(r.v, r.w);
     publish_diagnostics(r, ms, r.stop_reason);
     publish_local_plan(now, frame, pose, r);
-    if (want_markers) publish_markers(now, frame, pose, all);
+    if (want_markers) publish_markers(now, frame, pose, all, moving);
   }
 
   // Turns in place towards `yaw` within the window (braking any forward speed first); false
@@ -817,7 +817,8 @@ class DwaController : public veer::Component {
   }
 
   void publish_markers(veer::Time now, const std::string& frame, const veer::dwa::Pose2& pose,
-                       const std::vector<veer::dwa::Candidate>& all) {
+                       const std::vector<veer::dwa::Candidate>& all,
+                       const std::vector<veer::dwa::MovingObstacle>& moving) {
     namespace K = visualization_msgs::msg::Marker_Constants;
     visualization_msgs::msg::MarkerArray array;
     double best = 0.0;
@@ -853,6 +854,42 @@ class DwaController : public veer::Component {
       }
     }
     array.markers().push_back(m);
+    // The movers' centres as the search predicted them, over prediction_time (their turns
+    // back at the walls included): ns "dwa_movers", one line strip each, and a delete of
+    // the strips of movers gone since.
+    int id = 0;
+    for (const auto& mv : moving) {
+      visualization_msgs::msg::Marker strip;
+      veer::set_header(strip.header(), now, frame);
+      strip.ns("dwa_movers");
+      strip.id(id++);
+      strip.type(K::LINE_STRIP);
+      strip.action(K::ADD);
+      strip.pose().orientation().w(1.0);
+      strip.scale().x(0.02);
+      strip.color().r(1.0f);
+      strip.color().g(0.5f);
+      strip.color().a(0.9f);
+      const double dt = config_.sim_dt;
+      const int steps = std::max(1, static_cast<int>(std::floor(config_.prediction_time / dt + 1e-9)));
+      for (int k = 0; k <= steps; ++k) {
+        const Eigen::Vector2d p = mv.at(k * dt);
+        geometry_msgs::msg::Point q;
+        q.x(p.x());
+        q.y(p.y());
+        strip.points().push_back(q);
+      }
+      array.markers().push_back(strip);
+    }
+    for (int gone = id; gone < mover_markers_; ++gone) {
+      visualization_msgs::msg::Marker del;
+      veer::set_header(del.header(), now, frame);
+      del.ns("dwa_movers");
+      del.id(gone);
+      del.action(K::DELETE);
+      array.markers().push_back(del);
+    }
+    mover_markers_ = id;
     markers_pub_->publish(array);
   }
 
@@ -871,6 +908,7 @@ class DwaController : public veer::Component {
   double navigator_timeout_s_{1.0};
   std::string costmap_name_, base_frame_;
   int markers_every_{5};
+  int mover_markers_{0};  // the dwa_movers strips last published
   bool stamped_{false};
 
   // State.

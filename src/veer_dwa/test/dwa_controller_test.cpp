@@ -4,12 +4,17 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <geometry_msgs/msg/twist.hpp>
 #include <nav_msgs/msg/odometry.hpp>
 #include <sensor_msgs/msg/laser_scan.hpp>
 #include <veer_msgs/msg/dwa_diagnostics.hpp>
+#include <veer_msgs/msg/moving_obstacle_array.hpp>
+#include <visualization_msgs/msg/marker_array.hpp>
 
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_costmap/costmap_snapshot.hpp"
@@ -21,7 +26,7 @@
 namespace {
 
 struct Rig {
-  Rig() {
+  explicit Rig(const std::vector<std::string>& extra_parameters = {}) {
     veer::ContextOptions o;
     o.dds_enabled = false;
     context = veer::Context::create(o);
@@ -32,7 +37,9 @@ struct Rig {
     spec.package = "";  // linked into the test: the class is registered already
     spec.plugin = "veer_dwa::DwaController";
     spec.name = "dwa_controller";
-    spec.parameters = veer::parse_command_line_overrides({"use_sim_time:=true", "costmap:=/test_costmap"});
+    std::vector<std::string> overrides{"use_sim_time:=true", "costmap:=/test_costmap"};
+    overrides.insert(overrides.end(), extra_parameters.begin(), extra_parameters.end());
+    spec.parameters = veer::parse_command_line_overrides(overrides);
     container->load(spec);
     node = std::make_unique<veer::Node>(context, veer::testing::node_options("probe"));
     cmd = node->create_subscription<geometry_msgs::msg::Twist>(
@@ -89,13 +96,23 @@ struct Rig {
     }
   }
 
-  void offer_costmap() {
+  // All free, or with a wall across x = wall_x (cells from there to 0.1 m further lethal).
+  void offer_costmap(std::optional<double> wall_x = std::nullopt) {
     veer::core::GridGeometry g;
     g.size_x = g.size_y = 100;
     g.resolution = 0.05;
     g.origin = {-2.5, -2.5};
+    std::vector<uint8_t> costs(100 * 100, 0);
+    if (wall_x) {
+      for (int my = 0; my < 100; ++my) {
+        for (int mx = 0; mx < 100; ++mx) {
+          const double x = g.map_to_world(mx, my).x();
+          if (x >= *wall_x && x <= *wall_x + 0.1) costs[g.index(mx, my)] = veer::core::kLethalObstacle;
+        }
+      }
+    }
     auto snap = std::make_shared<const veer::costmap::CostmapSnapshot>(
-        g, "odom", std::vector<uint8_t>(100 * 100, 0), std::nullopt, 1);
+        g, "odom", std::move(costs), std::nullopt, 1);
     veer::costmap::CostmapRegistry::instance().publish(
         "/test_costmap", veer::costmap::share_view(snap),
         std::make_shared<const veer::core::Footprint>(veer::core::Footprint::circle(0.2)));
@@ -191,6 +208,63 @@ TEST(DwaController, OnlyInfWithNothingThatShouldBeSeenIsOpenSpaceAndTheRobotDriv
   EXPECT_EQ(rig.last_v, 0.0);
   EXPECT_NE(rig.reason.find("returns of the last scan with any are in its view"), std::string::npos)
       << rig.reason;
+}
+
+TEST(DwaController, TheMoversPredictedPathsTurnBackAtAWallOnTheTrajectoryMarkers) {
+  // A mover 1 m ahead of the robot heading for a wall 2 m ahead at 0.4 m/s, from
+  // moving_obstacles_topic: with moving_turn_back, dwa/trajectories draws its predicted centre
+  // (ns dwa_movers) going out to 0.2 m short of the wall (its radius 0.1, the clearance 0.1)
+  // and back the way it came; without, straight through the wall.
+  for (const bool turn_back : {true, false}) {
+    Rig rig({"predict_moving_obstacles:=true", "moving_continuations:=true",
+             "prediction_time:=5.0", "trajectories_every_n:=1",
+             "moving_obstacles_topic:=/movers", "moving_turn_back_clearance:=0.1",
+             std::string("moving_turn_back:=") + (turn_back ? "true" : "false")});
+    std::vector<visualization_msgs::msg::Marker> strips;
+    auto sub = rig.node->create_subscription<visualization_msgs::msg::MarkerArray>(
+        "/dwa/trajectories", veer::qos::default_profile(),
+        [&](const visualization_msgs::msg::MarkerArray& a) {
+          strips.clear();
+          for (const auto& m : a.markers()) {
+            if (m.ns() == "dwa_movers" && m.action() == visualization_msgs::msg::Marker_Constants::ADD) {
+              strips.push_back(m);
+            }
+          }
+        });
+    auto movers = rig.node->create_publisher<veer_msgs::msg::MovingObstacleArray>(
+        "/movers", veer::qos::default_profile());
+    rig.offer_costmap(2.0);
+    send_goal(rig, 1.5);
+    for (int i = 0; i < 5; ++i) {
+      veer_msgs::msg::MovingObstacleArray a;
+      const veer::Time t = rig.context->time_source()->sim_now();
+      a.header().stamp().sec(t.sec());
+      a.header().stamp().nanosec(t.nanosec());
+      a.header().frame_id("odom");
+      veer_msgs::msg::MovingObstacle o;
+      o.position().x(1.0);
+      o.position().y(1.0);  // beside the robot's line, so that the robot keeps driving
+      o.velocity().x(0.4);
+      o.radius(0.1);
+      a.obstacles().push_back(o);
+      movers->publish(a);
+      rig.advance(0.05, true);
+    }
+    ASSERT_EQ(strips.size(), 1u) << rig.reason;
+    const auto& pts = strips.front().points();
+    ASSERT_GT(pts.size(), 2u);
+    double furthest = -1e9;
+    for (const auto& q : pts) furthest = std::max(furthest, q.x());
+    if (turn_back) {
+      // (The wall's first cells have their centres at x = 2.025; the turn comes as the
+      // centre enters the cell whose centre is 0.2 m from them, at x = 1.80, to a step.)
+      EXPECT_NEAR(furthest, 1.79, 0.03);
+      EXPECT_LT(pts.back().x(), furthest - 0.5) << "it comes back the way it came";
+    } else {
+      EXPECT_GT(furthest, 2.5) << "without turn-back it goes through the wall";
+      EXPECT_NEAR(pts.back().x(), furthest, 1e-9);
+    }
+  }
 }
 
 // Drives, then feeds everything but one input (`input` false): stopped with `reason` once it
