@@ -1,13 +1,14 @@
 # Moving obstacles, with the paper robot: put after params/robot_paper.yaml.
 #   veer scenario suite tests/scenario/moving --out runs/moving \
 #     --params params/robot_paper.yaml params/moving_obstacles.yaml
-# The tracker's movers predicted with the continuations, turning back at the walls
-# (docs/dwa.md; docs/results.md, session 10), over four noise seeds: 92 % of the 24 worlds of
-# tests/scenario/moving_solid (movers that keep apart, lanes clear of the posts), with 6 %
-# collisions; 85 % (11 %) of tests/scenario/moving_clear, whose movers pass through one
-# another; 62 % of tests/scenario/moving (movers through posts); plain DWA 29 %, 23 % and 21 %. Not the paper
-# robot's defaults: with it paper case 2 collides (moving_growth widens the oncoming box
-# until no arc keeps clear of it).
+# The tracker's movers predicted with the continuations, turning back at the walls, the
+# evasion judged first by where they will be (docs/dwa.md; docs/results.md, session 11):
+# over eight noise seeds, 93.8 % of the 24 worlds of tests/scenario/moving_solid (movers that
+# keep apart, lanes clear of the posts), with 5.2 % collisions; over four, 88.5 % (9.4 %) of
+# tests/scenario/moving_clear, whose movers pass through one another; 70.8 % (22.9 %) of
+# tests/scenario/moving (movers through posts); plain DWA 29 %, 23 % and 21 %. Not the paper
+# robot's defaults: with it paper cases 2 and 3 collide (moving_growth widens the oncoming
+# box until no arc keeps clear of it).
 dwa_controller:
   ros__parameters:
     predict_moving_obstacles: true
@@ -25,7 +26,12 @@ dwa_controller:
     # the same settings succeed in 68 %.
     min_v: -0.2
     # No mover predicted through a wall or a post: it turns back 0.3 m short of it (where
-    # the generated worlds' lanes end). 92 % against 84 % on moving_solid, 85 % against 92 %
-    # on moving_clear (all of the loss in worlds whose movers pass through one another).
+    # the generated worlds' lanes end). In session 10, 92 % against 84 % on moving_solid, 85 %
+    # against 92 % on moving_clear (all of the loss in worlds whose movers pass through one
+    # another).
     moving_turn_back: true
     moving_turn_back_clearance: 0.3
+    # Every footprint disc 3 cm larger: the distance field measures between cell centres, and
+    # a robot turning on the spot beside a post touched it with 2 to 4 cm to spare by it (2 of
+    # 192 runs on moving_solid; both succeed with the padding).
+    disc_padding: 0.03
