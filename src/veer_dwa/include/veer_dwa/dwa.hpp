@@ -76,13 +76,13 @@ struct DwaConfig {
   /// that leaves nothing, the robot evades: the arc that meets the mover latest.
   double moving_safety_time{1.5};
   double moving_margin{0.0};  ///< m, added to every mover's radius in the checks
+  /// m/s: and this times the prediction's time ahead (its velocity's uncertainty).
+  double moving_growth{0.0};
   /// m, added to every disc of the footprint's cover, in every check: the distance field
   /// measures between cell centres, so an obstacle's edge and the robot's own point each lie
   /// up to half a cell's diagonal from what it measures (a robot turning on the spot beside a
   /// post touched it with 2 to 4 cm to spare by the field).
   double disc_padding{0.0};
-  /// m/s: and this times the prediction's time ahead (its velocity's uncertainty).
-  double moving_growth{0.0};
   /// With prediction: an arc is admissible only if the robot, having driven it for
   /// reaction_time (at least a control period), can go on in a way that keeps clear of every
   /// predicted mover and static obstacle for prediction_time: holding the arc, braking along
