@@ -83,6 +83,28 @@ bool meets_mover(const std::vector<MovingObstacle>& moving, double x, double y, 
   return false;
 }
 
+// Whether the footprint's discs, where the held arc (v, w) from `pose` has them after `tau`
+// seconds, meet a mover's predicted disc (grown by `growth` m/s) at time t ahead. c0, s0:
+// the heading at the start.
+bool held_arc_meets_mover(const FootprintDiscs& discs, const Pose2& pose, double v, double w,
+                          double c0, double s0, double tau, double t,
+                          const std::vector<MovingObstacle>& moving, const DwaConfig& c,
+                          double growth) {
+  const bool turning = std::abs(w) > 1e-9;
+  const double radius = turning ? v / w : 0.0;
+  const double th = pose.yaw + w * tau;
+  const double ch = std::cos(th), sh = std::sin(th);
+  const Eigen::Vector2d at = arc_point(pose, v, radius, turning, tau, ch, sh, c0, s0);
+  for (size_t i = 0; i < discs.centres.size(); ++i) {
+    const Eigen::Vector2d& o = discs.centres[i];
+    if (meets_mover(moving, at.x() + ch * o.x() - sh * o.y(), at.y() + sh * o.x() + ch * o.y(),
+                    discs.radii[i], t, c, growth)) {
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 void DwaConfig::validate() const {
@@ -591,7 +613,6 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
   const DwaConfig& c = config_;
   const double v = cand.v, w = cand.w;
   const bool turning = std::abs(w) > 1e-9;
-  const double radius = turning ? v / w : 0.0;
   const double c0 = std::cos(pose.yaw), s0 = std::sin(pose.yaw);
   // Braking follows the arc's curve (the same curvature; a turn on the spot slows its turn):
   // after t seconds the robot is where the held arc is after tau(t) <= t, so the held arc's
@@ -601,19 +622,8 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
   const double a_down = driving ? c.dec_v : c.acc_w;
   const double delay = std::max(c.control_period, c.reaction_time);
   const auto collides_at = [&](double t, double tau) {
-    if (tau > t_static) return true;
-    const double th = pose.yaw + w * tau;
-    const double ch = std::cos(th), sh = std::sin(th);
-    const Eigen::Vector2d at = arc_point(pose, v, radius, turning, tau, ch, sh, c0, s0);
-    const double x = at.x(), y = at.y();
-    for (size_t i = 0; i < discs_.centres.size(); ++i) {
-      const Eigen::Vector2d& o = discs_.centres[i];
-      if (meets_mover(moving, x + ch * o.x() - sh * o.y(), y + sh * o.x() + ch * o.y(),
-                      discs_.radii[i], t, c, growth)) {
-        return true;
-      }
-    }
-    return false;
+    return tau > t_static ||
+           held_arc_meets_mover(discs_, pose, v, w, c0, s0, tau, t, moving, c, growth);
   };
   const int steps = static_cast<int>(std::floor(c.prediction_time / c.sim_dt + 1e-9));
   cand.escape_time = std::min(cand.mover_collision_time, t_static);
@@ -676,21 +686,12 @@ void Dwa::escape(Candidate& cand, const Pose2& pose, const Distance& distance,
 double Dwa::first_mover_contact(const Candidate& cand, const Pose2& pose,
                                 const std::vector<MovingObstacle>& moving, double growth) const {
   const DwaConfig& c = config_;
-  const bool turning = std::abs(cand.w) > 1e-9;
-  const double radius = turning ? cand.v / cand.w : 0.0;
   const double c0 = std::cos(pose.yaw), s0 = std::sin(pose.yaw);
   const int steps = static_cast<int>(std::floor(c.prediction_time / c.sim_dt + 1e-9));
   for (int k = 1; k <= steps; ++k) {
     const double t = k * c.sim_dt;
-    const double th = pose.yaw + cand.w * t;
-    const double ch = std::cos(th), sh = std::sin(th);
-    const Eigen::Vector2d at = arc_point(pose, cand.v, radius, turning, t, ch, sh, c0, s0);
-    for (size_t i = 0; i < discs_.centres.size(); ++i) {
-      const Eigen::Vector2d& o = discs_.centres[i];
-      if (meets_mover(moving, at.x() + ch * o.x() - sh * o.y(), at.y() + sh * o.x() + ch * o.y(),
-                      discs_.radii[i], t, c, growth)) {
-        return t;
-      }
+    if (held_arc_meets_mover(discs_, pose, cand.v, cand.w, c0, s0, t, t, moving, c, growth)) {
+      return t;
     }
   }
   return kInf;
