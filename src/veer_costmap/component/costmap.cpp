@@ -82,8 +82,10 @@ Costmap::Costmap(const veer::ComponentOptions& options) : veer::Component(option
              nav2_msgs::srv::ClearEntireCostmap_Response&) { clear_entirely(); });
   // The same on a topic, for the navigator's clear recovery: topics, unlike services, run
   // in lockstep and without DDS.
+  // It keeps, with clear_keeps_blind_zone, what the laser cannot see again: a recovery that
+  // forgets a post beside the robot would let it drive into the post.
   clear_sub_ = node().create_subscription<std_msgs::msg::Empty>(
-      "~/clear", veer::qos::default_profile(), [this](const std_msgs::msg::Empty&) { clear_entirely(); });
+      "~/clear", veer::qos::default_profile(), [this](const std_msgs::msg::Empty&) { clear_for_recovery(); });
   update_timer_ = node().create_timer(veer::Duration::from_seconds(1.0 / update_hz_),
                                       [this] { on_update_timer(); });
   publish_timer_ = node().create_timer(veer::Duration::from_seconds(1.0 / publish_hz_),
@@ -133,6 +135,9 @@ cm::CostmapConfig Costmap::declare_parameters() {
                                range(0.1, 1000.0));
   update_on_scan_ = declare<bool>(p, "update_on_scan", true,
                                   "Also update right after each scan (the scan rate).");
+  clear_keeps_blind_zone_ =
+      declare<bool>(p, "clear_keeps_blind_zone", true,
+                    "~/clear keeps the cells within the last scan's range_min of its laser.");
   publish_hz_ = declare<double>(p, "publish_frequency", 2.0,
                                 "Most publications of the costmap a second (Hz).",
                                 range(0.1, 1000.0));
@@ -274,6 +279,7 @@ void Costmap::on_scan(const sensor_msgs::msg::LaserScan& msg) {
     warn_throttled("scan-insert", "rejected scan on " + topic + ": " + e.what());
     return;
   }
+  blind_zone_ = BlindZone{global_from_sensor.translation().head<2>(), scan.range_min};
   cm::CostmapRegistry::instance().observed(node().fqn(), stamp.ns);
   if (update_on_scan_) apply_update();
 }
@@ -357,6 +363,21 @@ void Costmap::publish_grid() {
 void Costmap::clear_entirely() {
   VEER_INFO(node().logger(), "clearing every obstacle");
   costmap_->clear_obstacles();
+  apply_update();
+  publish_grid();
+}
+
+void Costmap::clear_for_recovery() {
+  if (!clear_keeps_blind_zone_ || !blind_zone_ || !(blind_zone_->range_min > 0.0)) {
+    clear_entirely();
+    return;
+  }
+  // Every cell any part of which is nearer the laser than range_min.
+  const double radius = blind_zone_->range_min + 0.5 * std::sqrt(2.0) * costmap_->geometry().resolution;
+  VEER_INFO(node().logger(), "clearing every obstacle but those within "
+                                 << blind_zone_->range_min
+                                 << " m of the laser (its range_min: it cannot see them again)");
+  costmap_->clear_obstacles_except_within(blind_zone_->sensor, radius);
   apply_update();
   publish_grid();
 }

@@ -59,6 +59,9 @@ class Costmap : public veer::Component {
   void on_update_timer();
   void on_publish_timer();
   void clear_entirely();
+  /// The navigator's recovery: clear_entirely but for the last scan's blind zone when
+  /// clear_keeps_blind_zone.
+  void clear_for_recovery();
   /// global_frame <- `frame` at `stamp` (or the newest within transform_tolerance); nullopt
   /// with the reason in `why` and its kind ("frame" or "stamp") in `kind` when there is none.
   std::optional<veer::StampedTransform> lookup(const std::string& frame, veer::Time stamp,
@@ -77,6 +80,13 @@ class Costmap : public veer::Component {
   double publish_hz_{2.0};
   double transform_tolerance_s_{0.3};
   bool update_on_scan_{true};
+  bool clear_keeps_blind_zone_{true};
+  // Where the last scan inserted was taken (the grid's frame) and its range_min.
+  struct BlindZone {
+    Eigen::Vector2d sensor;
+    double range_min;
+  };
+  std::optional<BlindZone> blind_zone_;
   bool use_tf_sensor_height_{true};
   double sensor_height_{0.0};
 

@@ -107,6 +107,12 @@ void LayeredCostmap::clear_obstacles() {
   all_dirty_ = true;
 }
 
+void LayeredCostmap::clear_obstacles_except_within(const Eigen::Vector2d& centre, double radius) {
+  obstacle_->clear_except_within(centre, radius);
+  changed_columns_.clear();
+  all_dirty_ = true;
+}
+
 uint8_t LayeredCostmap::base_cost(std::size_t index) const {
   const uint8_t s = static_costs_[index];
   switch (obstacle_->column(index)) {

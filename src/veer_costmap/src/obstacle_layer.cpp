@@ -290,6 +290,37 @@ void ObstacleLayer::compact() {
   tree_ = std::move(fresh);
 }
 
+void ObstacleLayer::clear_except_within(const Eigen::Vector2d& centre, double radius) {
+  if (!centre.allFinite()) {
+    throw std::invalid_argument("the centre of the region to keep is not finite");
+  }
+  if (!std::isfinite(radius) || radius < 0.0) {
+    std::ostringstream s;
+    s << "the radius of the region to keep must be finite and not negative, not " << radius;
+    throw std::invalid_argument(s.str());
+  }
+  // A fresh tree with the kept leaves only (as compact()); the window's keys stay.
+  std::unique_ptr<octomap::OcTree> fresh = make_tree();
+  const double r2 = radius * radius;
+  const int nx = window_.size_x;
+  for (auto& s : slices_) {
+    for (std::size_t i = 0; i < s->leaves.size(); ++i) {
+      const Eigen::Vector2d c =
+          window_.map_to_world(static_cast<int>(i % nx), static_cast<int>(i / nx));
+      if (s->leaves[i] != nullptr && (c - centre).squaredNorm() <= r2) {
+        s->leaves[i] = fresh->setNodeValue(key_of(i, s->z_key), s->leaves[i]->getLogOdds(),
+                                           /*lazy_eval=*/true);
+      } else {
+        s->leaves[i] = nullptr;
+        s->state[i] = static_cast<uint8_t>(Column::Unknown);
+      }
+    }
+  }
+  fresh->updateInnerOccupancy();
+  tree_ = std::move(fresh);
+  for (std::size_t i = 0; i < columns_.size(); ++i) recompute_column(i);
+}
+
 void ObstacleLayer::clear() {
   tree_->clear();
   slices_.clear();

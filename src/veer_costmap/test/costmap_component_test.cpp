@@ -1,17 +1,19 @@
 // The costmap component over real DDS on loopback: a local rolling window fed by scans and tf,
 // a global costmap fed by /map, the published grid's scaling, the in-process view, bad input
-// rejected with warnings on /rosout, clearing through the Nav2 service, and parameters checked
-// at start.
+// rejected with warnings on /rosout, clearing through the Nav2 service, the recovery's clearing
+// that keeps the laser's blind zone, and parameters checked at start.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <nav2_msgs/srv/clear_entire_costmap.hpp>
 #include <nav_msgs/msg/occupancy_grid.hpp>
 #include <rcl_interfaces/msg/log.hpp>
 #include <sensor_msgs/msg/laser_scan.hpp>
+#include <std_msgs/msg/empty.hpp>
 #include <string>
 #include <vector>
 
@@ -211,6 +213,86 @@ TEST(CostmapComponent, LocalWindowFromScansAndTf) {
             veer::core::kFreeSpace);
   costmap.reset();
   EXPECT_EQ(veer::costmap::CostmapRegistry::instance().find("/local_costmap"), nullptr);
+}
+
+// A local costmap with `parameters`: a post 0.4 m ahead of the robot seen while the laser's
+// range_min was 0.1 m, then a laser whose range_min is 0.5 m (the post now -inf) and a box 1 m
+// to the left; then the navigator's clear recovery (an empty message on ~/clear). Whether the
+// post is still there once the box is gone; `logs` gets /rosout.
+bool post_survives_the_recoverys_clearing(std::vector<std::string> parameters,
+                                          std::string& logs) {
+  veer::testing::DomainLease domain;
+  auto cm_ctx = veer::Context::create();
+  auto io_ctx = veer::Context::create();
+  parameters.insert(parameters.end(),
+                    {"rolling_window:=true", "global_frame:=odom", "static_layer.enabled:=false",
+                     "footprint_radius:=0.1", "footprint_padding:=0.0",
+                     "inflation_layer.enabled:=false", "update_frequency:=20.0"});
+  auto costmap = make_costmap(cm_ctx, "local_costmap", parameters);
+  veer::testing::Spinner cm_spin(*cm_ctx);
+  veer::Node io(io_ctx, veer::testing::node_options("io"));
+  Observer seen(io, "/local_costmap/costmap");
+  veer::TransformBroadcaster tf(io);
+  veer::StaticTransformBroadcaster tf_static(io);
+  tf_static.send(transform("base_link", "laser", 0.0, 0.0, 0.0, 0.2));
+  auto scans = io.create_publisher<LaserScan>("/scan", veer::qos::sensor_data());
+  auto clear = io.create_publisher<std_msgs::msg::Empty>("/local_costmap/clear",
+                                                          veer::qos::default_profile());
+  veer::testing::Spinner io_spin(*io_ctx);
+  auto& registry = veer::costmap::CostmapRegistry::instance();
+  auto cost = [&](double wx, double wy) {
+    const auto v = registry.find("/local_costmap");
+    return v ? v->cost_at(wx, wy) : veer::core::kNoInformation;
+  };
+  const double t0 = 100.0, x = 0.013, y = 0.012;
+  auto send = [&](double t, float ahead, float left, float range_min) {
+    tf.send(transform("odom", "base_link", t0, x, y, 0.0));
+    tf.send(transform("odom", "base_link", t0 + 0.1, x, y, 0.0));
+    LaserScan m = scan_msg(t, ahead);
+    m.ranges()[180] = left;
+    m.range_min(range_min);
+    scans->publish(m);  // Best effort: the waits send again until one lands.
+  };
+  bool ok = veer::testing::wait_until([&] {
+    send(t0 + 0.05, 0.4f, 1.0f, 0.1f);
+    return cost(x + 0.4, y) == veer::core::kLethalObstacle &&
+           cost(x, y + 1.0) == veer::core::kLethalObstacle;
+  });
+  EXPECT_TRUE(ok) << "the post and the box were not marked";
+  const double t1 = t0 + 0.08;
+  ok = ok && veer::testing::wait_until([&] {
+         send(t1, -std::numeric_limits<float>::infinity(), 1.0f, 0.5f);
+         return registry.last_observation("/local_costmap") == veer::Time::from_seconds(t1).ns;
+       });
+  EXPECT_TRUE(ok) << "the scan with range_min 0.5 m did not get in";
+  EXPECT_EQ(cost(x + 0.4, y), veer::core::kLethalObstacle) << "a -inf reading clears nothing";
+  ok = ok && veer::testing::wait_until([&] {
+         clear->publish(std_msgs::msg::Empty());
+         return cost(x, y + 1.0) == veer::core::kFreeSpace;
+       });
+  EXPECT_TRUE(ok) << "the recovery's clearing did not forget the box 1 m away";
+  const bool survived = cost(x + 0.4, y) == veer::core::kLethalObstacle;
+  if (survived) {
+    // Nav2's service forgets everything all the same.
+    auto client = io.create_client<nav2_msgs::srv::ClearEntireCostmap>(
+        "/local_costmap/clear_entirely_local_costmap");
+    client->call(nav2_msgs::srv::ClearEntireCostmap_Request(), 20s);
+    EXPECT_TRUE(veer::testing::wait_until(
+        [&] { return cost(x + 0.4, y) == veer::core::kFreeSpace; }))
+        << "clear_entirely left the post";
+  }
+  logs = seen.all_logs();
+  return ok && survived;
+}
+
+TEST(CostmapComponent, TheRecoverysClearingKeepsWhatTheLaserCannotSeeAgain) {
+  std::string logs;
+  EXPECT_TRUE(post_survives_the_recoverys_clearing({}, logs))
+      << "the post within range_min went: the laser cannot see it again from here\n" << logs;
+  EXPECT_NE(logs.find("clearing every obstacle but those within 0.5 m of the laser"),
+            std::string::npos) << logs;
+  EXPECT_FALSE(post_survives_the_recoverys_clearing({"clear_keeps_blind_zone:=false"}, logs))
+      << "clear_keeps_blind_zone false clears everything\n" << logs;
 }
 
 OccupancyGrid map_msg(float resolution = 0.1f) {

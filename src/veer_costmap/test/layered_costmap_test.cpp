@@ -1,5 +1,5 @@
 // The layered costmap: static layer loading and bad maps, obstacles over static space,
-// inflation around both, the rolling window, clearing and snapshots.
+// inflation around both, the rolling window, clearing (all, or all but a disc) and snapshots.
 #include "veer_costmap/layered_costmap.hpp"
 
 #include <stdexcept>
@@ -153,6 +153,23 @@ TEST(LayeredCostmap, ClearingForgetsObstaclesAndKeepsTheMap) {
   cm.update();
   EXPECT_EQ(cost_at(cm, 0.05, 0.05), kFreeSpace);
   EXPECT_EQ(cost_at(cm, 0.55, 0.05), kLethalObstacle);
+}
+
+TEST(LayeredCostmap, ClearingAllButADiscKeepsItsObstaclesAndTheMap) {
+  LayeredCostmap cm(global_config());
+  cm.set_static_map(test_map());
+  cm.insert_scan(beam(0.3f), sensor_at(-0.95, 0.05));
+  cm.insert_scan(beam(1.0f), sensor_at(-0.95, 0.15));
+  cm.update();
+  ASSERT_EQ(cost_at(cm, -0.65, 0.05), kLethalObstacle);
+  ASSERT_EQ(cost_at(cm, 0.05, 0.15), kLethalObstacle);
+  cm.clear_obstacles_except_within({-0.95, 0.05}, 0.5);
+  cm.update();
+  EXPECT_EQ(cost_at(cm, -0.65, 0.05), kLethalObstacle) << "within the disc";
+  EXPECT_EQ(cost_at(cm, -0.75, 0.05), kInscribedInflatedObstacle) << "and its inflation";
+  EXPECT_EQ(cost_at(cm, 0.05, 0.15), kFreeSpace) << "outside the disc";
+  EXPECT_EQ(cost_at(cm, 0.55, 0.05), kLethalObstacle) << "the static wall";
+  EXPECT_THROW(cm.clear_obstacles_except_within({-0.95, 0.05}, -0.1), std::invalid_argument);
 }
 
 TEST(LayeredCostmap, RollingWindowFollowsTheRobotAndKeepsMarksInView) {

@@ -1,5 +1,6 @@
 // The obstacle layer: marking and clearing on hand-made scans, +inf, NaN and -inf, the ranges,
-// the height band, the octree's inner nodes, bad scans, and the rolling window.
+// the height band, the octree's inner nodes, bad scans, the rolling window, and clearing all
+// but a disc.
 #include "veer_costmap/obstacle_layer.hpp"
 
 #include <cmath>
@@ -224,6 +225,62 @@ TEST_F(ObstacleLayerTest, MovingTheWindowKeepsWhatStaysInViewAndForgetsTheRest) 
     ASSERT_EQ(layer.column(i), Column::Unknown);
   }
   EXPECT_EQ(layer.octree().size(), 0u);
+}
+
+TEST_F(ObstacleLayerTest, ClearingAllButADiscKeepsTheDiscAsItWas) {
+  ObstacleLayer layer(config(), testing::window());
+  // Marks 0.3 m and 1.2 m ahead (+x) and 0.3 m behind (-x), in a window moved by a few cells
+  // so that the kept leaves' keys are not the anchor's.
+  layer.move_origin(3, -2);
+  layer.insert_scan(beam(0.3f), sensor_at(0.01, 0.01), changed);
+  layer.insert_scan(beam(1.2f, M_PI / 2), sensor_at(0.01, 0.01), changed);
+  layer.insert_scan(beam(0.3f, M_PI), sensor_at(0.01, 0.01), changed);
+  ASSERT_EQ(at(layer, 0.31, 0.01), Column::Occupied);
+  ASSERT_EQ(at(layer, 0.01, 1.21), Column::Occupied);
+  ASSERT_EQ(at(layer, -0.29, 0.01), Column::Occupied);
+  ASSERT_EQ(at(layer, 0.01, 0.61), Column::Free);
+
+  layer.clear_except_within({0.01, 0.01}, 0.5);
+  EXPECT_EQ(at(layer, 0.31, 0.01), Column::Occupied) << "within the disc: kept";
+  EXPECT_EQ(at(layer, -0.29, 0.01), Column::Occupied) << "within the disc: kept";
+  EXPECT_EQ(at(layer, 0.16, 0.01), Column::Free) << "free within the disc: kept too";
+  EXPECT_EQ(at(layer, 0.01, 1.21), Column::Unknown) << "outside: forgotten";
+  EXPECT_EQ(at(layer, 0.01, 0.61), Column::Unknown) << "outside: forgotten";
+  // The octree holds the kept leaves only, with their occupancy (its x and y are the world's
+  // less the window's first origin).
+  std::size_t occupied = 0;
+  const Eigen::Vector2d anchor = testing::window().origin;
+  for (auto it = layer.octree().begin_leafs(); it != layer.octree().end_leafs(); ++it) {
+    const Eigen::Vector2d w = Eigen::Vector2d(it.getX(), it.getY()) + anchor;
+    EXPECT_LE((w - Eigen::Vector2d(0.01, 0.01)).norm(), 0.5 + 0.04) << w.transpose();
+    if (layer.octree().isNodeOccupied(*it)) ++occupied;
+  }
+  EXPECT_EQ(occupied, 2u);
+  // The kept cells go on as any other: beams through them clear them, new scans mark and
+  // clear where they should.
+  for (int i = 0; i < 12; ++i) layer.insert_scan(beam(1.0f), sensor_at(0.01, 0.01), changed);
+  EXPECT_EQ(at(layer, 0.31, 0.01), Column::Free);
+  EXPECT_EQ(at(layer, 1.01, 0.01), Column::Occupied);
+  EXPECT_EQ(at(layer, -0.29, 0.01), Column::Occupied);
+
+  // A radius of 0 keeps nothing but a cell centred on the point; bad arguments are named.
+  layer.clear_except_within({5.0, 5.0}, 0.0);
+  for (std::size_t i = 0; i < layer.geometry().cell_count(); ++i) {
+    ASSERT_EQ(layer.column(i), Column::Unknown);
+  }
+  try {
+    layer.clear_except_within({0.0, NAN}, 0.5);
+    FAIL() << "a NaN centre was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("centre"), std::string::npos) << e.what();
+  }
+  try {
+    layer.clear_except_within({0.0, 0.0}, -1.0);
+    FAIL() << "a negative radius was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(layer.clear_except_within({0.0, 0.0}, INFINITY), std::invalid_argument);
 }
 
 TEST_F(ObstacleLayerTest, ALongDriveKeepsTheOctreeBounded) {

@@ -56,6 +56,9 @@ class LayeredCostmap {
 
   /// Forgets every obstacle (the octree and its projection); the static map stays.
   void clear_obstacles();
+  /// Forgets every obstacle but the cells whose centre lies within `radius` of `centre`
+  /// (ObstacleLayer::clear_except_within); the static map stays. Throws as it does.
+  void clear_obstacles_except_within(const Eigen::Vector2d& centre, double radius);
 
   /// Applies what changed since the last call: the base grid where layers changed, then the
   /// inflation around it. Returns whether any cell was recomputed.

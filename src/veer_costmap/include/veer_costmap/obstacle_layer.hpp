@@ -70,6 +70,13 @@ class ObstacleLayer {
   /// Forgets everything: every cell unknown.
   void clear();
 
+  /// Forgets every cell but those whose centre lies within `radius` of `centre` (the grid's
+  /// frame), which keep their octree leaves and state: what a laser cannot see again from
+  /// where it is (its blind zone) need not be forgotten with the rest. Throws
+  /// std::invalid_argument naming the argument when `centre` is not finite or `radius` is
+  /// negative or not finite.
+  void clear_except_within(const Eigen::Vector2d& centre, double radius);
+
   const octomap::OcTree& octree() const { return *tree_; }
 
  private:
