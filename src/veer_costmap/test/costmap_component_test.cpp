@@ -127,30 +127,53 @@ std::string debug_grid(const std::shared_ptr<const OccupancyGrid>& g) {
   return out;
 }
 
-TEST(CostmapComponent, LocalWindowFromScansAndTf) {
+// A local rolling-window costmap with `parameters` and the test's own node beside it: tf (the
+// laser 0.2 m up on base_link), scans on /scan, the clear recovery's topic, and what the
+// costmap publishes.
+struct LocalRig {
+  explicit LocalRig(const std::vector<std::string>& parameters)
+      : costmap(make_costmap(cm_ctx, "local_costmap", parameters)),
+        cm_spin(*cm_ctx),
+        io(io_ctx, veer::testing::node_options("io")),
+        seen(io, "/local_costmap/costmap"),
+        tf(io),
+        tf_static(io),
+        laser_sent((tf_static.send(transform("base_link", "laser", 0.0, 0.0, 0.0, 0.2)), true)),
+        scans(io.create_publisher<LaserScan>("/scan", veer::qos::sensor_data())),
+        clear(io.create_publisher<std_msgs::msg::Empty>("/local_costmap/clear",
+                                                        veer::qos::default_profile())),
+        io_spin(*io_ctx) {}
+
   veer::testing::DomainLease domain;
-  auto cm_ctx = veer::Context::create();
-  auto io_ctx = veer::Context::create();
-  auto costmap = make_costmap(
-      cm_ctx, "local_costmap",
-      {"rolling_window:=true", "global_frame:=odom", "static_layer.enabled:=false",
-       "footprint_radius:=0.1", "footprint_padding:=0.0", "inflation_layer.inflation_radius:=0.3",
-       "update_frequency:=20.0", "publish_frequency:=20.0"});
-  veer::testing::Spinner cm_spin(*cm_ctx);
-  veer::Node io(io_ctx, veer::testing::node_options("io"));
-  Observer seen(io, "/local_costmap/costmap");
-  veer::TransformBroadcaster tf(io);
-  veer::StaticTransformBroadcaster tf_static(io);
-  tf_static.send(transform("base_link", "laser", 0.0, 0.0, 0.0, 0.2));
-  auto scans = io.create_publisher<LaserScan>("/scan", veer::qos::sensor_data());
-  veer::testing::Spinner io_spin(*io_ctx);
+  std::shared_ptr<veer::Context> cm_ctx = veer::Context::create();
+  std::shared_ptr<veer::Context> io_ctx = veer::Context::create();
+  std::unique_ptr<veer::Component> costmap;
+  veer::testing::Spinner cm_spin;
+  veer::Node io;
+  Observer seen;
+  veer::TransformBroadcaster tf;
+  veer::StaticTransformBroadcaster tf_static;
+  bool laser_sent;
+  std::shared_ptr<veer::Publisher<LaserScan>> scans;
+  std::shared_ptr<veer::Publisher<std_msgs::msg::Empty>> clear;
+  veer::testing::Spinner io_spin;
+};
+
+TEST(CostmapComponent, LocalWindowFromScansAndTf) {
+  LocalRig rig({"rolling_window:=true", "global_frame:=odom", "static_layer.enabled:=false",
+                "footprint_radius:=0.1", "footprint_padding:=0.0",
+                "inflation_layer.inflation_radius:=0.3", "update_frequency:=20.0",
+                "publish_frequency:=20.0"});
+  auto& seen = rig.seen;
+  auto& costmap = rig.costmap;
+  veer::Node& io = rig.io;
 
   // The robot at (1.013, 0.012) in odom; an obstacle 1 m ahead (off the cell boundaries).
   const double t0 = 100.0, x = 2.013, y = 0.012;
   auto send = [&](const LaserScan& m) {
-    tf.send(transform("odom", "base_link", t0, x - 1.0, y, 0.0));
-    tf.send(transform("odom", "base_link", t0 + 0.1, x - 1.0, y, 0.0));
-    scans->publish(m);  // Best effort: the waits below send again until it lands.
+    rig.tf.send(transform("odom", "base_link", t0, x - 1.0, y, 0.0));
+    rig.tf.send(transform("odom", "base_link", t0 + 0.1, x - 1.0, y, 0.0));
+    rig.scans->publish(m);  // Best effort: the waits below send again until it lands.
   };
   ASSERT_TRUE(veer::testing::wait_until([&] {
     send(scan_msg(t0 + 0.05, 1.0f));
@@ -221,24 +244,11 @@ TEST(CostmapComponent, LocalWindowFromScansAndTf) {
 // post is still there once the box is gone; `logs` gets /rosout.
 bool post_survives_the_recoverys_clearing(std::vector<std::string> parameters,
                                           std::string& logs) {
-  veer::testing::DomainLease domain;
-  auto cm_ctx = veer::Context::create();
-  auto io_ctx = veer::Context::create();
   parameters.insert(parameters.end(),
                     {"rolling_window:=true", "global_frame:=odom", "static_layer.enabled:=false",
                      "footprint_radius:=0.1", "footprint_padding:=0.0",
                      "inflation_layer.enabled:=false", "update_frequency:=20.0"});
-  auto costmap = make_costmap(cm_ctx, "local_costmap", parameters);
-  veer::testing::Spinner cm_spin(*cm_ctx);
-  veer::Node io(io_ctx, veer::testing::node_options("io"));
-  Observer seen(io, "/local_costmap/costmap");
-  veer::TransformBroadcaster tf(io);
-  veer::StaticTransformBroadcaster tf_static(io);
-  tf_static.send(transform("base_link", "laser", 0.0, 0.0, 0.0, 0.2));
-  auto scans = io.create_publisher<LaserScan>("/scan", veer::qos::sensor_data());
-  auto clear = io.create_publisher<std_msgs::msg::Empty>("/local_costmap/clear",
-                                                          veer::qos::default_profile());
-  veer::testing::Spinner io_spin(*io_ctx);
+  LocalRig rig(parameters);
   auto& registry = veer::costmap::CostmapRegistry::instance();
   auto cost = [&](double wx, double wy) {
     const auto v = registry.find("/local_costmap");
@@ -246,12 +256,12 @@ bool post_survives_the_recoverys_clearing(std::vector<std::string> parameters,
   };
   const double t0 = 100.0, x = 0.013, y = 0.012;
   auto send = [&](double t, float ahead, float left, float range_min) {
-    tf.send(transform("odom", "base_link", t0, x, y, 0.0));
-    tf.send(transform("odom", "base_link", t0 + 0.1, x, y, 0.0));
+    rig.tf.send(transform("odom", "base_link", t0, x, y, 0.0));
+    rig.tf.send(transform("odom", "base_link", t0 + 0.1, x, y, 0.0));
     LaserScan m = scan_msg(t, ahead);
     m.ranges()[180] = left;
     m.range_min(range_min);
-    scans->publish(m);  // Best effort: the waits send again until one lands.
+    rig.scans->publish(m);  // Best effort: the waits send again until one lands.
   };
   bool ok = veer::testing::wait_until([&] {
     send(t0 + 0.05, 0.4f, 1.0f, 0.1f);
@@ -267,21 +277,21 @@ bool post_survives_the_recoverys_clearing(std::vector<std::string> parameters,
   EXPECT_TRUE(ok) << "the scan with range_min 0.5 m did not get in";
   EXPECT_EQ(cost(x + 0.4, y), veer::core::kLethalObstacle) << "a -inf reading clears nothing";
   ok = ok && veer::testing::wait_until([&] {
-         clear->publish(std_msgs::msg::Empty());
+         rig.clear->publish(std_msgs::msg::Empty());
          return cost(x, y + 1.0) == veer::core::kFreeSpace;
        });
   EXPECT_TRUE(ok) << "the recovery's clearing did not forget the box 1 m away";
   const bool survived = cost(x + 0.4, y) == veer::core::kLethalObstacle;
   if (survived) {
     // Nav2's service forgets everything all the same.
-    auto client = io.create_client<nav2_msgs::srv::ClearEntireCostmap>(
+    auto client = rig.io.create_client<nav2_msgs::srv::ClearEntireCostmap>(
         "/local_costmap/clear_entirely_local_costmap");
     client->call(nav2_msgs::srv::ClearEntireCostmap_Request(), 20s);
     EXPECT_TRUE(veer::testing::wait_until(
         [&] { return cost(x + 0.4, y) == veer::core::kFreeSpace; }))
         << "clear_entirely left the post";
   }
-  logs = seen.all_logs();
+  logs = rig.seen.all_logs();
   return ok && survived;
 }
 
