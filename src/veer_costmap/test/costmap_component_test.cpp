@@ -291,6 +291,9 @@ bool post_survives_the_recoverys_clearing(std::vector<std::string> parameters,
         [&] { return cost(x + 0.4, y) == veer::core::kFreeSpace; }))
         << "clear_entirely left the post";
   }
+  // What the clearing said reaches /rosout in its own time.
+  EXPECT_TRUE(veer::testing::wait_until(
+      [&] { return rig.seen.logged("local_costmap", "clearing every obstacle"); }));
   logs = rig.seen.all_logs();
   return ok && survived;
 }
