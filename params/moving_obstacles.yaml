@@ -2,9 +2,9 @@
 #   veer scenario suite tests/scenario/moving --out runs/moving \
 #     --params params/robot_paper.yaml params/moving_obstacles.yaml
 # The tracker's movers predicted with the continuations, turning back at the walls, the
-# evasion judged first by where they will be (docs/dwa.md; docs/results.md, session 11):
-# over eight noise seeds, 93.8 % of the 24 worlds of tests/scenario/moving_solid (movers that
-# keep apart, lanes clear of the posts), with 5.2 % collisions; over four, 88.5 % (9.4 %) of
+# evasion judged first by where they will be (docs/dwa.md; docs/results.md, sessions 11 and
+# 12): over eight noise seeds, 93.8 % of the 24 worlds of tests/scenario/moving_solid (movers
+# that keep apart, lanes clear of the posts), with 3.1 % collisions; over four, 88.5 % (9.4 %) of
 # tests/scenario/moving_clear, whose movers pass through one another; 70.8 % (22.9 %) of
 # tests/scenario/moving (movers through posts); plain DWA 29 %, 23 % and 21 %. Not the paper
 # robot's defaults: with it paper cases 2 and 3 collide (moving_growth widens the oncoming
