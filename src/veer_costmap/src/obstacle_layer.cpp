@@ -1,6 +1,7 @@
 #include "veer_costmap/obstacle_layer.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -277,13 +278,23 @@ void ObstacleLayer::move_origin(int dx, int dy) {
 }
 
 void ObstacleLayer::compact() {
-  // A fresh tree holding the window's leaves only, with their log-odds.
+  rebuild([](std::size_t) { return true; });
+}
+
+void ObstacleLayer::rebuild(const std::function<bool(std::size_t)>& keep) {
+  // A fresh tree holding the kept window leaves only, with their log-odds; the window's keys
+  // stay. A cell not kept is unknown.
   std::unique_ptr<octomap::OcTree> fresh = make_tree();
   for (auto& s : slices_) {
     for (std::size_t i = 0; i < s->leaves.size(); ++i) {
       if (s->leaves[i] == nullptr) continue;
-      s->leaves[i] = fresh->setNodeValue(key_of(i, s->z_key), s->leaves[i]->getLogOdds(),
-                                         /*lazy_eval=*/true);
+      if (keep(i)) {
+        s->leaves[i] = fresh->setNodeValue(key_of(i, s->z_key), s->leaves[i]->getLogOdds(),
+                                           /*lazy_eval=*/true);
+      } else {
+        s->leaves[i] = nullptr;
+        s->state[i] = static_cast<uint8_t>(Column::Unknown);
+      }
     }
   }
   fresh->updateInnerOccupancy();
@@ -299,25 +310,13 @@ void ObstacleLayer::clear_except_within(const Eigen::Vector2d& centre, double ra
     s << "the radius of the region to keep must be finite and not negative, not " << radius;
     throw std::invalid_argument(s.str());
   }
-  // A fresh tree with the kept leaves only (as compact()); the window's keys stay.
-  std::unique_ptr<octomap::OcTree> fresh = make_tree();
   const double r2 = radius * radius;
   const int nx = window_.size_x;
-  for (auto& s : slices_) {
-    for (std::size_t i = 0; i < s->leaves.size(); ++i) {
-      const Eigen::Vector2d c =
-          window_.map_to_world(static_cast<int>(i % nx), static_cast<int>(i / nx));
-      if (s->leaves[i] != nullptr && (c - centre).squaredNorm() <= r2) {
-        s->leaves[i] = fresh->setNodeValue(key_of(i, s->z_key), s->leaves[i]->getLogOdds(),
-                                           /*lazy_eval=*/true);
-      } else {
-        s->leaves[i] = nullptr;
-        s->state[i] = static_cast<uint8_t>(Column::Unknown);
-      }
-    }
-  }
-  fresh->updateInnerOccupancy();
-  tree_ = std::move(fresh);
+  rebuild([&](std::size_t i) {
+    const Eigen::Vector2d c =
+        window_.map_to_world(static_cast<int>(i % nx), static_cast<int>(i / nx));
+    return (c - centre).squaredNorm() <= r2;
+  });
   for (std::size_t i = 0; i < columns_.size(); ++i) recompute_column(i);
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -91,6 +92,10 @@ class ObstacleLayer {
   std::unique_ptr<octomap::OcTree> make_tree() const;
   /// Rebuilds the octree from the window's leaves, dropping those the window left behind.
   void compact();
+  /// Rebuilds the octree from the window's leaves of the cells `keep` (by index) keeps;
+  /// the others' leaves are dropped and their slices' state is unknown (their columns are
+  /// for the caller to recompute).
+  void rebuild(const std::function<bool(std::size_t)>& keep);
 
   ObstacleLayerConfig config_;
   core::GridGeometry window_;
