@@ -4,6 +4,3 @@ dwa_controller:
     alpha: 1.0
     beta: 0.1
     gamma: 0.1
-    # The moving box: our DWA's prediction (docs/dwa.md), which the paper's DWA does not have;
-    # without it the box hits the robot in case 2 (docs/results.md).
-    predict_moving_obstacles: true

@@ -1,5 +1,6 @@
 """veer scenario run | suite end to end: outcomes, result files, robot profiles, determinism."""
 import csv
+import hashlib
 import json
 import os
 import subprocess
@@ -228,6 +229,37 @@ class ScenarioTest(ScenarioBase):
         self.assertEqual(proc.returncode, 1)
         self.assertIn("no world files", proc.stderr)
 
+    def test_a_suite_over_seeds_aggregates_per_seed_with_intervals(self):
+        out = os.path.join(self.tmp.name, "seeds")
+        pattern = os.path.join(WORLDS, "[hr]*.yaml")  # head_on (collides), reachable
+        proc = veer(["scenario", "suite", pattern, "--jobs", "2", "--out", out, "--stack",
+                     GO_TO_GOAL, "--seeds", "0-1,4"], self.env, timeout=300)
+        self.assertEqual(proc.returncode, 0, proc.stderr)
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        self.assertEqual(s["seeds"], [0, 1, 4])
+        self.assertEqual(s["runs"], 6)
+        self.assertAlmostEqual(s["success_rate"], 0.5)
+        self.assertAlmostEqual(s["collision_rate"], 0.5)
+        # The Wilson interval of 3 in 6 at 95 %.
+        self.assertAlmostEqual(s["success_rate_95"][0], 0.1876, places=3)
+        self.assertAlmostEqual(s["success_rate_95"][1], 0.8124, places=3)
+        self.assertEqual(sorted(s["per_seed"].keys()), ["0", "1", "4"])
+        for seed in ("0", "1", "4"):
+            self.assertEqual(s["per_seed"][seed]["runs"], 2)
+            self.assertEqual(s["per_seed"][seed]["succeeded"], 1)
+        # Each run in its seed's folder, run with that seed.
+        with open(os.path.join(out, "seed_4", "reachable", "result.json")) as f:
+            self.assertEqual(json.load(f)["seed"], 4)
+        # The head-on mover ran into the robot: the collision says with what and how.
+        head_on = [r for r in s["results"] if "head_on" in r["world"]]
+        self.assertTrue(all(r["collision"]["with"] == "moving" for r in head_on))
+        for bad, why in (("3-1", "runs backwards"), ("x", "not a non-negative whole number"),
+                         ("2-y", "not a non-negative whole number")):
+            proc = veer(["scenario", "suite", pattern, "--out", out, "--seeds", bad], self.env)
+            self.assertNotEqual(proc.returncode, 0)
+            self.assertIn(why, proc.stderr)
+
 
 class NavigationStackTest(ScenarioBase):
     """The whole stack (costmaps, planner, DWA) on the paper's worlds, in lockstep."""
@@ -269,35 +301,32 @@ class NavigationStackTest(ScenarioBase):
         # It stepped aside for the box: off the line y = 3 by more than the box's half width.
         self.assertGreater(max(abs(float(row["y"]) - 3.0) for row in rows), 0.25)
 
-    def test_the_simulators_true_movers_drive_the_prediction(self):
-        # moving_07: a disc comes out from behind a post onto the robot's line. With the
-        # simulator's true movers on sim/moving_obstacles (moving_obstacles_topic) and the
-        # continuations, the robot waits for it and reaches the goal; the movers it predicts
-        # are the simulator's (dwa/tracks is the tracker's and not used).
-        params = os.path.join(self.tmp.name, "oracle.yaml")
-        with open(params, "w") as f:
-            f.write("dwa_controller:\n  ros__parameters:\n    predict_moving_obstacles: true\n"
-                    "    moving_continuations: true\n"
-                    "    moving_obstacles_topic: /sim/moving_obstacles\n")
+    def test_the_oracle_run_drives_the_prediction_with_the_true_futures(self):
+        # moving_07: a disc comes out from behind a post onto the robot's line. In the oracle
+        # run (--oracle) the controller takes the simulator's true movers and their future
+        # paths on sim/moving_obstacles instead of its tracker's, reaches the goal, and says
+        # in result.json that it was an oracle run.
         proc, r, _ = self.run_world(os.path.join(HERE, "moving", "moving_07.yaml"), "--stack", NAV,
-                                    "--params", os.path.join(REPO, "params", "robot_paper.yaml"),
-                                    params, timeout=300)
+                                    "--oracle", timeout=300)
         self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
         self.assertEqual(r["collisions"], 0)
+        self.assertTrue(r["oracle"])
         self.assertNotIn("old: none are predicted", proc.stderr)
 
-    def test_the_moving_obstacles_preset_gets_past_a_mover_that_turns_back(self):
-        # A solid world (movers that keep apart), with the tracker's movers and
-        # params/moving_obstacles.yaml (continuations, moving_growth, reversing, 5 s ahead,
-        # movers turning back at the walls): a disc turns back at the end of its lane as the
-        # robot crosses beside it. The preset succeeds on all four seeds measured; without
-        # the turn-back it collided on all four (docs/results.md, session 10).
+    def test_the_defaults_get_past_a_mover_that_turns_back(self):
+        # A solid world (movers that keep apart), the tracker's movers and the defaults alone
+        # (the space-time planner, prediction on, movers turning back at the map's walls):
+        # a disc turns back at the end of its lane as the robot crosses beside it.
         proc, r, _ = self.run_world(os.path.join(HERE, "moving_solid", "moving_11.yaml"), "--stack", NAV,
-                                    "--params", os.path.join(REPO, "params", "robot_paper.yaml"),
-                                    os.path.join(REPO, "params", "moving_obstacles.yaml"),
                                     timeout=300)
         self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
         self.assertEqual(r["collisions"], 0)
+        self.assertFalse(r["oracle"])
+        # The controller's counts are in the result: every cycle, and how often the safety
+        # layer after it slowed or stopped the robot.
+        self.assertGreater(r["controller"]["cycles"], 100)
+        for key in ("evading_cycles", "safety_slowed_cycles", "safety_stopped_cycles"):
+            self.assertIn(key, r["controller"])
 
     def test_paper_case_3_static_and_moving_obstacles_succeeds(self):
         proc, r, _ = self.paper_case(3)
@@ -322,6 +351,31 @@ class NavigationStackTest(ScenarioBase):
                 open(os.path.join(loaded_out, "trajectory.csv")) as g:
             self.assertEqual(f.read(), g.read())
         self.assertEqual(idle["outcome"], loaded["outcome"])
+
+    # sha256 of trajectory.csv of paper case 2, seed 5, with the whole stack's defaults: the
+    # same bytes on any x86-64 machine (veer scenario runs libm's portable paths, docs/dwa.md).
+    # A change of behaviour changes it; then run the test, check the new run, and pin it anew.
+    PINNED_CASE2_SEED5 = "7afda60be70abb892b7a3171172cbd2594f46aabc5ba5e5859c71c4185bd6cb9"
+
+    def test_a_trajectory_is_the_same_bytes_on_any_machine(self):
+        world_file = os.path.join(PAPER, "paper_case2.yaml")
+        if not os.path.exists(world_file):
+            self.skipTest("no shared scenarios at " + PAPER)
+        params = [os.path.join(REPO, "params", "robot_paper.yaml"),
+                  os.path.join(REPO, "params", "paper_case2.yaml")]
+        args = ["--stack", NAV, "--seed", "5", "--params"] + params
+        _, r, out = self.run_world(world_file, *args, out=os.path.join(self.tmp.name, "a"), timeout=300)
+        # Another tunable already set is kept beside the portable paths, and changes nothing.
+        env = dict(self.env, GLIBC_TUNABLES="glibc.malloc.perturb=0")
+        _, r2, out2 = self.run_world(world_file, *args, out=os.path.join(self.tmp.name, "b"),
+                                     env=env, timeout=300)
+        digest = []
+        for o in (out, out2):
+            with open(os.path.join(o, "trajectory.csv"), "rb") as f:
+                digest.append(hashlib.sha256(f.read()).hexdigest())
+        self.assertEqual(digest[0], digest[1])
+        self.assertEqual(r["outcome"], "succeeded")
+        self.assertEqual(digest[0], self.PINNED_CASE2_SEED5)
 
     def test_an_unreachable_goal_is_aborted_by_the_planner(self):
         proc, r, _ = self.run_world(world("unreachable"), "--stack", NAV)

@@ -1,4 +1,5 @@
-# One moving obstacle tracked from the laser: a disc moving at constant velocity.
+# One moving obstacle: a disc, tracked from the laser (moving at constant velocity) or known
+# to its source (the simulator's ground truth, with its future path).
 
 # The track's id, stable while the track lives.
 uint32 id
@@ -12,3 +13,9 @@ float64 radius
 
 # Updates the track has had.
 uint32 hits
+
+# Its centre's future, when the source knows it (the simulator's ground truth): path[k] is
+# the centre (k + 1) * path_dt seconds after the header's time, in the header's frame. Empty
+# (and path_dt 0) for a tracked obstacle, which is predicted from its velocity.
+float64 path_dt
+geometry_msgs/Point[] path

@@ -34,6 +34,9 @@ void add_scenario_commands(CLI::App& root, int& rc) {
       ->capture_default_str()
       ->check(CLI::Range(0.1, 1000.0));
   run->add_flag("--quiet", o.quiet, "Print nothing but errors.");
+  run->add_flag("--oracle", o.oracle,
+                "The oracle run: the controller gets the movers' true future paths from the "
+                "simulator instead of its tracker's estimates (the ceiling of a world set).");
   static std::string kidnap;
   auto* kidnap_opt = run->add_option(
       "--kidnap", kidnap,
@@ -104,7 +107,21 @@ void add_scenario_commands(CLI::App& root, int& rc) {
   auto* suite_seed_opt = suite->add_option("--seed", suite_seed, "Seed of every run.");
   suite->add_option("--stack", so.stack, "Stack launch file of every run.");
   suite->add_flag("--reports", so.reports, "Draw every run's report.png (slower).");
-  suite->callback([suite_seed_opt, &rc] {
+  suite->add_flag("--oracle", so.oracle, "Every run an oracle run (see scenario run --oracle).");
+  static std::string seeds;
+  auto* seeds_opt = suite->add_option(
+      "--seeds", seeds,
+      "Every world on each of these noise seeds: a range 0-7, a list 0,3,5 or both (0-3,9); "
+      "summary.json then aggregates per seed and overall, with 95 % intervals.");
+  seeds_opt->excludes(suite_seed_opt);
+  suite->callback([suite_seed_opt, seeds_opt, &rc] {
+    if (*seeds_opt) {
+      try {
+        so.seeds = parse_seeds(seeds);
+      } catch (const std::invalid_argument& e) {
+        throw CLI::ValidationError("--seeds", e.what());
+      }
+    }
     if (*suite_seed_opt) {
       if (suite_seed < 0) throw CLI::ValidationError("--seed", "must not be negative");
       so.seed = suite_seed;

@@ -26,6 +26,13 @@ struct Kidnap {
 /// problem.
 Kidnap parse_kidnap(const std::string& text);
 
+/// Parses a set of seeds: "0-7", "0,3,5", "0-3,9" (non-negative, each range ascending); in
+/// the order given, without repeats. Throws std::invalid_argument naming the bad part.
+std::vector<int64_t> parse_seeds(const std::string& text);
+
+/// The Wilson score interval of a proportion k / n at 95 %: {low, high} ({0, 1} for n == 0).
+std::pair<double, double> wilson_interval(int64_t k, int64_t n);
+
 /// A kidnapped robot counts as recovered once the estimate is this close to the truth and
 /// stays so to the end of the run.
 inline constexpr double kRecoveredXy = 0.2;    // m
@@ -48,6 +55,9 @@ struct ScenarioOptions {
   double record_hz{20.0};
   bool quiet{false};
   std::optional<Kidnap> kidnap;
+  /// The oracle run: the controller takes the movers, with their true future paths, from
+  /// the simulator (sim/moving_obstacles) instead of its tracker.
+  bool oracle{false};
 };
 
 /// Exit status: 0 succeeded, 3 the run ended otherwise (collided, timed_out, aborted);
@@ -93,6 +103,9 @@ struct SuiteOptions {
   std::optional<int64_t> seed;
   std::string stack;
   bool reports{false};
+  /// Every world on each of these noise seeds (empty: once, with --seed or the world's).
+  std::vector<int64_t> seeds;
+  bool oracle{false};
 };
 
 /// Runs every world as its own `veer scenario run` process and writes summary.json,

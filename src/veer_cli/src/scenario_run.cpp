@@ -16,6 +16,7 @@
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <nlohmann/json.hpp>
+#include <veer_msgs/msg/dwa_diagnostics.hpp>
 #include <veer_msgs/msg/navigation_status.hpp>
 #include <veer_sim_components/simulator.hpp>
 
@@ -99,7 +100,7 @@ int run_scenario(const ScenarioOptions& o) {
   // One process, one context, one executor on sim time.
   auto context = sim_time_context(o.dds.value_or(o.realtime));
   Container container(context);
-  veer_sim::Simulator* simulator = &load_stack(files, container, {!o.realtime, o.seed, nullptr});
+  veer_sim::Simulator* simulator = &load_stack(files, container, {!o.realtime, o.seed, nullptr, o.oracle});
   const sim::Simulation& s = simulator->simulation();
 
   // The runner's own node: sends the goal, reads the estimated pose from tf.
@@ -118,6 +119,21 @@ int run_scenario(const ScenarioOptions& o) {
   auto nav_sub = node.create_subscription<veer_msgs::msg::NavigationStatus>(
       "/navigation/status", qos::default_profile(),
       [&nav_status](const veer_msgs::msg::NavigationStatus& m) { nav_status = m; });
+  // The controller's every cycle: how often it evaded, and how often the safety layer after
+  // it slowed or stopped the robot.
+  struct ControllerCounts {
+    int64_t cycles{0}, evading{0}, blocked{0}, safety_slowed{0}, safety_stopped{0}, movers_rejected{0};
+  } counts;
+  auto diag_sub = node.create_subscription<veer_msgs::msg::DwaDiagnostics>(
+      "/dwa/diagnostics", qos::default_profile(), [&counts](const veer_msgs::msg::DwaDiagnostics& m) {
+        namespace D = veer_msgs::msg::DwaDiagnostics_Constants;
+        ++counts.cycles;
+        counts.evading += m.state() == D::STATE_EVADING;
+        counts.blocked += m.state() == D::STATE_BLOCKED;
+        counts.safety_slowed += m.safety_action() == D::SAFETY_SLOWED;
+        counts.safety_stopped += m.safety_action() == D::SAFETY_STOPPED;
+        counts.movers_rejected += m.movers_rejected();
+      });
   Executor& executor = context->executor();
   executor.spin_until_idle();
   goal_pub->publish(goal_message(world.goal, simulator->map_frame()));
@@ -190,6 +206,13 @@ int run_scenario(const ScenarioOptions& o) {
   result["stack"] = stack;
   result["mode"] = o.realtime ? "realtime" : "lockstep";
   result["wall_time_s"] = wall_s;
+  result["oracle"] = o.oracle;
+  result["controller"] = {{"cycles", counts.cycles},
+                          {"evading_cycles", counts.evading},
+                          {"blocked_cycles", counts.blocked},
+                          {"safety_slowed_cycles", counts.safety_slowed},
+                          {"safety_stopped_cycles", counts.safety_stopped},
+                          {"movers_rejected", counts.movers_rejected}};
   if (nav_status) {
     static const char* const kStates[] = {"idle",      "planning", "controlling", "recovering",
                                           "succeeded", "aborted",  "stopped",     "rejected"};

@@ -31,6 +31,7 @@ constexpr const char* kDefaultStack = "scenario_nav.launch.yaml";
 // Localization components that the runner starts at the world's start pose.
 constexpr const char* kAmclClass = "veer_localization::Amcl";
 constexpr const char* kSlamClass = "veer_slam::Slam";
+constexpr const char* kControllerClass = "veer_dwa::DwaController";
 
 // A robot's topics that the single-robot stack names absolutely; in a fleet each goes into
 // the robot's namespace (Nav2's multi-robot launch remaps /tf and /tf_static the same way).
@@ -156,6 +157,9 @@ ComponentSpec scenario_spec(const ComponentDescription& c, const StackFiles& fil
     set("initial_pose.y", ParameterValue(start.y));
     set("initial_pose.yaw", ParameterValue(start.yaw));
   }
+  if (settings.oracle && c.plugin == kControllerClass) {
+    set("moving_obstacles_topic", ParameterValue(std::string(robot ? "sim/moving_obstacles" : "/sim/moving_obstacles")));
+  }
   if (c.plugin == kSimulatorClass) {
     set("world_file", ParameterValue(files.world_path));
     set("lockstep", ParameterValue(settings.lockstep));
@@ -260,6 +264,31 @@ std::string trajectory_csv(const std::vector<Row>& rows) {
   return out;
 }
 
+json collision_json(const sim::Simulation& s, const sim::World& world) {
+  const auto& c = s.collision_contact();
+  if (!c) return nullptr;
+  const sim::Pose2D& p = s.ground_truth();
+  const double v = s.robot().v();
+  json out{{"robot_speed_mps", std::abs(v)}, {"t", s.outcome_time()}};
+  const bool mover = c->moving && c->index < static_cast<int>(world.dynamic_obstacles.size());
+  out["with"] = mover ? "moving" : (c->moving ? "robot" : "static");
+  out["index"] = c->index;
+  if (mover) {
+    // How fast the robot drove towards the mover: its velocity along the line to the
+    // mover's centre (the planner's fault when clearly positive; a mover that ran into a
+    // robot standing or backing away is not).
+    const Eigen::Vector2d centre =
+        sim::dynamic_obstacle_center(world.dynamic_obstacles[c->index], s.outcome_time());
+    Eigen::Vector2d to(centre.x() - p.x, centre.y() - p.y);
+    const double n = to.norm();
+    const double along = n > 0.0 ? v * (std::cos(p.yaw) * to.x() + std::sin(p.yaw) * to.y()) / n : 0.0;
+    out["approach_speed_mps"] = along;
+  } else {
+    out["approach_speed_mps"] = std::abs(v);
+  }
+  return out;
+}
+
 json outcome_json(const sim::Simulation& s, const sim::World& world) {
   json result;
   result["outcome"] = sim::to_string(s.finished() ? s.outcome() : Outcome::Aborted);
@@ -273,6 +302,7 @@ json outcome_json(const sim::Simulation& s, const sim::World& world) {
   result["max_speed_mps"] = s.max_speed();
   result["barn_score"] = optional_json(sim::barn_score(world, s.outcome(), s.outcome_time()));
   result["sim_time_s"] = s.time();
+  result["collision"] = collision_json(s, world);
   return result;
 }
 

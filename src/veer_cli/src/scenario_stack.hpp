@@ -45,6 +45,7 @@ struct SpecSettings {
   bool lockstep{true};
   std::optional<int64_t> seed;
   const sim::RobotEntry* robot{nullptr};
+  bool oracle{false};  ///< the controller takes the simulator's true movers and their paths
 };
 ComponentSpec scenario_spec(const ComponentDescription& c, const StackFiles& files,
                             const SpecSettings& settings);
@@ -96,6 +97,10 @@ std::string trajectory_csv(const std::vector<Row>& rows);
 /// The outcome keys of result.json for one robot: outcome, reason, time_to_goal_s,
 /// path_length_m, min_clearance_m, collisions, mean/max_speed_mps, barn_score, sim_time_s.
 nlohmann::json outcome_json(const sim::Simulation& s, const sim::World& world);
+/// What the robot touched when the run ended in a collision (null otherwise): "with"
+/// (moving, static, robot), the mover's index, the robot's speed and how fast it drove
+/// towards what it touched.
+nlohmann::json collision_json(const sim::Simulation& s, const sim::World& world);
 
 /// The localization keys (localization_rmse_m, ..., kidnap_recovery_s) of the rows.
 void localization_json(const std::vector<Row>& rows, const std::optional<double>& kidnap_t,

@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include "veer_dwa/dwa.hpp"
+#include "veer_dwa/spacetime.hpp"
 
 namespace {
 
@@ -146,11 +147,51 @@ void BM_CycleMovers(benchmark::State& state) {
   state.counters["trajectories"] = r.candidates;
 }
 
+// A cycle of the space-time planner with its defaults (the paper robot's window of 21 x 41
+// first commands, each with its profiles: about 10,000 sequences over 5 s, each checked step
+// by step in time) on the BARN-like window of BM_CycleFast, at 0.5 m/s, among Arg movers
+// (0, 3 or 6 discs crossing round the robot, predicted at constant velocity with the default
+// growth). The prediction's table is made in the loop, as the controller makes it a cycle.
+void BM_SpaceTime(benchmark::State& state) {
+  DwaConfig c;
+  const SpaceTimePlanner planner(c, kFootprint);
+  DistanceField field;
+  std::vector<MovingObstacle> movers;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(-2.5, 2.5), vel(-0.5, 0.5);
+  while (static_cast<int>(movers.size()) < state.range(0)) {
+    MovingObstacle m;
+    m.position = {pos(rng), pos(rng)};
+    if (m.position.norm() < 1.0) continue;
+    m.velocity = {vel(rng), vel(rng)};
+    m.radius = 0.25;
+    movers.push_back(m);
+  }
+  PlanTargets targets;
+  targets.target = kTarget;
+  targets.progress_point = kTarget;
+  const ConstantVelocityModel model(c.moving_growth, c.moving_growth_cap);
+  DwaResult r;
+  int64_t trajectories = 0;
+  for (auto _ : state) {
+    field.update(scene().view(), planner.field_max_distance(0.05));
+    const Prediction p = predict(movers, model, c.sim_dt, planner.steps(), c.moving_margin, c.moving_buffer);
+    r = planner.compute(kPose, 0.5, 0.0, targets, field, p);
+    trajectories += r.candidates;
+  }
+  state.counters["trajectories"] = r.candidates;
+  state.counters["admissible"] = r.admissible;
+  state.counters["traj/s"] = benchmark::Counter(static_cast<double>(trajectories),
+                                                benchmark::Counter::kIsRate);
+}
+
 // 20 x 20 = 400 trajectories (about DWB's default), 100 x 100 = 10,000 (the target).
 BENCHMARK(BM_DistanceField)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_CycleFast)->Arg(20)->Arg(100)->Unit(benchmark::kMicrosecond)->Repetitions(5)
     ->ReportAggregatesOnly(true);
 BENCHMARK(BM_CycleMovers)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_SpaceTime)->Arg(0)->Arg(3)->Arg(6)->Unit(benchmark::kMillisecond)->Repetitions(5)
     ->ReportAggregatesOnly(true);
 BENCHMARK(BM_CycleStraightforward)->Arg(20)->Unit(benchmark::kMillisecond)->Repetitions(3)
     ->Iterations(2)->ReportAggregatesOnly(true);

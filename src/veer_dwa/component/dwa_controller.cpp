@@ -54,6 +54,9 @@
 #include "veer_core/footprint_checker.hpp"
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_dwa/dwa.hpp"
+#include "veer_dwa/prediction.hpp"
+#include "veer_dwa/safety.hpp"
+#include "veer_dwa/spacetime.hpp"
 #include "veer_dwa/tracker.hpp"
 #include "veer_runtime/cmd_vel.hpp"
 #include "veer_runtime/component.hpp"
@@ -142,6 +145,18 @@ class DwaController : public veer::Component {
     const double rate = p.declare<double>("controller_frequency", 20.0, "Control cycles a second (Hz).",
                                           FloatingPointRange{1.0, 1000.0});
     c.control_period = 1.0 / rate;
+    const std::string planner = p.declare<std::string>(
+        "planner", "spacetime",
+        "The local planner: spacetime (control sequences checked in time against the movers' "
+        "predicted paths) or dwa (the paper's DWA, eq. 1-4).");
+    if (planner == "spacetime") {
+      c.planner = veer::dwa::DwaConfig::Planner::kSpaceTime;
+    } else if (planner == "dwa") {
+      c.planner = veer::dwa::DwaConfig::Planner::kDwa;
+    } else {
+      throw veer::ConfigError(node().fqn() + ": parameter 'planner' is '" + planner +
+                              "'; it must be 'spacetime' or 'dwa'");
+    }
     c.reaction_time = p.declare<double>(
         "reaction_time", 0.0,
         "Eq. 1 brakes this late: the command holds until the next cycle (s; 0 is the paper's eq. 1).",
@@ -149,6 +164,17 @@ class DwaController : public veer::Component {
     c.alpha = p.declare<double>("alpha", 0.85, "Weight of the heading term (eq. 4).", FloatingPointRange{0, 100});
     c.beta = p.declare<double>("beta", 0.15, "Weight of the dist term.", FloatingPointRange{0, 100});
     c.gamma = p.declare<double>("gamma", 0.1, "Weight of the velocity term.", FloatingPointRange{0, 100});
+    c.delta = p.declare<double>("delta", c.delta,
+                                "Space-time planner: weight of the progress towards the plan's point "
+                                "prediction_time ahead at top speed.",
+                                FloatingPointRange{0, 100});
+    c.epsilon = p.declare<double>("epsilon", c.epsilon,
+                                  "Space-time planner: weight of the time to the goal.",
+                                  FloatingPointRange{0, 100});
+    c.clearance_cap = p.declare<double>(
+        "clearance_cap", c.clearance_cap,
+        "Space-time planner: the clearance term (least room to obstacles and movers) saturates here (m).",
+        pos(100));
     c.max_v = p.declare<double>("max_v", 0.6, "Top forward speed (m/s).", pos(100));
     c.min_v = p.declare<double>("min_v", 0.0, "Top reverse speed as a value <= 0 (m/s).",
                                 FloatingPointRange{-100, 0});
@@ -160,21 +186,40 @@ class DwaController : public veer::Component {
                                                       IntegerRange{1, 1000}));
     c.w_samples = static_cast<int>(p.declare<int64_t>("w_samples", 41, "Samples of w in the window.",
                                                       IntegerRange{1, 1000}));
+    c.first_v_samples = static_cast<int>(p.declare<int64_t>(
+        "first_v_samples", c.first_v_samples,
+        "Space-time planner: samples of v in the window for the sequences' first command.",
+        IntegerRange{1, 1000}));
+    c.first_w_samples = static_cast<int>(p.declare<int64_t>(
+        "first_w_samples", c.first_w_samples,
+        "Space-time planner: samples of w in the window for the sequences' first command.",
+        IntegerRange{1, 1000}));
+    c.second_v_samples = static_cast<int>(p.declare<int64_t>(
+        "second_v_samples", c.second_v_samples,
+        "Space-time planner: samples of v over [min(min_v, 0), max_v] for the targets after the "
+        "commit time.",
+        IntegerRange{1, 1000}));
+    c.second_w_samples = static_cast<int>(p.declare<int64_t>(
+        "second_w_samples", c.second_w_samples,
+        "Space-time planner: samples of w over [-max_w, max_w] for the targets after the commit "
+        "time.",
+        IntegerRange{1, 1000}));
     c.sim_time = p.declare<double>("sim_time", 2.0, "Rollout horizon (s).", pos(60));
     c.sim_dt = p.declare<double>("sim_dt", 0.05, "Rollout step (s).", pos(10));
     c.dist_cap = p.declare<double>("dist_cap", 3.0,
                                    "How far along the curvature dist looks; the term saturates (m).",
                                    pos(100));
-    c.prediction_time = p.declare<double>("prediction_time", 4.0,
-                                          "How far ahead moving obstacles are predicted (s).",
+    c.prediction_time = p.declare<double>("prediction_time", c.prediction_time,
+                                          "How far ahead moving obstacles are predicted: the "
+                                          "space-time planner's horizon (s).",
                                           FloatingPointRange{0.0, 60.0});
     c.moving_safety_time = p.declare<double>(
         "moving_safety_time", 1.5,
         "Arcs meeting a predicted mover sooner than this are inadmissible (s).",
         FloatingPointRange{0.0, 60.0});
     c.predict_moving_obstacles =
-        p.declare<bool>("predict_moving_obstacles", false,
-                        "Check arcs against moving obstacles' predicted positions.");
+        p.declare<bool>("predict_moving_obstacles", c.predict_moving_obstacles,
+                        "Check the candidates against moving obstacles' predicted positions.");
     c.moving_continuations = p.declare<bool>(
         "moving_continuations", c.moving_continuations,
         "With prediction: an arc is admissible only if holding, braking or speeding up along it "
@@ -183,6 +228,19 @@ class DwaController : public veer::Component {
         "moving_growth", c.moving_growth,
         "With prediction: each mover's radius also grows by this times the time ahead (m/s).",
         FloatingPointRange{0.0, 10.0});
+    c.moving_growth_cap = p.declare<double>(
+        "moving_growth_cap", c.moving_growth_cap,
+        "With prediction: the growth stops at this (m).", FloatingPointRange{0.0, 10.0});
+    c.moving_buffer = p.declare<double>(
+        "moving_buffer", c.moving_buffer,
+        "Space-time planner: the room kept from every mover when some sequence can keep it (m).",
+        FloatingPointRange{0.0, 10.0});
+    c.max_mover_speed = p.declare<double>(
+        "max_mover_speed", c.max_mover_speed,
+        "A mover reported faster than this is bad input and is dropped (m/s).", pos(1000));
+    c.max_mover_radius = p.declare<double>(
+        "max_mover_radius", c.max_mover_radius,
+        "A mover reported larger than this is bad input and is dropped (m).", pos(1000));
     c.moving_turn_back = p.declare<bool>(
         "moving_turn_back", c.moving_turn_back,
         "With prediction: a mover predicted into a wall or post turns back there the way it "
@@ -243,6 +301,14 @@ class DwaController : public veer::Component {
     tracker_config_.gate = p.declare<double>("tracker.gate", 0.6, "Association gate (m).", pos(100));
     tracker_config_.lifetime = p.declare<double>("tracker.lifetime", 1.0,
                                                  "A track unseen this long is dropped (s).", pos(100));
+    tracker_config_.blind_lifetime = p.declare<double>(
+        "tracker.blind_lifetime", tracker_config_.blind_lifetime,
+        "A track predicted inside the laser's blind zone (within its range_min) is kept this long "
+        "unseen (s).",
+        pos(100));
+    tracker_config_.min_radius = p.declare<double>(
+        "tracker.min_radius", tracker_config_.min_radius, "No mover is tracked as smaller (m).",
+        FloatingPointRange{0.0, 10.0});
     tracker_config_.moving_speed = p.declare<double>(
         "tracker.moving_speed", 0.08, "Slower tracks count as standing (m/s).",
         FloatingPointRange{0.0, 100.0});
@@ -257,8 +323,26 @@ class DwaController : public veer::Component {
     tracker_config_.split_merged = p.declare<bool>(
         "tracker.split_merged", tracker_config_.split_merged,
         "Cut a cluster that two confirmed tracks share into one for each.");
+    safety_.enabled = p.declare<bool>(
+        "safety.enabled", safety_.enabled,
+        "The safety layer after the planner: slow or stop a command whose arc would touch a scan "
+        "return or a mover sooner than safety.time_before_collision.");
+    safety_.time_before_collision = p.declare<double>(
+        "safety.time_before_collision", safety_.time_before_collision,
+        "The safety layer slows a command so that contact along its arc is at least this far "
+        "ahead (s).",
+        FloatingPointRange{0.0, 10.0});
+    safety_.horizon = p.declare<double>("safety.horizon", safety_.horizon,
+                                        "How far ahead the safety layer follows the command (s).", pos(10));
+    safety_.padding = p.declare<double>("safety.padding", safety_.padding,
+                                        "Added to the footprint in the safety layer's check (m).",
+                                        FloatingPointRange{0.0, 1.0});
+    safety_.stop_below = p.declare<double>(
+        "safety.stop_below", safety_.stop_below,
+        "A slow-down factor below this stops the robot instead.", FloatingPointRange{0.0, 1.0});
     try {
       c.validate();
+      safety_.validate();
       tracker_ = std::make_unique<veer::dwa::Tracker>(tracker_config_);
     } catch (const std::invalid_argument& e) {
       throw veer::ConfigError(node().fqn() + ": " + e.what());
@@ -278,6 +362,19 @@ class DwaController : public veer::Component {
       return;
     }
     map_ = m;
+    // The map's walls (not its posts) as a distance field, for the movers' turn back.
+    std::vector<bool> occupied(m.data().size());
+    for (size_t i = 0; i < occupied.size(); ++i) occupied[i] = m.data()[i] >= 65;
+    wall_cells_ = veer::dwa::walls_of(occupied, static_cast<int>(info.width()),
+                                      static_cast<int>(info.height()), info.resolution(), kWallExtent);
+    veer::core::GridGeometry g;
+    g.size_x = static_cast<int>(info.width());
+    g.size_y = static_cast<int>(info.height());
+    g.resolution = info.resolution();
+    g.origin = {info.origin().position().x(), info.origin().position().y()};
+    wall_field_.update(veer::core::CostmapView(g, m.header().frame_id(), wall_cells_.data()),
+                       config_.max_v * config_.prediction_time + 1.0);
+    have_walls_ = true;
   }
 
   // Whether a point of the frame that `to_map` takes to the map's lies on the static map
@@ -374,7 +471,7 @@ class DwaController : public veer::Component {
     // The scan's returns in the costmap's frame, as remember_returns() just made them.
     const std::vector<Eigen::Vector2d>& points = returns_;
     const double t = veer::Time::from_msg(m.header().stamp().sec(), m.header().stamp().nanosec()).seconds();
-    tracker_->update(t, points, static_map_test(to_map), returns_origin_);
+    tracker_->update(t, points, static_map_test(to_map), returns_origin_, m.range_min());
     tracks_frame_ = frame;
     tracks_time_ = t;
     publish_tracks(m.header().stamp().sec(), m.header().stamp().nanosec());
@@ -598,6 +695,22 @@ class DwaController : public veer::Component {
     return nearest;
   }
 
+  // The plan's point `ahead` metres along it from its point nearest the robot (its last
+  // point when the plan is shorter).
+  Eigen::Vector2d plan_point_ahead(const Eigen::Vector2d& robot, double ahead) const {
+    size_t i = nearest_plan_index(robot);
+    double along = (plan_[i] - robot).norm();
+    for (; i + 1 < plan_.size(); ++i) {
+      const double step = (plan_[i + 1] - plan_[i]).norm();
+      if (along + step >= ahead) {
+        const double u = step > 0.0 ? (ahead - along) / step : 0.0;
+        return plan_[i] + u * (plan_[i + 1] - plan_[i]);
+      }
+      along += step;
+    }
+    return plan_.back();
+  }
+
   Eigen::Vector2d lookahead_point(const Eigen::Vector2d& robot) const {
     for (size_t i = nearest_plan_index(robot); i < plan_.size(); ++i) {
       if ((plan_[i] - robot).norm() >= lookahead_) return plan_[i];
@@ -612,7 +725,10 @@ class DwaController : public veer::Component {
     send(0.0, 0.0);
     veer::dwa::DwaResult r;
     if (blocked) r.candidates = 1;
-    publish_diagnostics(r, 0.0, why);
+    DiagnosticsExtra extra;
+    extra.state = blocked ? veer_msgs::msg::DwaDiagnostics_Constants::STATE_BLOCKED
+                          : veer_msgs::msg::DwaDiagnostics_Constants::STATE_INPUT_STOP;
+    publish_diagnostics(r, 0.0, why, extra);
     warn("stopping: " + why);
   }
 
@@ -654,6 +770,10 @@ class DwaController : public veer::Component {
       const auto footprint = veer::costmap::CostmapRegistry::instance().find_footprint(costmap_name_);
       if (!footprint) return stop("the local costmap '" + costmap_name_ + "' has no footprint");
       dwa_ = std::make_unique<veer::dwa::Dwa>(config_, *footprint);
+      if (config_.planner == veer::dwa::DwaConfig::Planner::kSpaceTime) {
+        spacetime_ = std::make_unique<veer::dwa::SpaceTimePlanner>(config_, *footprint);
+      }
+      monitor_ = std::make_unique<veer::dwa::CollisionMonitor>(safety_, *footprint);
       footprint_ = footprint;
     }
     const std::string& frame = view->frame_id();
@@ -687,6 +807,9 @@ class DwaController : public veer::Component {
       return;
     }
     Eigen::Vector2d target = goal;
+    // The space-time planner's progress point: on the plan as far ahead as the robot could
+    // drive over the horizon (the goal without a plan).
+    Eigen::Vector2d progress_point = goal;
     if (!plan_.empty()) {
       try {
         const auto plan_tf = tf_.lookup(frame, plan_frame_, veer::Time{0});
@@ -695,6 +818,10 @@ class DwaController : public veer::Component {
         const Eigen::Vector2d la = lookahead_point({r.x(), r.y()});
         const Eigen::Vector3d t3 = plan_tf.transform * Eigen::Vector3d(la.x(), la.y(), 0.0);
         target = {t3.x(), t3.y()};
+        const Eigen::Vector2d pp =
+            plan_point_ahead({r.x(), r.y()}, config_.max_v * config_.prediction_time);
+        const Eigen::Vector3d p3 = plan_tf.transform * Eigen::Vector3d(pp.x(), pp.y(), 0.0);
+        progress_point = {p3.x(), p3.y()};
       } catch (const veer::TransformError& e) {
         return stop(std::string("no transform for the plan: ") + e.what());
       }
@@ -705,9 +832,17 @@ class DwaController : public veer::Component {
       external_movers(frame, now, moving);
     } else if (config_.predict_moving_obstacles && tracks_frame_ == frame) {
       for (const auto& tr : tracker_->moving(now.seconds())) {
-        moving.push_back({tr.position, tr.velocity, tr.radius});
+        veer::dwa::MovingObstacle m;
+        m.position = tr.position;
+        m.velocity = tr.velocity;
+        m.radius = tr.radius;
+        moving.push_back(m);
       }
     }
+    std::string rejected_why;
+    const int rejected = veer::dwa::drop_bad_movers(
+        moving, veer::dwa::MoverLimits{config_.max_mover_speed, config_.max_mover_radius}, &rejected_why);
+    if (rejected > 0) warn("moving obstacles: dropped " + std::to_string(rejected) + " as bad input (" + rejected_why + ")");
     // With prediction the movers are checked where they will be, not in the cells the
     // costmap holds for them now; but a cell the static map holds (when there is one) stays,
     // though a mover passes beside it.
@@ -723,7 +858,20 @@ class DwaController : public veer::Component {
     const veer::core::CostmapView static_view = veer::dwa::without_moving_obstacles(
         *view, moving, mask_lag_, mask_margin_, masked_, on_static_map);
     field_.update(static_view, dwa_->field_max_distance(view->resolution()));
-    if (config_.moving_turn_back) {
+    if (config_.moving_turn_back && have_walls_ && costmap_to_map) {
+      // Movers turn back at the static map's walls: each mover in the map's frame, its turn
+      // time found against the walls' field.
+      std::vector<veer::dwa::MovingObstacle> in_map = moving;
+      const Eigen::Isometry3d& T = costmap_to_map->transform;
+      for (auto& m : in_map) {
+        m.position = (T * Eigen::Vector3d(m.position.x(), m.position.y(), 0.0)).head<2>();
+        m.velocity = (T.linear() * Eigen::Vector3d(m.velocity.x(), m.velocity.y(), 0.0)).head<2>();
+      }
+      veer::dwa::turn_back_at_obstacles(in_map, wall_field_, config_.prediction_time, config_.sim_dt,
+                                        config_.moving_turn_back_clearance);
+      for (size_t i = 0; i < moving.size(); ++i) moving[i].turn_back = in_map[i].turn_back;
+    } else if (config_.moving_turn_back && !have_walls_) {
+      // No map: the local costmap's obstacles turn them back.
       veer::dwa::turn_back_at_obstacles(moving, field_, config_.prediction_time, config_.sim_dt,
                                         config_.moving_turn_back_clearance, on_static_map);
     }
@@ -731,8 +879,29 @@ class DwaController : public veer::Component {
     const double v_goal = std::sqrt(2.0 * config_.dec_v * std::max(0.0, to_goal - 0.5 * xy_tolerance_));
     const bool want_markers = markers_every_ > 0 && (cycles_ % markers_every_) == 0;
     std::vector<veer::dwa::Candidate> all;
-    const auto r = dwa_->compute(pose, odom_v_, odom_w_, target, field_, moving, v_goal,
-                                 want_markers ? &all : nullptr);
+    std::vector<std::pair<veer::dwa::ControlSequence, veer::dwa::Rollout>> all_sequences;
+    veer::dwa::DwaResult r;
+    if (spacetime_) {
+      const veer::dwa::ConstantVelocityModel model(config_.moving_growth, config_.moving_growth_cap);
+      const veer::dwa::Prediction prediction =
+          veer::dwa::predict(moving, model, config_.sim_dt, spacetime_->steps(), config_.moving_margin,
+                             config_.moving_buffer);
+      veer::dwa::PlanTargets targets;
+      targets.target = target;
+      targets.progress_point = progress_point;
+      targets.goal = goal;
+      targets.goal_tolerance = xy_tolerance_;
+      r = spacetime_->compute(pose, odom_v_, odom_w_, targets, field_, prediction, v_goal,
+                              want_markers ? &all_sequences : nullptr);
+    } else {
+      r = dwa_->compute(pose, odom_v_, odom_w_, target, field_, moving, v_goal,
+                        want_markers ? &all : nullptr);
+    }
+    // The safety layer, on the raw scan's returns and the movers.
+    static const std::vector<Eigen::Vector2d> kNoReturns;
+    const veer::dwa::SafetyVerdict verdict = monitor_->check(
+        pose.x, pose.y, pose.yaw, r.v, r.w, returns_frame_ == frame ? returns_ : kNoReturns, moving);
+    if (verdict.action != veer::dwa::SafetyAction::kNone) ++safety_acted_;
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ++cycles_;
     VEER_DEBUG(node().logger(), "cycle " << cycles_ << ": at (" << pose.x << ", " << pose.y
@@ -749,12 +918,34 @@ class DwaController : public veer::Component {
     for (const auto& m : moving) {
       VEER_DEBUG(node().logger(), "  mover at (" << m.position.x() << ", " << m.position.y()
                                                  << ") v (" << m.velocity.x() << ", "
-                                                 << m.velocity.y() << ") r " << m.radius);
+                                                 << m.velocity.y() << ") r " << m.radius
+                                                 << " turns back in " << m.turn_back << " s");
     }
-    send(r.v, r.w);
-    publish_diagnostics(r, ms, r.stop_reason);
+    send(verdict.v, verdict.w);
+    DiagnosticsExtra extra;
+    extra.state = r.found ? veer_msgs::msg::DwaDiagnostics_Constants::STATE_DRIVING
+                          : (r.evading ? veer_msgs::msg::DwaDiagnostics_Constants::STATE_EVADING
+                                       : veer_msgs::msg::DwaDiagnostics_Constants::STATE_BLOCKED);
+    extra.movers = static_cast<uint32_t>(moving.size());
+    extra.movers_rejected = static_cast<uint32_t>(rejected);
+    extra.verdict = verdict;
+    publish_diagnostics(r, ms, r.stop_reason, extra);
     publish_local_plan(now, frame, pose, r);
-    if (want_markers) publish_markers(now, frame, pose, all, moving);
+    if (want_markers) {
+      if (spacetime_) {
+        for (const auto& [q, roll] : all_sequences) {
+          veer::dwa::Candidate k;
+          k.v = q.v1;
+          k.w = q.w1;
+          k.admissible = roll.admissible;
+          k.score = roll.score;
+          all.push_back(k);
+          sequence_of_.push_back(q);
+        }
+      }
+      publish_markers(now, frame, pose, all, moving);
+      sequence_of_.clear();
+    }
   }
 
   // Turns in place towards `yaw` within the window (braking any forward speed first); false
@@ -782,7 +973,9 @@ class DwaController : public veer::Component {
     veer::dwa::DwaResult r;
     r.v = v;
     r.w = w;
-    publish_diagnostics(r, 0.0, "");
+    DiagnosticsExtra extra;
+    extra.state = veer_msgs::msg::DwaDiagnostics_Constants::STATE_TURNING_AT_GOAL;
+    publish_diagnostics(r, 0.0, "", extra);
     return true;
   }
 
@@ -792,7 +985,15 @@ class DwaController : public veer::Component {
   }
 
 
-  void publish_diagnostics(const veer::dwa::DwaResult& r, double ms, const std::string& reason) {
+  // What dwa/diagnostics says beside the search's result.
+  struct DiagnosticsExtra {
+    uint8_t state{veer_msgs::msg::DwaDiagnostics_Constants::STATE_DRIVING};
+    uint32_t movers{0}, movers_rejected{0};
+    veer::dwa::SafetyVerdict verdict{};
+  };
+
+  void publish_diagnostics(const veer::dwa::DwaResult& r, double ms, const std::string& reason,
+                           const DiagnosticsExtra& extra) {
     veer_msgs::msg::DwaDiagnostics d;
     veer::set_header(d.header(), node().now(), base_frame_);
     d.candidates(static_cast<uint32_t>(r.candidates));
@@ -805,6 +1006,12 @@ class DwaController : public veer::Component {
     d.w_cmd(r.w);
     d.compute_time_ms(ms);
     d.stop_reason(reason);
+    d.state(extra.state);
+    d.movers(extra.movers);
+    d.movers_rejected(extra.movers_rejected);
+    d.safety_action(static_cast<uint8_t>(extra.verdict.action));
+    d.safety_scale(extra.verdict.scale);
+    d.safety_time_to_contact_s(std::isfinite(extra.verdict.time_to_contact) ? extra.verdict.time_to_contact : -1.0);
     diag_pub_->publish(d);
   }
 
@@ -812,7 +1019,8 @@ class DwaController : public veer::Component {
                           const veer::dwa::DwaResult& r) {
     nav_msgs::msg::Path path;
     veer::set_header(path.header(), now, frame);
-    for (const auto& p : dwa_->rollout(pose, r.v, r.w)) path.poses().push_back(pose_msg(now, frame, p));
+    const auto poses = r.path.empty() ? dwa_->rollout(pose, r.v, r.w) : r.path;
+    for (const auto& p : poses) path.poses().push_back(pose_msg(now, frame, p));
     local_plan_pub_->publish(path);
   }
 
@@ -840,7 +1048,9 @@ class DwaController : public veer::Component {
       color.r(c.admissible ? 1.0f - s : 1.0f);
       color.g(c.admissible ? s : 0.0f);
       color.a(0.8f);
-      const auto poses = dwa_->rollout(pose, c.v, c.w);
+      const auto poses = sequence_of_.empty()
+                             ? dwa_->rollout(pose, c.v, c.w)
+                             : spacetime_->trajectory(pose, odom_v_, odom_w_, sequence_of_[i]);
       for (size_t k = 1; k < poses.size(); ++k) {
         geometry_msgs::msg::Point a, b;
         a.x(poses[k - 1].x);
@@ -903,6 +1113,7 @@ class DwaController : public veer::Component {
 
   // Parameters.
   veer::dwa::DwaConfig config_;
+  veer::dwa::SafetyConfig safety_;
   double lookahead_{1.0}, xy_tolerance_{0.2}, yaw_tolerance_{0.15}, input_timeout_s_{0.5};
   bool use_navigator_{false};
   double navigator_timeout_s_{1.0};
@@ -913,10 +1124,20 @@ class DwaController : public veer::Component {
 
   // State.
   std::unique_ptr<veer::dwa::Dwa> dwa_;
+  std::unique_ptr<veer::dwa::SpaceTimePlanner> spacetime_;
+  std::unique_ptr<veer::dwa::CollisionMonitor> monitor_;
   std::shared_ptr<const veer::core::Footprint> footprint_;
   veer::dwa::DistanceField field_;
   double mask_lag_{0.5}, mask_margin_{0.1};
   std::vector<uint8_t> masked_;  // the local costmap without the movers' cells
+  // The static map's walls (regions at least kWallExtent across), for the movers' turn back.
+  static constexpr double kWallExtent = 1.5;
+  std::vector<uint8_t> wall_cells_;
+  veer::dwa::DistanceField wall_field_;
+  bool have_walls_{false};
+  // The sequences behind the candidates of a dwa/trajectories message (space-time planner).
+  std::vector<veer::dwa::ControlSequence> sequence_of_;
+  uint64_t safety_acted_{0};  // cycles in which the safety layer slowed or stopped the robot
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;
   std::optional<veer::Time> last_odom_, last_scan_, last_warn_;
@@ -958,7 +1179,29 @@ class DwaController : public veer::Component {
              "negative value");
         continue;
       }
-      out.push_back({p.head<2>(), v.head<2>(), o.radius()});
+      veer::dwa::MovingObstacle known;
+      known.position = (to_frame * Eigen::Vector3d(o.position().x(), o.position().y(), 0.0)).head<2>();
+      known.velocity = v.head<2>();
+      known.radius = o.radius();
+      known.path_dt = o.path_dt();
+      for (const auto& q : o.path()) {
+        known.path.push_back((to_frame * Eigen::Vector3d(q.x(), q.y(), 0.0)).head<2>());
+      }
+      veer::dwa::MovingObstacle m;
+      m.velocity = known.velocity;
+      m.radius = known.radius;
+      if (!known.known_future()) {
+        m.position = p.head<2>();
+      } else {
+        // The known path from the message's time on, resampled from now (the cycle's time).
+        const double from = std::max(0.0, age);
+        m.position = known.at(from);
+        m.path_dt = known.path_dt;
+        const double end = known.path_dt * static_cast<double>(known.path.size());
+        for (double t = from + known.path_dt; t <= end + 1e-9; t += known.path_dt) m.path.push_back(known.at(t));
+        if (m.path.empty()) m.path_dt = 0.0;
+      }
+      out.push_back(std::move(m));
     }
   }
 

@@ -137,6 +137,20 @@ void DwaConfig::validate() const {
           "must not be negative");
   require(std::isfinite(moving_safety_time) && moving_safety_time >= 0.0, "moving_safety_time",
           "must not be negative");
+  require(std::isfinite(delta) && delta >= 0.0, "delta", "must not be negative");
+  require(std::isfinite(epsilon) && epsilon >= 0.0, "epsilon", "must not be negative");
+  require(finite_positive(clearance_cap), "clearance_cap", "must be positive");
+  require(first_v_samples >= 1 && first_v_samples <= 1000, "first_v_samples", "must lie in [1, 1000]");
+  require(first_w_samples >= 1 && first_w_samples <= 1000, "first_w_samples", "must lie in [1, 1000]");
+  require(second_v_samples >= 1 && second_v_samples <= 1000, "second_v_samples", "must lie in [1, 1000]");
+  require(second_w_samples >= 1 && second_w_samples <= 1000, "second_w_samples", "must lie in [1, 1000]");
+  require(std::isfinite(moving_growth_cap) && moving_growth_cap >= 0.0, "moving_growth_cap",
+          "must not be negative");
+  require(std::isfinite(moving_buffer) && moving_buffer >= 0.0, "moving_buffer", "must not be negative");
+  require(finite_positive(max_mover_speed), "max_mover_speed", "must be positive");
+  require(finite_positive(max_mover_radius), "max_mover_radius", "must be positive");
+  require(planner != Planner::kSpaceTime || prediction_time >= sim_dt, "prediction_time",
+          "the space-time planner's horizon must be at least sim_dt");
 }
 
 FootprintDiscs FootprintDiscs::cover(const core::Footprint& footprint, int max_discs) {
@@ -188,8 +202,7 @@ double Dwa::field_max_distance(double resolution) const {
   return config_.dist_cap + discs_.reach + 2.0 * resolution;
 }
 
-Dwa::Window Dwa::window(double v0, double w0) const {
-  const DwaConfig& c = config_;
+Window dynamic_window(const DwaConfig& c, double v0, double w0) {
   const double dt = c.control_period;
   Window win;
   // Braking lowers |v| at dec_v, speeding up raises it at acc_v.
@@ -728,7 +741,8 @@ void turn_back_at_obstacles(std::vector<MovingObstacle>& moving, const DistanceF
   };
   for (MovingObstacle& m : moving) {
     m.turn_back = kInf;
-    if (m.velocity.squaredNorm() == 0.0 || !on_grid(m.position)) continue;
+    // A mover whose future its source knows goes where its path says.
+    if (m.known_future() || m.velocity.squaredNorm() == 0.0 || !on_grid(m.position)) continue;
     const double contact =
         std::min(m.radius + clearance, 0.5 * field.at(m.position.x(), m.position.y()));
     const int steps = static_cast<int>(std::floor(horizon / dt + 1e-9));

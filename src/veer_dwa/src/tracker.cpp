@@ -38,6 +38,9 @@ void TrackerConfig::validate() const {
   require(positive(process_noise), "process_noise", "must be positive");
   require(positive(measurement_noise), "measurement_noise", "must be positive");
   require(positive(lifetime), "lifetime", "must be positive");
+  require(std::isfinite(blind_lifetime) && blind_lifetime >= lifetime, "blind_lifetime",
+          "must be finite and at least lifetime");
+  require(std::isfinite(min_radius) && min_radius >= 0.0, "min_radius", "must not be negative");
   require(confirm_hits >= 1, "confirm_hits", "must be at least 1");
   require(std::isfinite(moving_speed) && moving_speed >= 0.0, "moving_speed", "must not be negative");
 }
@@ -87,7 +90,7 @@ Tracker::Tracker(TrackerConfig config) : config_((config.validate(), config)) {}
 
 void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
                      const std::function<bool(const Eigen::Vector2d&)>& is_static,
-                     const std::optional<Eigen::Vector2d>& sensor) {
+                     const std::optional<Eigen::Vector2d>& sensor, double blind_range) {
   const double dt = started_ ? std::max(0.0, t - last_t_) : 0.0;
   started_ = true;
   last_t_ = t;
@@ -164,7 +167,9 @@ void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
     tr.covariance = (Eigen::Matrix4d::Identity() - K * H) * tr.covariance;
     tr.position = x.head<2>();
     tr.velocity = x.tail<2>();
-    tr.radius = 0.7 * tr.radius + 0.3 * c.radius;
+    // A mover seen whole shows its size; seen edge on or half hidden it looks smaller: the
+    // radius grows at once and shrinks slowly.
+    tr.radius = std::max({c.radius, 0.95 * tr.radius + 0.05 * c.radius, config_.min_radius});
     ++tr.hits;
     tr.last_seen = t;
     tr.confirmed = tr.confirmed || tr.hits >= config_.confirm_hits;
@@ -175,7 +180,7 @@ void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
     Track tr;
     tr.id = next_id_++;
     tr.position = clusters[j].centroid;
-    tr.radius = clusters[j].radius;
+    tr.radius = std::max(clusters[j].radius, config_.min_radius);
     tr.hits = 1;
     tr.last_seen = t;
     tr.confirmed = config_.confirm_hits <= 1;
@@ -184,9 +189,15 @@ void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
     tr.covariance(2, 2) = tr.covariance(3, 3) = 1.0;
     tracks_.push_back(tr);
   }
-  // Forget tracks unseen for too long.
+  // Forget tracks unseen for too long; longer when the track is where the laser cannot see.
+  const auto blind = [&](const Track& tr) {
+    return sensor && blind_range > 0.0 && (tr.position - *sensor).norm() <= blind_range + tr.radius;
+  };
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [&](const Track& tr) { return t - tr.last_seen > config_.lifetime; }),
+                               [&](const Track& tr) {
+                                 const double unseen = t - tr.last_seen;
+                                 return unseen > (blind(tr) ? config_.blind_lifetime : config_.lifetime);
+                               }),
                 tracks_.end());
 }
 

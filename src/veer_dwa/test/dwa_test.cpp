@@ -17,8 +17,15 @@ using testing::TestMap;
 const core::Footprint kPaperFootprint =
     core::Footprint::polygon({{0.25, 0.2}, {-0.25, 0.2}, {-0.25, -0.2}, {0.25, -0.2}});
 
+// The paper's DWA: the paper's robot and case 1 of Table 1 are the defaults; the movers'
+// prediction off, 4 s ahead with neither margin nor growth unless a test sets them.
 DwaConfig paper_config() {
-  DwaConfig c;  // The paper's robot and case 1 of Table 1 are the defaults.
+  DwaConfig c;
+  c.planner = DwaConfig::Planner::kDwa;
+  c.predict_moving_obstacles = false;
+  c.prediction_time = 4.0;
+  c.moving_margin = 0.0;
+  c.moving_growth = 0.0;
   return c;
 }
 

@@ -435,8 +435,13 @@ void Simulator::publish_due(Robot& r, const veer::sim::StepEvents& events) {
 
 // The moving obstacles as they truly are, with each scan: every one's centre and velocity
 // (a central difference of its motion over 10 ms) in the map frame, and the radius of the
-// disc that holds it. What a perfect tracker would report (docs/simulator.md); the
+// disc that holds it, and its true path over the next 8 s. What a perfect tracker and an
+// oracle of the movers' intentions would report (docs/simulator.md); the
 // controller can take it instead of its own (docs/dwa.md, moving_obstacles_topic).
+// How far and how finely sim/moving_obstacles gives each mover's future: 8 s at 0.05 s.
+constexpr double kFuturePathDt = 0.05;
+constexpr int kFuturePathSteps = 160;
+
 void Simulator::publish_moving_obstacles(Robot& r) {
   const double t = r.sim->time();
   veer_msgs::msg::MovingObstacleArray array;
@@ -459,6 +464,15 @@ void Simulator::publish_moving_obstacles(Robot& r) {
                  ? o.radius
                  : 0.5 * std::hypot(o.width, o.height));
     m.hits(1);
+    // Its true future, for the oracle runs (the controller's moving_obstacles_topic).
+    m.path_dt(kFuturePathDt);
+    for (int k = 1; k <= kFuturePathSteps; ++k) {
+      const Eigen::Vector2d f = veer::sim::dynamic_obstacle_center(o, t + k * kFuturePathDt);
+      geometry_msgs::msg::Point q;
+      q.x(f.x());
+      q.y(f.y());
+      m.path().push_back(q);
+    }
     array.obstacles().push_back(m);
   }
   r.moving_pub->publish(array);

@@ -200,6 +200,7 @@ void Simulation::check_outcome() {
   if (finished()) return;
   if (const auto c = index_.contact(robot_.footprint())) {
     ++collisions_;
+    collision_contact_ = *c;
     std::ostringstream why;
     why << "the footprint touched " << describe_contact(*c)
         << " at (" << robot_.pose().x << ", " << robot_.pose().y << ")";

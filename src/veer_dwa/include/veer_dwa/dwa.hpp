@@ -45,10 +45,15 @@
 #include "veer_core/footprint.hpp"
 #include "veer_core/pose2d.hpp"
 #include "veer_dwa/distance_field.hpp"
+#include "veer_dwa/prediction.hpp"
 
 namespace veer::dwa {
 
 struct DwaConfig {
+  /// The local planner: the space-time planner (spacetime.hpp), or the paper's DWA (this
+  /// file) for the paper's experiments.
+  enum class Planner : uint8_t { kSpaceTime, kDwa };
+  Planner planner{Planner::kSpaceTime};
   // Velocity and acceleration limits of the robot (V_s and the window).
   double max_v{0.6};      ///< m/s
   double min_v{0.0};      ///< m/s, <= 0 to allow reversing
@@ -70,14 +75,30 @@ struct DwaConfig {
   double beta{0.15};
   double gamma{0.1};
   double dist_cap{3.0};       ///< m, how far along the curvature dist looks; the term saturates
-  double prediction_time{4.0};  ///< s, how far ahead moving obstacles are predicted
+  // The space-time planner's further terms and limits.
+  double delta{0.5};          ///< weight of progress towards the plan's point ahead
+  double epsilon{0.2};        ///< weight of the time to the goal
+  double clearance_cap{0.5};  ///< m, the clearance term saturates here
+  int first_v_samples{5};     ///< first commands: samples of v in the window
+  int first_w_samples{9};     ///< and of w
+  int second_v_samples{5};    ///< targets after the commit time: samples of v in [min(min_v, 0), max_v]
+  int second_w_samples{9};    ///< and of w in [-max_w, max_w]
+  /// m: the uncertainty that moving_growth adds to a mover's disc stops growing here.
+  double moving_growth_cap{0.3};
+  /// m: the room the space-time planner keeps from every mover when it can (added to the
+  /// grown discs, not the nominal ones): a laser does not see what is nearer than its
+  /// range_min, and a mover that near is tracked badly.
+  double moving_buffer{0.3};
+  double max_mover_speed{5.0};   ///< m/s: a faster mover is bad input, dropped
+  double max_mover_radius{3.0};  ///< m: a larger one too
+  double prediction_time{5.0};  ///< s, how far ahead moving obstacles are predicted
   /// s: an arc that meets a moving obstacle's predicted position sooner than this is
   /// inadmissible (braking does not help against something that comes at the robot); when
   /// that leaves nothing, the robot evades: the arc that meets the mover latest.
   double moving_safety_time{1.5};
-  double moving_margin{0.0};  ///< m, added to every mover's radius in the checks
+  double moving_margin{0.05};  ///< m, added to every mover's radius in the checks
   /// m/s: and this times the prediction's time ahead (its velocity's uncertainty).
-  double moving_growth{0.0};
+  double moving_growth{0.1};
   /// m, added to every disc of the footprint's cover, in every check: the distance field
   /// measures between cell centres, so an obstacle's edge and the robot's own point each lie
   /// up to half a cell's diagonal from what it measures (a robot turning on the spot beside a
@@ -101,11 +122,11 @@ struct DwaConfig {
   /// turn_back_at_obstacles (only the static map's obstacles turning it) before compute();
   /// Dwa itself predicts every mover by its own turn_back, and a library user who wants the
   /// turns calls turn_back_at_obstacles the same way.
-  bool moving_turn_back{false};
+  bool moving_turn_back{true};
   /// m: how far short of the obstacle a mover turns back.
-  double moving_turn_back_clearance{0.0};
+  double moving_turn_back_clearance{0.3};
   // Moving obstacles: their predicted positions enter dist in space-time.
-  bool predict_moving_obstacles{false};
+  bool predict_moving_obstacles{true};
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
@@ -113,21 +134,6 @@ struct DwaConfig {
 
 /// A planar pose in the costmap's frame.
 using Pose2 = veer::core::Pose2D;
-
-/// A moving obstacle as the tracker sees it, in the costmap's frame: a disc moving at
-/// constant velocity from `position` at the cycle's time, until `turn_back` seconds ahead
-/// (when it meets a static obstacle), then back the way it came at the same speed.
-struct MovingObstacle {
-  Eigen::Vector2d position{0.0, 0.0};
-  Eigen::Vector2d velocity{0.0, 0.0};
-  double radius{0.0};
-  double turn_back{std::numeric_limits<double>::infinity()};
-
-  /// Its predicted centre `t` seconds ahead.
-  Eigen::Vector2d at(double t) const {
-    return position + velocity * (t <= turn_back ? t : 2.0 * turn_back - t);
-  }
-};
 
 /// Sets each mover's turn_back: the first time within `horizon`, in steps of `dt`, at which
 /// its disc would touch a static obstacle of `field` on its straight line (no mover is
@@ -190,6 +196,13 @@ struct Candidate {
   Pose2 end;                      ///< the last pose before any collision
 };
 
+/// The window (eq. 2) intersected with the limits: [v_lo, v_hi] x [w_lo, w_hi].
+struct Window {
+  double v_lo, v_hi, w_lo, w_hi;
+};
+/// The window from (v0, w0) a control period ahead.
+Window dynamic_window(const DwaConfig& config, double v0, double w0);
+
 /// How an evasion's stop_reason begins: the navigator tells an evasion from a blocked window
 /// by it (veer_navigator/controller_report.hpp), and runs no recovery during one.
 inline constexpr const char* kEvadingReason = "evading a moving obstacle";
@@ -203,6 +216,8 @@ struct DwaResult {
   /// Why it brakes or evades, when it does; an evasion's begins with kEvadingReason.
   std::string stop_reason;
   bool evading{false};      ///< Nothing admissible; the command gets out of a mover's way.
+  /// The chosen trajectory, one pose a sim_dt (empty: the arc of (v, w), Dwa::rollout).
+  std::vector<Pose2> path;
 };
 
 class Dwa {
@@ -213,11 +228,8 @@ class Dwa {
   const DwaConfig& config() const { return config_; }
   const FootprintDiscs& discs() const { return discs_; }
 
-  /// The window (eq. 2) intersected with the limits: [v_lo, v_hi] x [w_lo, w_hi].
-  struct Window {
-    double v_lo, v_hi, w_lo, w_hi;
-  };
-  Window window(double v0, double w0) const;
+  using Window = veer::dwa::Window;
+  Window window(double v0, double w0) const { return dynamic_window(config_, v0, w0); }
 
   /// One control cycle: the robot at `pose` moving at (v0, w0), heading for `target`, with the
   /// costmap's distance field and (when predict_moving_obstacles) the moving obstacles.

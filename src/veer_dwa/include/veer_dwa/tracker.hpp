@@ -20,6 +20,12 @@ struct TrackerConfig {
   double process_noise{0.5};       ///< m/s^2: the white acceleration of the constant-velocity model
   double measurement_noise{0.05};  ///< m: the centroid's standard deviation
   double lifetime{1.0};            ///< s: a track unseen this long is dropped
+  /// s: but one predicted inside the laser's blind zone (nearer the laser than the scan's
+  /// range_min, plus its radius), where it cannot be seen, is kept this long.
+  double blind_lifetime{3.0};
+  /// m: no mover is tracked as smaller than this (a laser sees part of a mover's side, and a
+  /// mover seen edge on or half hidden looks thin).
+  double min_radius{0.1};
   int confirm_hits{3};             ///< updates before a track counts
   double moving_speed{0.08};       ///< m/s: slower confirmed tracks are treated as standing
   /// A cluster that touches the predicted discs of two confirmed tracks, apart and both
@@ -73,9 +79,11 @@ class Tracker {
   /// points mostly do are not tracked.
   /// `sensor`, when given, is where the laser was (in the same frame): each cluster's centre
   /// is then placed behind its visible side (behind_the_visible_side).
+  /// `blind_range` is the laser's range_min: a track predicted within it of `sensor` (plus
+  /// its radius) is out of sight, and kept up to blind_lifetime.
   void update(double t, const std::vector<Eigen::Vector2d>& points,
               const std::function<bool(const Eigen::Vector2d&)>& is_static = {},
-              const std::optional<Eigen::Vector2d>& sensor = std::nullopt);
+              const std::optional<Eigen::Vector2d>& sensor = std::nullopt, double blind_range = 0.0);
 
   /// Every live track.
   const std::vector<Track>& tracks() const { return tracks_; }

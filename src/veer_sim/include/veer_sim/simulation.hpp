@@ -141,6 +141,8 @@ class Simulation {
   double distance_to_goal() const;
   /// The collisions so far (a collision ends the run, so 0 or 1).
   int collisions() const { return collisions_; }
+  /// What the robot touched when the run ended in a collision.
+  const std::optional<ObstacleIndex::Contact>& collision_contact() const { return collision_contact_; }
 
  private:
   void check_outcome();
@@ -173,6 +175,7 @@ class Simulation {
   double abs_v_integral_{0.0};
   double max_speed_{0.0};
   int collisions_{0};
+  std::optional<ObstacleIndex::Contact> collision_contact_;
   int teleports_{0};
   std::optional<double> last_teleport_t_;
   double deadline_s_{0.0};  // The time limit of the current goal (sim time).
