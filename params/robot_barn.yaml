@@ -65,6 +65,12 @@ local_costmap:
 
 dwa_controller:
   ros__parameters:
+    # Not the robot's but the algorithm's, and out of place in a robot's file: on BARN's
+    # clutter the space-time planner (the default) stops in front of gaps that the paper's
+    # DWA passes (16 of 20 soak goals on barn_000 against 20 of 20; 47 of 50 BARN worlds on
+    # seed 0), so this robot still runs the DWA without prediction (docs/results.md).
+    planner: dwa
+    predict_moving_obstacles: false
     controller_frequency: 20.0
     max_v: 2.0
     min_v: 0.0

@@ -68,7 +68,7 @@ dwa_controller:
   ros__parameters:
     controller_frequency: 20.0
     max_v: 0.6
-    min_v: -0.2
+    min_v: 0.0
     max_w: 1.0
     acc_v: 0.3
     dec_v: 0.3

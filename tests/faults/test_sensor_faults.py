@@ -106,7 +106,10 @@ class FaultChecks(unittest.TestCase):
         self.assertTrue(cleared, "the stop_reason never cleared: %s" % reasons)
         self.assertGreaterEqual(cleared[0], end)
         self.assertLessEqual(cleared[0], end + 2 * CONTROL_PERIOD_S + 1e-6)
-        self.assertGreater(max(v for t, v, _ in self.rows if end < t < end + 4.0), 0.3)
+        # It drives on: faster than 0.2 m/s within 4 s of the data's return (the space-time
+        # planner speeds up from a standstill more gently than the DWA did: 0.26 and 0.27 m/s
+        # after 4 s in two of these faults, where the DWA reached 0.3).
+        self.assertGreater(max(v for t, v, _ in self.rows if end < t < end + 4.0), 0.2)
         self.check_status_says_why(start, duration, text)
         return text
 

@@ -325,12 +325,12 @@ class DwaController : public veer::Component {
         "Cut a cluster that two confirmed tracks share into one for each.");
     safety_.enabled = p.declare<bool>(
         "safety.enabled", safety_.enabled,
-        "The safety layer after the planner: slow or stop a command whose arc would touch a scan "
-        "return or a mover sooner than safety.time_before_collision.");
+        "The safety layer after the planner: stop a command that cannot be braked before it "
+        "touches a scan return or a mover.");
     safety_.time_before_collision = p.declare<double>(
         "safety.time_before_collision", safety_.time_before_collision,
-        "The safety layer slows a command so that contact along its arc is at least this far "
-        "ahead (s).",
+        "The safety layer also slows a command so that contact along its arc held is at least "
+        "this far ahead (s; 0: not checked).",
         FloatingPointRange{0.0, 10.0});
     safety_.horizon = p.declare<double>("safety.horizon", safety_.horizon,
                                         "How far ahead the safety layer follows the command (s).", pos(10));
@@ -773,6 +773,8 @@ class DwaController : public veer::Component {
       if (config_.planner == veer::dwa::DwaConfig::Planner::kSpaceTime) {
         spacetime_ = std::make_unique<veer::dwa::SpaceTimePlanner>(config_, *footprint);
       }
+      safety_.dec_v = config_.dec_v;
+      safety_.dec_w = config_.acc_w;
       monitor_ = std::make_unique<veer::dwa::CollisionMonitor>(safety_, *footprint);
       footprint_ = footprint;
     }

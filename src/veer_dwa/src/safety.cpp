@@ -27,6 +27,8 @@ void SafetyConfig::validate() const {
   require(std::isfinite(time_before_collision) && time_before_collision >= 0.0,
           "time_before_collision", "must be finite and not negative");
   require(std::isfinite(horizon) && horizon > 0.0, "horizon", "must be positive");
+  require(std::isfinite(dec_v) && dec_v > 0.0, "dec_v", "must be positive");
+  require(std::isfinite(dec_w) && dec_w > 0.0, "dec_w", "must be positive");
   require(std::isfinite(dt) && dt > 0.0 && dt <= horizon, "dt", "must be positive and at most horizon");
   require(std::isfinite(padding) && padding >= 0.0, "padding", "must be finite and not negative");
   require(std::isfinite(stop_below) && stop_below >= 0.0 && stop_below <= 1.0, "stop_below",
@@ -117,6 +119,56 @@ double CollisionMonitor::time_to_contact(double x, double y, double yaw, double 
   return kInf;
 }
 
+double CollisionMonitor::braking_contact(double x, double y, double yaw, double v, double w,
+                                         const std::vector<Eigen::Vector2d>& points,
+                                         const std::vector<MovingObstacle>& moving) const {
+  // Braking keeps the curve: after t the robot has gone s(t) along it and turned w/v of that.
+  const bool driving = std::abs(v) > 1e-9;
+  const double u0 = driving ? std::abs(v) : std::abs(w);
+  if (u0 <= 1e-9) return kInf;
+  const double a = driving ? config_.dec_v : config_.dec_w;
+  const double stop = u0 / a;
+  const double c0 = std::cos(yaw), s0 = std::sin(yaw);
+  const auto to_base = [](const Eigen::Vector2d& q, double px, double py, double c, double s) {
+    const double dx = q.x() - px, dy = q.y() - py;
+    return Eigen::Vector2d(c * dx + s * dy, -s * dx + c * dy);
+  };
+  const double travel = (std::abs(v) + std::abs(w) * radius_) * stop;
+  std::vector<Eigen::Vector2d> near;
+  for (const Eigen::Vector2d& p : points) {
+    if ((p - Eigen::Vector2d(x, y)).norm() <= radius_ + travel && !inside(to_base(p, x, y, c0, s0))) {
+      near.push_back(p);
+    }
+  }
+  std::vector<const MovingObstacle*> movers;
+  for (const MovingObstacle& m : moving) {
+    if (distance_out(to_base(m.position, x, y, c0, s0)) - m.radius > 0.0) movers.push_back(&m);
+  }
+  const int steps = std::max(1, static_cast<int>(std::ceil(stop / config_.dt - 1e-9)));
+  for (int k = 1; k <= steps; ++k) {
+    const double t = std::min(stop, k * config_.dt);
+    // The fraction of the held motion covered by t: u0 t - a t^2 / 2 over u0.
+    const double tau = t - a * t * t / (2.0 * u0);
+    const double th = yaw + w * tau;
+    double px, py;
+    if (std::abs(w) > 1e-9) {
+      px = x + v / w * (std::sin(th) - s0);
+      py = y - v / w * (std::cos(th) - c0);
+    } else {
+      px = x + v * tau * c0;
+      py = y + v * tau * s0;
+    }
+    const double c = std::cos(th), s = std::sin(th);
+    for (const Eigen::Vector2d& q : near) {
+      if (inside(to_base(q, px, py, c, s))) return t;
+    }
+    for (const MovingObstacle* m : movers) {
+      if (distance_out(to_base(m->position + m->velocity * t, px, py, c, s)) - m->radius <= 0.0) return t;
+    }
+  }
+  return kInf;
+}
+
 SafetyVerdict CollisionMonitor::check(double x, double y, double yaw, double v, double w,
                                       const std::vector<Eigen::Vector2d>& points,
                                       const std::vector<MovingObstacle>& moving) const {
@@ -124,6 +176,16 @@ SafetyVerdict CollisionMonitor::check(double x, double y, double yaw, double v, 
   out.v = v;
   out.w = w;
   if (!config_.enabled || (v == 0.0 && w == 0.0)) return out;
+  // A command that cannot be braked before a contact: stop.
+  const double braking = braking_contact(x, y, yaw, v, w, points, moving);
+  if (std::isfinite(braking)) {
+    out.time_to_contact = braking;
+    out.scale = 0.0;
+    out.action = SafetyAction::kStopped;
+    out.v = out.w = 0.0;
+    return out;
+  }
+  if (!(config_.time_before_collision > 0.0)) return out;
   out.time_to_contact = time_to_contact(x, y, yaw, v, w, points, moving);
   if (!(out.time_to_contact < config_.time_before_collision)) return out;
   // At the speed times s the contact with what stands comes at T / s.

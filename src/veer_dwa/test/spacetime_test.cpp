@@ -309,7 +309,10 @@ TEST(SpaceTime, TheSamplerHasEveryProfileWithinTheLimits) {
 
 TEST(Safety, StopsBeforeAWallAndSlowsForAnApproachingMover) {
   SafetyConfig sc;
+  sc.enabled = true;
   sc.time_before_collision = 0.5;
+  sc.dec_v = 100.0;  // braking all but at once: the held command's check alone
+  sc.dec_w = 100.0;
   const CollisionMonitor monitor(sc, kPaperFootprint);
   // A wall of returns 0.3 m ahead of the front: at 0.6 m/s contact in 0.5 s... just under.
   std::vector<Eigen::Vector2d> wall;
@@ -345,6 +348,29 @@ TEST(Safety, StopsBeforeAWallAndSlowsForAnApproachingMover) {
   off.enabled = false;
   EXPECT_EQ(CollisionMonitor(off, kPaperFootprint).check(0, 0, 0, 0.6, 0.0, wall, {}).action,
             SafetyAction::kNone);
+}
+
+TEST(Safety, StopsACommandThatCannotBeBrakedInTime) {
+  SafetyConfig sc;  // the braking check only
+  sc.enabled = true;
+  sc.dec_v = 0.3;
+  const CollisionMonitor monitor(sc, kPaperFootprint);
+  std::vector<Eigen::Vector2d> wall;
+  for (double y = -1.0; y <= 1.0; y += 0.02) wall.emplace_back(0.25 + 0.5, y);
+  // From 0.6 m/s braking at 0.3 m/s^2 takes 0.6 m: a wall 0.5 m off the front is met.
+  const SafetyVerdict stop = monitor.check(0, 0, 0, 0.6, 0.0, wall, {});
+  EXPECT_EQ(stop.action, SafetyAction::kStopped);
+  EXPECT_DOUBLE_EQ(stop.v, 0.0);
+  EXPECT_GT(stop.time_to_contact, 1.0);
+  // From 0.5 m/s it takes 0.42 m: it stands first, and the command goes through.
+  const SafetyVerdict go = monitor.check(0, 0, 0, 0.5, 0.0, wall, {});
+  EXPECT_EQ(go.action, SafetyAction::kNone);
+  EXPECT_DOUBLE_EQ(go.v, 0.5);
+  // An arc that turns away from the wall brakes clear of it.
+  EXPECT_EQ(monitor.check(0, 0, 0, 0.0, 1.0, wall, {}).action, SafetyAction::kNone);
+  // A mover that comes into the braking path: stop.
+  EXPECT_EQ(monitor.check(0, 0, 0, 0.3, 0.0, {}, {mover(1.0, 0, -0.8, 0, 0.2)}).action,
+            SafetyAction::kStopped);
 }
 
 TEST(Safety, BadSettingsAreNamed) {

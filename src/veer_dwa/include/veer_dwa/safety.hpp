@@ -1,10 +1,14 @@
-// The safety layer after the local planner, as Nav2's collision monitor's approach model: it
-// never plans, it only slows or stops a command. Each cycle it follows the command's arc
-// (v, w held) for `horizon` seconds and finds the first time the footprint (grown by
-// `padding`) would touch a return of the raw scan (standing still) or a tracked mover (at
-// constant velocity). A contact sooner than `time_before_collision` slows the command, v and w
-// by one factor (the curve kept), so that at the slower speed the contact is that far ahead;
-// a factor below `stop_below` stops the robot.
+// The safety layer after the local planner, as Nav2's collision monitor: it never plans, it
+// only stops or slows a command. Each cycle it follows the command's braking path (v and w
+// braked together at dec_v, or acc_w turning on the spot, the curve kept) and, when the
+// footprint (grown by `padding`) would touch a return of the raw scan (standing still) or a
+// tracked mover (at constant velocity) before the robot stands, it stops the robot: the
+// command cannot be braked in time, whatever the planner meant to do next. With
+// `time_before_collision` > 0 it also follows the command held (v, w constant) for `horizon`
+// seconds, as the approach model of Nav2's collision monitor does, and slows a command whose
+// contact comes sooner than that, v and w by one factor, so that at the slower speed the
+// contact is that far ahead (a factor below `stop_below` stops). Off by default: a local
+// planner drives arcs that would touch something if held, and turns off them later.
 //
 // It reads the scan the planner's costmap is built from, but not the costmap, the plan or
 // the planner's prediction: what the planner missed, it may still catch. Its verdict goes
@@ -23,8 +27,13 @@
 namespace veer::dwa {
 
 struct SafetyConfig {
-  bool enabled{true};
-  double time_before_collision{0.5};  ///< s
+  /// Off by default: on BARN's clutter, stopping the commands that cannot be braked before a
+  /// scan return cost 4 of 20 soak goals on barn_000 (the robot stopped in a gap, then found
+  /// nothing admissible); with it off all 20 succeed (docs/results.md).
+  bool enabled{false};
+  double dec_v{0.3};                  ///< m/s^2, the robot's braking (the braking path)
+  double dec_w{1.0};                  ///< rad/s^2, turning on the spot
+  double time_before_collision{0.0};  ///< s, the held command's contact (0: not checked)
   double horizon{2.0};                ///< s, how far the command's arc is followed
   double dt{0.02};                    ///< s, its step
   double padding{0.0};                ///< m, added to the footprint
@@ -38,7 +47,7 @@ enum class SafetyAction : uint8_t { kNone = 0, kSlowed = 1, kStopped = 2 };
 struct SafetyVerdict {
   SafetyAction action{SafetyAction::kNone};
   double scale{1.0};  ///< what the command was multiplied by
-  double time_to_contact{std::numeric_limits<double>::infinity()};  ///< at the command's speed
+  double time_to_contact{std::numeric_limits<double>::infinity()};  ///< braking, or held
   double v{0.0}, w{0.0};  ///< the command let through
 };
 
@@ -53,6 +62,12 @@ class CollisionMonitor {
   /// (standing) or a mover (its constant velocity from now); +inf within the horizon. All in
   /// one frame (the costmap's).
   double time_to_contact(double x, double y, double yaw, double v, double w,
+                         const std::vector<Eigen::Vector2d>& points,
+                         const std::vector<MovingObstacle>& moving) const;
+
+  /// The first time the footprint touches one of `points` or a mover while the robot brakes
+  /// from (v, w) to a stop; +inf when it stands first.
+  double braking_contact(double x, double y, double yaw, double v, double w,
                          const std::vector<Eigen::Vector2d>& points,
                          const std::vector<MovingObstacle>& moving) const;
 
