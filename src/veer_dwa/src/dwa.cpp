@@ -20,22 +20,6 @@ void require(bool ok, const char* field, const char* reason) {
 
 bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
 
-// `n` values from lo to hi, both included (one value when they meet).
-std::vector<double> samples(double lo, double hi, int n, bool add_zero) {
-  std::vector<double> out;
-  if (!(hi > lo) || n <= 1) {
-    out.push_back(hi > lo ? 0.5 * (lo + hi) : lo);
-  } else {
-    for (int i = 0; i < n; ++i) out.push_back(lo + (hi - lo) * i / (n - 1));
-  }
-  // Straight ahead (w = 0) is always worth a look when the window holds it.
-  if (add_zero && lo < 0.0 && hi > 0.0 &&
-      std::none_of(out.begin(), out.end(), [](double x) { return x == 0.0; })) {
-    out.insert(std::upper_bound(out.begin(), out.end(), 0.0), 0.0);
-  }
-  return out;
-}
-
 // What the search asks of a distance source.
 // (on_grid: whether a distance may bound the next ones; off the grid it is max_distance,
 // which says nothing of the cells an arc may come back to.)
@@ -202,6 +186,21 @@ double Dwa::field_max_distance(double resolution) const {
   return config_.dist_cap + discs_.reach + 2.0 * resolution;
 }
 
+std::vector<double> window_samples(double lo, double hi, int n, bool add_zero) {
+  std::vector<double> out;
+  if (!(hi > lo) || n <= 1) {
+    out.push_back(hi > lo ? 0.5 * (lo + hi) : lo);
+  } else {
+    for (int i = 0; i < n; ++i) out.push_back(lo + (hi - lo) * i / (n - 1));
+  }
+  // Straight ahead (w = 0) is always worth a look when the window holds it.
+  if (add_zero && lo < 0.0 && hi > 0.0 &&
+      std::none_of(out.begin(), out.end(), [](double x) { return x == 0.0; })) {
+    out.insert(std::upper_bound(out.begin(), out.end(), 0.0), 0.0);
+  }
+  return out;
+}
+
 Window dynamic_window(const DwaConfig& c, double v0, double w0) {
   const double dt = c.control_period;
   Window win;
@@ -248,8 +247,8 @@ DwaResult Dwa::search(const Pose2& pose, double v0, double w0, const Eigen::Vect
     // Slow down for the goal, but never faster than the brakes allow.
     win.v_hi = std::max(win.v_lo, std::min(win.v_hi, *max_v_now));
   }
-  const std::vector<double> vs = samples(win.v_lo, win.v_hi, c.v_samples, false);
-  const std::vector<double> ws = samples(win.w_lo, win.w_hi, c.w_samples, true);
+  const std::vector<double> vs = window_samples(win.v_lo, win.v_hi, c.v_samples, false);
+  const std::vector<double> ws = window_samples(win.w_lo, win.w_hi, c.w_samples, true);
   const double cap = c.dist_cap;
   const bool predict = c.predict_moving_obstacles && !moving.empty();
   const bool continuations = predict && c.moving_continuations;

@@ -21,6 +21,17 @@ double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
   return (p - (a + u * ab)).norm();
 }
 
+// Where the arc (v, w) from (x, y, yaw) (c0, s0 its heading's cosine and sine) has the robot
+// after tau seconds held: its position and heading.
+struct ArcPose {
+  double x, y, yaw;
+};
+ArcPose arc_pose(double x, double y, double yaw, double c0, double s0, double v, double w, double tau) {
+  const double th = yaw + w * tau;
+  if (std::abs(w) > 1e-9) return {x + v / w * (std::sin(th) - s0), y - v / w * (std::cos(th) - c0), th};
+  return {x + v * tau * c0, y + v * tau * s0, th};
+}
+
 }  // namespace
 
 void SafetyConfig::validate() const {
@@ -95,16 +106,8 @@ double CollisionMonitor::time_to_contact(double x, double y, double yaw, double 
   }
   for (int k = 1; k <= steps; ++k) {
     const double t = k * dt;
-    const double th = yaw + w * t;
-    double px, py;
-    if (std::abs(w) > 1e-9) {
-      px = x + v / w * (std::sin(th) - s0);
-      py = y - v / w * (std::cos(th) - c0);
-    } else {
-      px = x + v * t * c0;
-      py = y + v * t * s0;
-    }
-    const double c = std::cos(th), s = std::sin(th);
+    const ArcPose at = arc_pose(x, y, yaw, c0, s0, v, w, t);
+    const double px = at.x, py = at.y, c = std::cos(at.yaw), s = std::sin(at.yaw);
     const auto local = [&](const Eigen::Vector2d& q) {
       const double dx = q.x() - px, dy = q.y() - py;
       return Eigen::Vector2d(c * dx + s * dy, -s * dx + c * dy);
@@ -149,16 +152,8 @@ double CollisionMonitor::braking_contact(double x, double y, double yaw, double 
     const double t = std::min(stop, k * config_.dt);
     // The fraction of the held motion covered by t: u0 t - a t^2 / 2 over u0.
     const double tau = t - a * t * t / (2.0 * u0);
-    const double th = yaw + w * tau;
-    double px, py;
-    if (std::abs(w) > 1e-9) {
-      px = x + v / w * (std::sin(th) - s0);
-      py = y - v / w * (std::cos(th) - c0);
-    } else {
-      px = x + v * tau * c0;
-      py = y + v * tau * s0;
-    }
-    const double c = std::cos(th), s = std::sin(th);
+    const ArcPose at = arc_pose(x, y, yaw, c0, s0, v, w, tau);
+    const double px = at.x, py = at.y, c = std::cos(at.yaw), s = std::sin(at.yaw);
     for (const Eigen::Vector2d& q : near) {
       if (inside(to_base(q, px, py, c, s))) return t;
     }

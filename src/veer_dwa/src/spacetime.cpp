@@ -34,21 +34,6 @@ inline double approach(double v, double target, double up, double down, double d
 
 double norm2(double x, double y) { return std::sqrt(x * x + y * y); }
 
-// The window's samples, as the DWA takes them: n values from lo to hi, 0 added when inside.
-std::vector<double> window_samples(double lo, double hi, int n, bool add_zero) {
-  std::vector<double> out;
-  if (!(hi > lo) || n <= 1) {
-    out.push_back(hi > lo ? 0.5 * (lo + hi) : lo);
-  } else {
-    for (int i = 0; i < n; ++i) out.push_back(lo + (hi - lo) * i / (n - 1));
-  }
-  if (add_zero && lo < 0.0 && hi > 0.0 &&
-      std::none_of(out.begin(), out.end(), [](double x) { return x == 0.0; })) {
-    out.insert(std::upper_bound(out.begin(), out.end(), 0.0), 0.0);
-  }
-  return out;
-}
-
 // The movers worth checking this cycle: those whose predicted discs come within what the
 // robot can reach over the horizon (its top speed times the horizon, its own reach and the
 // clearance that the critic counts).

@@ -203,6 +203,10 @@ struct Window {
 /// The window from (v0, w0) a control period ahead.
 Window dynamic_window(const DwaConfig& config, double v0, double w0);
 
+/// `n` values from lo to hi, both included (one value when they meet), and 0 among them when
+/// `add_zero` and the range holds it: the samples of a window's side.
+std::vector<double> window_samples(double lo, double hi, int n, bool add_zero);
+
 /// How an evasion's stop_reason begins: the navigator tells an evasion from a blocked window
 /// by it (veer_navigator/controller_report.hpp), and runs no recovery during one.
 inline constexpr const char* kEvadingReason = "evading a moving obstacle";
