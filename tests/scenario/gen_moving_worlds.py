@@ -59,15 +59,15 @@ written outside the repository:
 
     G=tests/scenario/gen_moving_worlds.py
     /usr/bin/python3 $G --seed 101 --count 24 --clear-lanes --solid-movers \
-        --name-prefix dev_solid --out /tmp/worlds/dev_solid
-    /usr/bin/python3 $G --seed 102 --count 24 --name-prefix dev_through --out /tmp/worlds/dev_through
+        --name-prefix dev_solid --out runs/worlds/dev_solid
+    /usr/bin/python3 $G --seed 102 --count 24 --name-prefix dev_through --out runs/worlds/dev_through
     /usr/bin/python3 $G --seed 103 --count 24 --clear-lanes --solid-movers --speed-range 0.3 0.8 \
-        --groups --stoppers --people --name-prefix dev_hard --out /tmp/worlds/dev_hard
+        --groups --stoppers --people --name-prefix dev_hard --out runs/worlds/dev_hard
     /usr/bin/python3 $G --seed 201 --count 24 --clear-lanes --solid-movers \
-        --name-prefix test_solid --out /tmp/worlds/test_solid
-    /usr/bin/python3 $G --seed 202 --count 24 --name-prefix test_through --out /tmp/worlds/test_through
+        --name-prefix test_solid --out runs/worlds/test_solid
+    /usr/bin/python3 $G --seed 202 --count 24 --name-prefix test_through --out runs/worlds/test_through
     /usr/bin/python3 $G --seed 203 --count 24 --clear-lanes --solid-movers --speed-range 0.3 0.8 \
-        --groups --stoppers --people --name-prefix test_hard --out /tmp/worlds/test_hard
+        --groups --stoppers --people --name-prefix test_hard --out runs/worlds/test_hard
 """
 import argparse
 import math

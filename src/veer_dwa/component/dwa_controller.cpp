@@ -903,7 +903,6 @@ class DwaController : public veer::Component {
     static const std::vector<Eigen::Vector2d> kNoReturns;
     const veer::dwa::SafetyVerdict verdict = monitor_->check(
         pose.x, pose.y, pose.yaw, r.v, r.w, returns_frame_ == frame ? returns_ : kNoReturns, moving);
-    if (verdict.action != veer::dwa::SafetyAction::kNone) ++safety_acted_;
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ++cycles_;
     VEER_DEBUG(node().logger(), "cycle " << cycles_ << ": at (" << pose.x << ", " << pose.y
@@ -1139,7 +1138,6 @@ class DwaController : public veer::Component {
   bool have_walls_{false};
   // The sequences behind the candidates of a dwa/trajectories message (space-time planner).
   std::vector<veer::dwa::ControlSequence> sequence_of_;
-  uint64_t safety_acted_{0};  // cycles in which the safety layer slowed or stopped the robot
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;
   std::optional<veer::Time> last_odom_, last_scan_, last_warn_;

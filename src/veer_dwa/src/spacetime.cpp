@@ -346,12 +346,10 @@ DwaResult SpaceTimePlanner::compute(const Pose2& pose, double v0, double w0,
   const std::vector<ControlSequence> seqs = sample_sequences(c, win, v_cap);
   // Only the movers the robot can reach within the horizon are checked.
   const double reach_all = std::max(c.max_v, -c.min_v) * c.prediction_time + discs_.reach + c.clearance_cap;
-  Prediction near = prediction;
-  {
-    const std::vector<size_t> keep = movers_in_reach(prediction, pose, reach_all);
-    near.movers.clear();
-    for (const size_t j : keep) near.movers.push_back(prediction.movers[j]);
-  }
+  Prediction near;
+  near.dt = prediction.dt;
+  near.steps = prediction.steps;
+  for (const size_t j : movers_in_reach(prediction, pose, reach_all)) near.movers.push_back(prediction.movers[j]);
   std::vector<Rollout> rolls;
   roll_all(pose, v0, w0, seqs, targets, field, near, rolls);
 
