@@ -12,7 +12,7 @@ VEER_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VEER_PACKAGES=(
   build-essential cmake git python3 python3-lark
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev liboctomap-dev libompl-dev
+  libeigen3-dev liboctomap-dev libompl-dev libceres-dev
   libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   colcon python3-colcon-cmake python3-colcon-test-result python3-colcon-metadata
   python3-colcon-library-path python3-colcon-bash

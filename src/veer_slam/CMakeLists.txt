@@ -12,15 +12,18 @@ add_compile_options(-Wall -Wextra -Werror=return-type)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(veer_localization REQUIRED)
 find_package(CLI11 REQUIRED)
+# The pose graph's optimiser (Debian libceres-dev: sparse Cholesky through SuiteSparse).
+find_package(Ceres REQUIRED)
 
-# The library: pure C++ (Eigen), no DDS. Map files, CARMEN logs and trajectory error come
+# The library: pure C++ (Eigen, Ceres), no DDS. Map files, CARMEN logs and trajectory error come
 # from veer_localization.
 file(GLOB VEER_SLAM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(veer_slam SHARED ${VEER_SLAM_SOURCES})
 target_include_directories(veer_slam PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(veer_slam PUBLIC Eigen3::Eigen veer_localization::veer_localization)
+target_link_libraries(veer_slam PUBLIC Eigen3::Eigen veer_localization::veer_localization
+  PRIVATE Ceres::ceres)
 set_target_properties(veer_slam PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
 
 install(DIRECTORY include/ DESTINATION include)

@@ -17,6 +17,29 @@ LogOddsGrid::LogOddsGrid(double resolution, int width, int height, const Eigen::
   stamp_.assign(n, 0);
 }
 
+LogOddsGrid LogOddsGrid::cropped(Eigen::Vector2i lo, Eigen::Vector2i hi) const {
+  lo = lo.cwiseMax(Eigen::Vector2i(0, 0));
+  hi = hi.cwiseMin(Eigen::Vector2i(width_ - 1, height_ - 1));
+  if (lo.x() > hi.x() || lo.y() > hi.y()) hi = lo = Eigen::Vector2i(0, 0);
+  LogOddsGrid out(resolution_, hi.x() - lo.x() + 1, hi.y() - lo.y() + 1,
+                  origin_ + resolution_ * lo.cast<double>());
+  for (int y = 0; y < out.height_; ++y) {
+    for (int x = 0; x < out.width_; ++x) {
+      const std::size_t from = index(lo.x() + x, lo.y() + y), to = out.index(x, y);
+      out.cells_[to] = cells_[from];
+      out.touched_[to] = touched_[from];
+    }
+  }
+  if (known_min_.x() <= known_max_.x()) {
+    out.known_min_ = (known_min_ - lo).cwiseMax(Eigen::Vector2i(0, 0));
+    out.known_max_ = (known_max_ - lo).cwiseMin(Eigen::Vector2i(out.width_ - 1, out.height_ - 1));
+  }
+  // A cropped grid is read, not updated: no stamps.
+  out.stamp_.clear();
+  out.stamp_.shrink_to_fit();
+  return out;
+}
+
 double LogOddsGrid::probability(int x, int y) const { return cell_probability(x, y); }
 
 double LogOddsGrid::cell_probability(int x, int y) const {
@@ -49,6 +72,7 @@ double LogOddsGrid::interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradi
 
 void LogOddsGrid::update(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& hits,
                          const GridUpdateConfig& config) {
+  if (stamp_.size() != cells_.size()) stamp_.assign(cells_.size(), 0);
   // Stamps 2u (occupied this scan) and 2u + 1 (cleared this scan); wrap before overflow.
   if (++update_ >= 0x7fffffffu) {
     std::fill(stamp_.begin(), stamp_.end(), 0);

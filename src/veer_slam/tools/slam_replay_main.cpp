@@ -1,6 +1,11 @@
-// veer_slam_replay LOG [--out DIR]: Hector-style SLAM over a CARMEN log in lockstep; writes
-// DIR/trajectory.csv, DIR/map.pgm + map.yaml, DIR/map.png and DIR/error.json.
+// veer_slam_replay LOG [--out DIR]: SLAM with loop closure (GraphSlam) over a CARMEN log in
+// lockstep, the optimiser run synchronously; writes DIR/trajectory.csv, DIR/map.pgm +
+// map.yaml, DIR/map.png and DIR/error.json (errors, counts, CPU time, real-time factor,
+// peak RSS).
+#include <sys/resource.h>
+
 #include <CLI/CLI.hpp>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 
@@ -10,56 +15,86 @@
 
 namespace loc = veer::localization;
 
+namespace {
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// The time the log took to record: the sum of its forward steps no longer than `max_gap`
+// (a clock that jumps is not recording time).
+double recorded_seconds(const std::vector<double>& stamps, double max_gap) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < stamps.size(); ++i) {
+    const double dt = stamps[i] - stamps[i - 1];
+    if (dt > 0.0 && dt <= max_gap) total += dt;
+  }
+  return total;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"Hector-style SLAM over a CARMEN log (plain or gzip), scan by scan."};
+  CLI::App app{"SLAM with loop closure over a CARMEN log (plain or gzip), scan by scan."};
   std::string log_path, out_dir = "slam_replay";
-  bool stop_on_error = false, no_odometry = false, quiet = false;
+  bool stop_on_error = false, no_odometry = false, quiet = false, no_loop_closure = false;
   std::size_t max_scans = 0;
-  veer::slam::HectorSlamConfig c;
+  std::string loss = "huber";
+  veer::slam::GraphSlamConfig c;
+  veer::slam::SlamReplayOptions ro;
   app.add_option("LOG", log_path, "CARMEN log (.log or .log.gz)")->required();
   app.add_option("--out", out_dir, "Output folder (created)");
   app.add_flag("--stop-on-error", stop_on_error, "Stop at the first line that does not parse");
   app.add_flag("--no-odometry", no_odometry, "Ignore odometry (scan matching alone)");
+  app.add_flag("--no-loop-closure", no_loop_closure, "Local SLAM into submaps, no closure search");
   app.add_option("--max-scans", max_scans, "Use only the first N scans (0: all)");
-  app.add_option("--resolution", c.resolution, "Finest map cell (m)");
-  app.add_option("--levels", c.levels, "Map levels");
-  app.add_option("--map-size", c.map_size, "Map edge (m)");
-  app.add_option("--map-update-distance", c.map_update_distance, "Map update travel (m)");
-  app.add_option("--map-update-angle", c.map_update_angle, "Map update turn (rad)");
-  app.add_option("--odometry-translation-weight", c.odometry_translation_weight,
-                 "Pull of the odometry guess in matching (1/m)");
-  app.add_option("--odometry-rotation-weight", c.odometry_rotation_weight,
-                 "Pull of the odometry heading in matching (1/rad)");
-  app.add_option("--occupied-log-odds", c.update.occupied_log_odds, "Hit update");
-  app.add_option("--free-log-odds", c.update.free_log_odds, "Miss update");
-  app.add_option("--iterations", c.iterations_per_level, "Gauss-Newton steps a level");
-  app.add_option("--max-range", c.laser_max_range, "Longest beam used (m)");
-  app.add_option("--min-valid-beams", c.min_valid_beams, "Fewer usable beams: scan not used");
-  bool reference_poses = false;
-  app.add_flag("--reference-poses", reference_poses,
-               "Map with the log's corrected poses, no matching (a check, not SLAM)");
+  app.add_option("--resolution", c.local.submap.resolution, "Finest map cell (m)");
+  app.add_option("--levels", c.local.submap.levels, "Map levels");
+  app.add_option("--submap-size", c.local.submap.size, "Edge of an active submap (m)");
+  app.add_option("--scans-per-submap", c.local.scans_per_submap, "Scans before the next submap starts");
+  app.add_option("--insert-distance", c.local.insert_distance, "Insertion travel (m)");
+  app.add_option("--insert-angle", c.local.insert_angle, "Insertion turn (rad)");
+  app.add_option("--max-range", c.local.laser_max_range, "Longest beam used (m)");
+  app.add_option("--min-score", c.global.min_score, "Loop-closure score threshold");
+  app.add_option("--loss", loss, "Loop-closure loss: none, huber, cauchy");
+  app.add_option("--loss-scale", c.global.graph.loop_closure_loss_scale, "Loop-closure loss scale");
+  app.add_option("--optimize-every", c.global.optimize_every_n_nodes, "Solve every N nodes");
+  app.add_option("--max-time-gap", ro.max_time_gap, "Report a step in time longer than this (s)");
   app.add_flag("--quiet", quiet, "No per-line warnings");
   CLI11_PARSE(app, argc, argv);
   try {
+    c.global.graph.loop_closure_loss = veer::slam::parse_robust_loss(loss);
+    if (no_loop_closure) c.global.min_score = 1.0;
+    if (const std::string bad = c.validate(); !bad.empty()) throw std::invalid_argument(bad);
     loc::CarmenOptions co;
     co.stop_on_error = stop_on_error;
     const loc::CarmenLog log = loc::read_carmen_log(log_path, co);
     for (const auto& i : log.issues) {
       if (!quiet) std::cerr << log_path << ":" << i.line << ": " << i.message << "\n";
     }
+    if (log.scans.empty()) throw std::invalid_argument(log_path + ": no FLASER scans in the log");
     if (log.flaser_odometry_is_reference) {
       std::cerr << log_path << ": the FLASER odom fields equal the corrected poses; odometry is "
                 << "taken from the ODOM records instead\n";
     }
-    veer::slam::HectorSlam slam(c);
-    veer::slam::SlamReplayOptions ro;
+    veer::slam::GraphSlam slam(c);
     ro.use_odometry = !no_odometry;
     ro.max_scans = max_scans;
-    ro.reference_poses = reference_poses;
     ro.on_warning = [&](std::size_t line, const std::string& w) {
       if (!quiet) std::cerr << log_path << ":" << line << ": " << w << "\n";
     };
-    const auto r = veer::slam::replay_slam(log, slam, ro);
+    const double cpu0 = cpu_seconds();
+    const auto r = veer::slam::replay_graph_slam(log, slam, ro);
+    const double cpu = cpu_seconds() - cpu0;
+    const double recorded = recorded_seconds(r.timestamps, ro.max_time_gap);
     std::filesystem::create_directories(out_dir);
     const std::string dir = out_dir + "/";
     loc::write_trajectory_csv(dir + "trajectory.csv", r.timestamps, r.estimate, r.reference,
@@ -71,21 +106,34 @@ int main(int argc, char** argv) {
     std::vector<loc::Pose2D> reference_in_map;
     for (const auto& p : r.reference) reference_in_map.push_back(estimate_from_reference * p);
     loc::write_png(loc::render_map(map, r.estimate, reference_in_map), dir + "map.png");
+    const auto& st = slam.global().stats();
     nlohmann::json extra;
     extra["log"] = std::filesystem::path(log_path).filename().string();
     extra["matched"] = r.matched;
-    extra["map_updates"] = r.map_updates;
+    extra["nodes"] = r.nodes;
+    extra["submaps"] = r.submaps;
+    extra["loop_closures"] = r.loop_closures;
+    extra["closure_searches"] = st.searches;
+    extra["optimizations"] = r.optimizations;
     extra["warnings"] = r.warnings;
+    extra["skipped_records"] = r.skipped;
     extra["parse_issues"] = log.issues.size();
     extra["odometry"] = !no_odometry;
-    extra["reference_poses"] = reference_poses;
-    extra["resolution"] = c.resolution;
-    extra["levels"] = c.levels;
+    extra["cpu_seconds"] = cpu;
+    extra["search_seconds"] = st.search_seconds;
+    extra["optimize_seconds"] = st.optimize_seconds;
+    extra["recorded_seconds"] = recorded;
+    extra["real_time_factor"] = cpu > 0.0 ? recorded / cpu : 0.0;
+    extra["peak_rss_mb"] = peak_rss_mb();
     loc::write_error_json(dir + "error.json", r.error, r.scans, extra);
-    std::cout << "scans " << r.scans << ", matched " << r.matched << ", ATE RMSE "
-              << r.error.ate_rmse_m << " m (max " << r.error.ate_max_m << "), RPE "
-              << r.error.rpe_trans_m << " m / " << r.error.rpe_rot_rad << " rad; wrote "
-              << out_dir << "\n";
+    std::cout << "scans " << r.scans << " (skipped " << r.skipped << "), nodes " << r.nodes
+              << ", submaps " << r.submaps << ", loop closures " << r.loop_closures << "/"
+              << st.searches << ", ATE RMSE " << r.error.ate_rmse_m << " m (max "
+              << r.error.ate_max_m << "), RPE " << r.error.rpe_trans_m << " m / "
+              << r.error.rpe_rot_rad << " rad; CPU " << cpu << " s (search " << st.search_seconds
+              << ", optimise " << st.optimize_seconds << "), real-time factor "
+              << (cpu > 0.0 ? recorded / cpu : 0.0) << ", peak RSS " << peak_rss_mb()
+              << " MB; wrote " << out_dir << "\n";
   } catch (const std::exception& e) {
     std::cerr << "veer_slam_replay: " << e.what() << "\n";
     return 1;

@@ -52,6 +52,15 @@ class LogOddsGrid {
   Eigen::Vector2i known_min() const { return known_min_; }
   Eigen::Vector2i known_max() const { return known_max_; }
 
+  /// A copy of the cells [`lo`, `hi`] (corners inclusive, clipped to the grid; at least one
+  /// cell), at the same resolution and in the same frame.
+  LogOddsGrid cropped(Eigen::Vector2i lo, Eigen::Vector2i hi) const;
+
+  /// Bytes held by the cells.
+  std::size_t memory_bytes() const {
+    return cells_.capacity() * sizeof(float) + touched_.capacity() + stamp_.capacity() * 4;
+  }
+
  private:
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width_ + x; }
   double cell_probability(int x, int y) const;

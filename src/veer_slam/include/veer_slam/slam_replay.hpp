@@ -9,6 +9,7 @@
 
 #include "veer_localization/carmen_log.hpp"
 #include "veer_localization/trajectory_error.hpp"
+#include "veer_slam/graph_slam.hpp"
 #include "veer_slam/hector_slam.hpp"
 
 namespace veer::slam {
@@ -24,6 +25,9 @@ struct SlamReplayOptions {
   bool reference_poses{false};
   /// Called with each step's warning and the log line of its scan.
   std::function<void(std::size_t line, const std::string& warning)> on_warning;
+  /// Checks of each record (replay_graph_slam): a step in time longer than this, or back in
+  /// time, is reported (the scan is used) (s).
+  double max_time_gap{60.0};
 };
 
 struct SlamReplayResult {
@@ -33,10 +37,20 @@ struct SlamReplayResult {
   std::vector<double> timestamps;
   veer::localization::TrajectoryError error;
   std::size_t scans{0}, matched{0}, map_updates{0}, warnings{0};
+  std::size_t skipped{0};  ///< Records not used at all (replay_graph_slam).
+  std::size_t nodes{0}, submaps{0}, loop_closures{0}, optimizations{0};
 };
 
 /// Runs `slam` (fresh) over `log`'s scans, starting at the first scan's reference pose.
 SlamReplayResult replay_slam(const veer::localization::CarmenLog& log, HectorSlam& slam,
                              const SlamReplayOptions& options = {});
+
+/// Runs `slam` (fresh) over `log`'s scans, starting at the first scan's reference pose, and
+/// optimises once more at the end; the estimate is the optimised trajectory. Each record is
+/// checked first: one whose beam count differs from the first scan's is skipped; NaN,
+/// infinite or negative ranges are reported and those beams ignored; a gap in time is
+/// reported. Every report goes to `options.on_warning` with the record's line.
+SlamReplayResult replay_graph_slam(const veer::localization::CarmenLog& log, GraphSlam& slam,
+                                   const SlamReplayOptions& options = {});
 
 }  // namespace veer::slam

@@ -1,0 +1,124 @@
+// Global SLAM: the pose graph over local SLAM's nodes (inserted scans) and submaps, and loop
+// closure. Each new node is searched against the finished submaps near it, and each newly
+// finished submap against the earlier nodes near it, by the branch-and-bound correlative
+// matcher in a window that grows with the distance travelled since the two were last tied
+// (a stand-in for the uncertainty between them); a match whose score clears `min_score` is
+// refined by Gauss-Newton and becomes a loop-closure constraint. The graph is optimised every
+// `optimize_every_n_nodes` nodes. Not thread-safe: the live component runs it in a thread of
+// its own and feeds it from the scan callback through a queue.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "veer_localization/occupancy_map.hpp"
+#include "veer_slam/correlative_matcher.hpp"
+#include "veer_slam/pose_graph.hpp"
+#include "veer_slam/submap.hpp"
+
+namespace veer::slam {
+
+struct GlobalSlamConfig {
+  PoseGraphConfig graph{};
+  int optimize_every_n_nodes{10};     ///< Solve after this many new nodes (0: only when asked).
+  int branch_and_bound_depth{7};      ///< Precomputed levels: candidate sets up to 2^(d-1) cells.
+  double min_score{0.60};             ///< A closure needs this mean probability of its points.
+  double window_linear_min{1.0};      ///< Search half-window (m) right after a tie ...
+  double window_linear_per_metre{0.05};  ///< ... growing this much a metre travelled ...
+  double window_linear_max{5.0};      ///< ... up to this (m).
+  double window_angular_min{0.15};    ///< Likewise for the heading (rad) ...
+  double window_angular_per_metre{0.004};  ///< ... (rad a metre) ...
+  double window_angular_max{0.5};     ///< ... (rad).
+  double max_search_distance{15.0};   ///< Only submaps whose anchor is this close to the node (m).
+  int submap_gap{2};                  ///< A node is not searched against the submap it is in
+                                      ///< nor the `submap_gap` submaps just before it.
+  int refine_iterations{30};          ///< Gauss-Newton steps a level in refining a closure.
+  double max_refine_shift{0.1};       ///< Refinement moving the match further is not trusted (m).
+  double intra_translation_weight{20.0};  ///< 1/sigma of node-in-submap constraints (1/m) ...
+  double intra_rotation_weight{50.0};     ///< ... (1/rad).
+  double odometry_translation_weight{20.0};  ///< Of consecutive nodes' local motion (1/m) ...
+  double odometry_rotation_weight{50.0};     ///< ... (1/rad).
+  double loop_translation_weight{20.0};   ///< Of loop closures (1/m) ...
+  double loop_rotation_weight{50.0};      ///< ... (1/rad).
+
+  /// An empty string, or what is wrong.
+  std::string validate() const;
+};
+
+/// Counters for reports and benchmarks.
+struct GlobalSlamStats {
+  std::size_t searches{0};        ///< Branch-and-bound searches run.
+  std::size_t evaluations{0};     ///< Their candidate scores in all.
+  std::size_t loop_closures{0};   ///< Accepted closures.
+  std::size_t optimizations{0};
+  double search_seconds{0.0};     ///< CPU time in searches (steady clock), for reports only.
+  double optimize_seconds{0.0};
+};
+
+class GlobalSlam {
+ public:
+  explicit GlobalSlam(const GlobalSlamConfig& config);
+  GlobalSlam(const GlobalSlam&) = delete;
+  GlobalSlam& operator=(const GlobalSlam&) = delete;
+
+  /// A submap that local SLAM started (ids arrive in order 0, 1, ...).
+  void add_submap(std::shared_ptr<const Submap> submap);
+  /// A node: the scan at `local_pose` with end points `points` (laser frame), inserted into
+  /// `submaps`; returns its index. Searches it against the finished submaps; may optimise.
+  int add_node(const Pose2D& local_pose, std::vector<Eigen::Vector2d> points,
+               const std::vector<int>& submaps);
+  /// Submap `id` is finished (its grids no longer change): precomputes its matcher and
+  /// searches the earlier nodes against it.
+  void finish_submap(int id);
+  /// Solves the graph now.
+  void optimize();
+
+  /// The global pose of the local frame, from the newest node (identity before any).
+  Pose2D global_from_local() const;
+  /// The global pose of local pose `local` seen from node `node`.
+  Pose2D global_pose(int node, const Pose2D& local) const;
+  const PoseGraph& graph() const { return graph_; }
+  std::size_t num_nodes() const { return nodes_.size(); }
+  const Pose2D& node_local_pose(int i) const { return nodes_.at(i).local_pose; }
+  /// Every submap with its global pose, in id order.
+  std::vector<std::pair<std::shared_ptr<const Submap>, Pose2D>> submaps() const;
+  /// Global poses of every submap (`submap_pose(i)` as a vector).
+  std::vector<Pose2D> submap_poses() const;
+  const GlobalSlamStats& stats() const { return stats_; }
+  const GlobalSlamConfig& config() const { return config_; }
+  std::size_t memory_bytes() const;
+
+ private:
+  struct Node {
+    Pose2D local_pose;
+    std::vector<Eigen::Vector2d> points;
+    std::vector<int> submaps;
+    double travel{0.0};  // distance along the local trajectory from the first node (m)
+  };
+  struct SubmapEntry {
+    std::shared_ptr<const Submap> submap;
+    std::unique_ptr<CorrelativeMatcher> matcher;  // once finished
+    double first_travel{-1.0}, last_travel{-1.0};  // travel of the nodes inserted into it
+    std::vector<double> tie_travel;                // travel of nodes tied to it by closures
+  };
+  void search(int node, int submap);
+  double travel_since_tie(const Node& node, const SubmapEntry& submap) const;
+
+  GlobalSlamConfig config_;
+  PoseGraph graph_;
+  std::vector<Node> nodes_;
+  std::vector<SubmapEntry> submaps_;
+  int nodes_since_optimization_{0};
+  GlobalSlamStats stats_;
+};
+
+/// The union of `submaps` at their global poses as an occupancy map (0..100, -1 unknown) at
+/// `resolution`: per cell the sum of the submaps' log-odds, with `margin` unknown cells round
+/// the known ones.
+veer::localization::OccupancyMap assemble_map(
+    const std::vector<std::pair<std::shared_ptr<const Submap>, Pose2D>>& submaps,
+    double resolution, int margin = 5);
+
+}  // namespace veer::slam

@@ -1,0 +1,189 @@
+#include "veer_slam/correlative_matcher.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace veer::slam {
+
+PrecomputationGrids::PrecomputationGrids(const LogOddsGrid& grid, int depth)
+    : resolution_(grid.resolution()), origin_(grid.origin()), width_(grid.width()),
+      height_(grid.height()) {
+  if (depth < 1 || depth > 12) throw std::invalid_argument("PrecomputationGrids: depth must be 1..12");
+  Level base;
+  base.width = width_;
+  base.height = height_;
+  base.cells.resize(static_cast<std::size_t>(width_) * height_);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      base.cells[static_cast<std::size_t>(y) * width_ + x] =
+          grid.known(x, y) ? static_cast<uint8_t>(std::lround(255.0 * grid.probability(x, y)))
+                           : uint8_t{0};
+    }
+  }
+  levels_.push_back(std::move(base));
+  // Level d from level d - 1: the maximum of the four cells h = 2^(d-1) apart covers the
+  // 2^d x 2^d block.
+  for (int d = 1; d < depth; ++d) {
+    const int h = 1 << (d - 1);
+    Level next;
+    next.pad = (1 << d) - 1;
+    next.width = width_ + next.pad;
+    next.height = height_ + next.pad;
+    next.cells.resize(static_cast<std::size_t>(next.width) * next.height);
+    for (int iy = 0; iy < next.height; ++iy) {
+      const int y = iy - next.pad;
+      for (int ix = 0; ix < next.width; ++ix) {
+        const int x = ix - next.pad;
+        next.cells[static_cast<std::size_t>(iy) * next.width + ix] =
+            std::max(std::max(value(d - 1, x, y), value(d - 1, x + h, y)),
+                     std::max(value(d - 1, x, y + h), value(d - 1, x + h, y + h)));
+      }
+    }
+    levels_.push_back(std::move(next));
+  }
+}
+
+std::size_t PrecomputationGrids::memory_bytes() const {
+  std::size_t bytes = 0;
+  for (const auto& l : levels_) bytes += l.cells.capacity();
+  return bytes;
+}
+
+CorrelativeMatcher::CorrelativeMatcher(const LogOddsGrid& grid, int depth) : grids_(grid, depth) {}
+
+std::vector<CorrelativeMatcher::DiscreteScan> CorrelativeMatcher::discretize(
+    const std::vector<Eigen::Vector2d>& points, const Pose2D& initial,
+    const CorrelativeSearchWindow& window) const {
+  double max_range = 0.0;
+  for (const auto& p : points) max_range = std::max(max_range, p.norm());
+  const double res = grids_.resolution();
+  // The heading step that moves the farthest point by one cell (Olson 2009).
+  double step = max_range > res ? std::acos(1.0 - res * res / (2.0 * max_range * max_range))
+                                : 0.1;
+  step = std::max(step, 1e-4);
+  const int n = static_cast<int>(std::ceil(std::max(0.0, window.angular) / step));
+  std::vector<DiscreteScan> scans;
+  scans.reserve(2 * n + 1);
+  for (int k = -n; k <= n; ++k) {
+    DiscreteScan s;
+    s.angle = initial.theta + k * step;
+    const double c = std::cos(s.angle), si = std::sin(s.angle);
+    s.cells.reserve(points.size());
+    for (const auto& p : points) {
+      const Eigen::Vector2d w(initial.x + c * p.x() - si * p.y(), initial.y + si * p.x() + c * p.y());
+      const Eigen::Vector2d g = (w - grids_.origin()) / res;
+      s.cells.emplace_back(static_cast<int>(std::floor(g.x())), static_cast<int>(std::floor(g.y())));
+    }
+    scans.push_back(std::move(s));
+  }
+  return scans;
+}
+
+double CorrelativeMatcher::score(const DiscreteScan& scan, int depth, int x, int y) const {
+  if (scan.cells.empty()) return 0.0;
+  long sum = 0;
+  for (const auto& c : scan.cells) sum += grids_.value(depth, c.x() + x, c.y() + y);
+  return static_cast<double>(sum) / (255.0 * static_cast<double>(scan.cells.size()));
+}
+
+namespace {
+
+// Highest score first; ties in a fixed order, so that the search repeats.
+template <typename C>
+bool better(const C& a, const C& b) {
+  if (a.score != b.score) return a.score > b.score;
+  if (a.scan != b.scan) return a.scan < b.scan;
+  if (a.x != b.x) return a.x < b.x;
+  return a.y < b.y;
+}
+
+}  // namespace
+
+void CorrelativeMatcher::search(const std::vector<DiscreteScan>& scans, int wx, int depth,
+                                std::vector<Candidate>& candidates, double& best_score,
+                                Candidate& best, std::size_t& evaluations) const {
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return better(a, b); });
+  for (const Candidate& c : candidates) {
+    if (c.score <= best_score) break;  // sorted: no later set can beat the best either
+    if (depth == 0) {
+      best_score = c.score;
+      best = c;
+      break;
+    }
+    const int half = 1 << (depth - 1);
+    std::vector<Candidate> children;
+    children.reserve(4);
+    for (int dy : {0, half}) {
+      for (int dx : {0, half}) {
+        const int x = c.x + dx, y = c.y + dy;
+        if (x > wx || y > wx) continue;
+        children.push_back({c.scan, x, y, score(scans[c.scan], depth - 1, x, y)});
+        ++evaluations;
+      }
+    }
+    search(scans, wx, depth - 1, children, best_score, best, evaluations);
+  }
+}
+
+CorrelativeMatch CorrelativeMatcher::to_match(const std::vector<DiscreteScan>& scans,
+                                              const Pose2D& initial, const Candidate& c) const {
+  CorrelativeMatch m;
+  m.pose = {initial.x + c.x * grids_.resolution(), initial.y + c.y * grids_.resolution(),
+            veer::localization::normalize_angle(scans[c.scan].angle)};
+  m.score = c.score;
+  return m;
+}
+
+std::optional<CorrelativeMatch> CorrelativeMatcher::match(
+    const std::vector<Eigen::Vector2d>& points, const Pose2D& initial,
+    const CorrelativeSearchWindow& window, double min_score, std::size_t* evaluations) const {
+  const std::vector<DiscreteScan> scans = discretize(points, initial, window);
+  const int wx = static_cast<int>(std::ceil(std::max(0.0, window.linear) / grids_.resolution()));
+  const int top = grids_.depth() - 1;
+  const int step = 1 << top;
+  std::size_t evals = 0;
+  std::vector<Candidate> candidates;
+  for (int s = 0; s < static_cast<int>(scans.size()); ++s) {
+    for (int y = -wx; y <= wx; y += step) {
+      for (int x = -wx; x <= wx; x += step) {
+        candidates.push_back({s, x, y, score(scans[s], top, x, y)});
+        ++evals;
+      }
+    }
+  }
+  double best_score = min_score - 1e-12;
+  Candidate best{-1, 0, 0, 0.0};
+  search(scans, wx, top, candidates, best_score, best, evals);
+  if (evaluations != nullptr) *evaluations = evals;
+  if (best.scan < 0) return std::nullopt;
+  CorrelativeMatch m = to_match(scans, initial, best);
+  m.evaluations = evals;
+  return m;
+}
+
+std::optional<CorrelativeMatch> CorrelativeMatcher::match_brute_force(
+    const std::vector<Eigen::Vector2d>& points, const Pose2D& initial,
+    const CorrelativeSearchWindow& window, double min_score, std::size_t* evaluations) const {
+  const std::vector<DiscreteScan> scans = discretize(points, initial, window);
+  const int wx = static_cast<int>(std::ceil(std::max(0.0, window.linear) / grids_.resolution()));
+  std::size_t evals = 0;
+  Candidate best{-1, 0, 0, min_score - 1e-12};
+  for (int s = 0; s < static_cast<int>(scans.size()); ++s) {
+    for (int y = -wx; y <= wx; ++y) {
+      for (int x = -wx; x <= wx; ++x) {
+        const Candidate c{s, x, y, score(scans[s], 0, x, y)};
+        ++evals;
+        if (better(c, best)) best = c;
+      }
+    }
+  }
+  if (evaluations != nullptr) *evaluations = evals;
+  if (best.scan < 0) return std::nullopt;
+  CorrelativeMatch m = to_match(scans, initial, best);
+  m.evaluations = evals;
+  return m;
+}
+
+}  // namespace veer::slam

@@ -1,0 +1,293 @@
+#include "veer_slam/global_slam.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "veer_slam/scan_matcher.hpp"
+
+namespace veer::slam {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::string GlobalSlamConfig::validate() const {
+  if (optimize_every_n_nodes < 0) return "optimize_every_n_nodes must be >= 0";
+  if (branch_and_bound_depth < 1 || branch_and_bound_depth > 12) return "branch_and_bound_depth must be 1..12";
+  if (!(min_score > 0.0 && min_score <= 1.0)) return "min_score must be in (0, 1]";
+  if (!(window_linear_min >= 0.0 && window_linear_max >= window_linear_min && window_linear_per_metre >= 0.0)) {
+    return "need 0 <= window_linear_min <= window_linear_max and window_linear_per_metre >= 0";
+  }
+  if (!(window_angular_min >= 0.0 && window_angular_max >= window_angular_min && window_angular_per_metre >= 0.0)) {
+    return "need 0 <= window_angular_min <= window_angular_max and window_angular_per_metre >= 0";
+  }
+  if (!(max_search_distance > 0.0)) return "max_search_distance must be positive";
+  if (submap_gap < 0) return "submap_gap must be >= 0";
+  if (refine_iterations < 0) return "refine_iterations must be >= 0";
+  for (double w : {intra_translation_weight, intra_rotation_weight, odometry_translation_weight,
+                   odometry_rotation_weight, loop_translation_weight, loop_rotation_weight}) {
+    if (!(w >= 0.0)) return "constraint weights must be >= 0";
+  }
+  return "";
+}
+
+GlobalSlam::GlobalSlam(const GlobalSlamConfig& config) : config_(config), graph_(config.graph) {
+  if (const std::string bad = config_.validate(); !bad.empty()) {
+    throw std::invalid_argument("GlobalSlamConfig: " + bad);
+  }
+}
+
+Pose2D GlobalSlam::global_from_local() const {
+  if (nodes_.empty()) return {};
+  const int last = static_cast<int>(nodes_.size()) - 1;
+  return graph_.node_pose(last) * nodes_[last].local_pose.inverse();
+}
+
+Pose2D GlobalSlam::global_pose(int node, const Pose2D& local) const {
+  return graph_.node_pose(node) * nodes_.at(node).local_pose.between(local);
+}
+
+void GlobalSlam::add_submap(std::shared_ptr<const Submap> submap) {
+  if (submap->id() != static_cast<int>(submaps_.size())) {
+    throw std::invalid_argument("GlobalSlam::add_submap: submaps must arrive in id order");
+  }
+  graph_.add_submap(global_from_local() * submap->local_pose());
+  SubmapEntry e;
+  e.submap = std::move(submap);
+  submaps_.push_back(std::move(e));
+}
+
+int GlobalSlam::add_node(const Pose2D& local_pose, std::vector<Eigen::Vector2d> points,
+                         const std::vector<int>& submaps) {
+  const Pose2D global = global_from_local() * local_pose;
+  Node n;
+  n.local_pose = local_pose;
+  n.points = std::move(points);
+  n.submaps = submaps;
+  if (!nodes_.empty()) n.travel = nodes_.back().travel + nodes_.back().local_pose.between(local_pose).norm();
+  const int id = graph_.add_node(global);
+  if (id > 0) {
+    PoseConstraint c;
+    c.kind = PoseConstraint::Kind::kOdometry;
+    c.from = id - 1;
+    c.to = id;
+    c.relative = nodes_.back().local_pose.between(local_pose);
+    c.translation_weight = config_.odometry_translation_weight;
+    c.rotation_weight = config_.odometry_rotation_weight;
+    graph_.add_constraint(c);
+  }
+  for (int s : submaps) {
+    if (s < 0 || s >= static_cast<int>(submaps_.size())) {
+      throw std::out_of_range("GlobalSlam::add_node: unknown submap " + std::to_string(s));
+    }
+    PoseConstraint c;
+    c.kind = PoseConstraint::Kind::kIntraSubmap;
+    c.from = s;
+    c.to = id;
+    c.relative = submaps_[s].submap->local_pose().between(local_pose);
+    c.translation_weight = config_.intra_translation_weight;
+    c.rotation_weight = config_.intra_rotation_weight;
+    graph_.add_constraint(c);
+    SubmapEntry& e = submaps_[s];
+    if (e.first_travel < 0.0) e.first_travel = n.travel;
+    e.last_travel = n.travel;
+  }
+  nodes_.push_back(std::move(n));
+  for (int s = 0; s < static_cast<int>(submaps_.size()); ++s) {
+    if (submaps_[s].matcher) search(id, s);
+  }
+  ++nodes_since_optimization_;
+  if (config_.optimize_every_n_nodes > 0 && nodes_since_optimization_ >= config_.optimize_every_n_nodes) {
+    optimize();
+  }
+  return id;
+}
+
+void GlobalSlam::finish_submap(int id) {
+  SubmapEntry& e = submaps_.at(id);
+  if (e.matcher) return;
+  e.matcher = std::make_unique<CorrelativeMatcher>(e.submap->finest(), config_.branch_and_bound_depth);
+  for (int n = 0; n < static_cast<int>(nodes_.size()); ++n) search(n, id);
+}
+
+double GlobalSlam::travel_since_tie(const Node& node, const SubmapEntry& submap) const {
+  double d = std::numeric_limits<double>::infinity();
+  if (submap.first_travel >= 0.0) {
+    if (node.travel >= submap.first_travel && node.travel <= submap.last_travel) return 0.0;
+    d = std::min(std::abs(node.travel - submap.first_travel), std::abs(node.travel - submap.last_travel));
+  }
+  for (double t : submap.tie_travel) d = std::min(d, std::abs(node.travel - t));
+  return d;
+}
+
+void GlobalSlam::search(int node_id, int submap_id) {
+  const Node& node = nodes_[node_id];
+  SubmapEntry& entry = submaps_[submap_id];
+  if (node.points.empty() || node.submaps.empty()) return;
+  const int lo = *std::min_element(node.submaps.begin(), node.submaps.end());
+  const int hi = *std::max_element(node.submaps.begin(), node.submaps.end());
+  if (submap_id >= lo - config_.submap_gap && submap_id <= hi + config_.submap_gap) return;
+  const Submap& submap = *entry.submap;
+  // The node's pose in the submap's grid frame (the local frame the submap was built in).
+  const Pose2D initial = submap.local_pose() *
+                         graph_.submap_pose(submap_id).between(graph_.node_pose(node_id));
+  if (std::hypot(initial.x - submap.local_pose().x, initial.y - submap.local_pose().y) >
+      config_.max_search_distance) {
+    return;
+  }
+  const double d = travel_since_tie(node, entry);
+  CorrelativeSearchWindow window;
+  window.linear = std::min(config_.window_linear_max,
+                           config_.window_linear_min + config_.window_linear_per_metre * d);
+  window.angular = std::min(config_.window_angular_max,
+                            config_.window_angular_min + config_.window_angular_per_metre * d);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t evaluations = 0;
+  const std::optional<CorrelativeMatch> match =
+      entry.matcher->match(node.points, initial, window, config_.min_score, &evaluations);
+  ++stats_.searches;
+  stats_.evaluations += evaluations;
+  if (!match) {
+    stats_.search_seconds += seconds_since(t0);
+    return;
+  }
+  Pose2D refined = match->pose;
+  const int levels = static_cast<int>(submap.levels().size());
+  for (int l = std::min(1, levels - 1); l >= 0 && config_.refine_iterations > 0; --l) {
+    refined = match_scan(submap.levels()[l], node.points, refined, config_.refine_iterations).pose;
+  }
+  if (match->pose.between(refined).norm() > config_.max_refine_shift) refined = match->pose;
+  stats_.search_seconds += seconds_since(t0);
+  PoseConstraint c;
+  c.kind = PoseConstraint::Kind::kLoopClosure;
+  c.from = submap_id;
+  c.to = node_id;
+  c.relative = submap.local_pose().between(refined);
+  c.translation_weight = config_.loop_translation_weight;
+  c.rotation_weight = config_.loop_rotation_weight;
+  c.score = match->score;
+  graph_.add_constraint(c);
+  entry.tie_travel.push_back(node.travel);
+  ++stats_.loop_closures;
+}
+
+void GlobalSlam::optimize() {
+  nodes_since_optimization_ = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  graph_.optimize();
+  stats_.optimize_seconds += seconds_since(t0);
+  ++stats_.optimizations;
+}
+
+std::vector<std::pair<std::shared_ptr<const Submap>, Pose2D>> GlobalSlam::submaps() const {
+  std::vector<std::pair<std::shared_ptr<const Submap>, Pose2D>> out;
+  for (std::size_t i = 0; i < submaps_.size(); ++i) {
+    out.emplace_back(submaps_[i].submap, graph_.submap_pose(static_cast<int>(i)));
+  }
+  return out;
+}
+
+std::vector<Pose2D> GlobalSlam::submap_poses() const {
+  std::vector<Pose2D> out;
+  for (std::size_t i = 0; i < submaps_.size(); ++i) out.push_back(graph_.submap_pose(static_cast<int>(i)));
+  return out;
+}
+
+std::size_t GlobalSlam::memory_bytes() const {
+  std::size_t bytes = 0;
+  for (const auto& e : submaps_) {
+    if (e.submap->finished()) bytes += e.submap->memory_bytes();
+    if (e.matcher) bytes += e.matcher->grids().memory_bytes();
+  }
+  for (const auto& n : nodes_) bytes += n.points.capacity() * sizeof(Eigen::Vector2d);
+  return bytes;
+}
+
+veer::localization::OccupancyMap assemble_map(
+    const std::vector<std::pair<std::shared_ptr<const Submap>, Pose2D>>& submaps,
+    double resolution, int margin) {
+  veer::localization::OccupancyMap map;
+  map.resolution = resolution;
+  // Each submap's known box, corners in the global frame.
+  struct Placed {
+    const LogOddsGrid* grid;
+    Pose2D global_from_grid;  // grid (local SLAM) frame to global
+    Eigen::Vector2i lo, hi;   // known cells
+  };
+  std::vector<Placed> placed;
+  Eigen::Vector2d lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (const auto& [submap, global] : submaps) {
+    const LogOddsGrid& g = submap->finest();
+    if (g.known_min().x() > g.known_max().x()) continue;
+    Placed p{&g, global * submap->local_pose().inverse(), g.known_min(), g.known_max()};
+    for (int cx : {p.lo.x(), p.hi.x() + 1}) {
+      for (int cy : {p.lo.y(), p.hi.y() + 1}) {
+        const Pose2D corner = p.global_from_grid *
+                              Pose2D{g.origin().x() + cx * g.resolution(), g.origin().y() + cy * g.resolution(), 0.0};
+        lo = lo.cwiseMin(Eigen::Vector2d(corner.x, corner.y));
+        hi = hi.cwiseMax(Eigen::Vector2d(corner.x, corner.y));
+      }
+    }
+    placed.push_back(p);
+  }
+  if (placed.empty()) {
+    map.width = map.height = 2 * margin + 1;
+    map.origin = {-margin * resolution, -margin * resolution, 0.0};
+    map.data.assign(static_cast<std::size_t>(map.width) * map.height, -1);
+    return map;
+  }
+  const Eigen::Vector2d corner = (lo / resolution).array().floor() * resolution - margin * resolution;
+  map.width = static_cast<int>(std::ceil((hi.x() - corner.x()) / resolution)) + margin;
+  map.height = static_cast<int>(std::ceil((hi.y() - corner.y()) / resolution)) + margin;
+  map.origin = {corner.x(), corner.y(), 0.0};
+  const std::size_t cells = static_cast<std::size_t>(map.width) * map.height;
+  std::vector<float> sum(cells, 0.0f);
+  std::vector<uint8_t> known(cells, 0);
+  for (const Placed& p : placed) {
+    const LogOddsGrid& g = *p.grid;
+    // The submap's box in map cells.
+    Eigen::Vector2d blo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+    Eigen::Vector2d bhi = -blo;
+    for (int cx : {p.lo.x(), p.hi.x() + 1}) {
+      for (int cy : {p.lo.y(), p.hi.y() + 1}) {
+        const Pose2D c = p.global_from_grid *
+                         Pose2D{g.origin().x() + cx * g.resolution(), g.origin().y() + cy * g.resolution(), 0.0};
+        blo = blo.cwiseMin(Eigen::Vector2d(c.x, c.y));
+        bhi = bhi.cwiseMax(Eigen::Vector2d(c.x, c.y));
+      }
+    }
+    const int x0 = std::max(0, static_cast<int>(std::floor((blo.x() - corner.x()) / resolution)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((blo.y() - corner.y()) / resolution)));
+    const int x1 = std::min(map.width - 1, static_cast<int>(std::ceil((bhi.x() - corner.x()) / resolution)));
+    const int y1 = std::min(map.height - 1, static_cast<int>(std::ceil((bhi.y() - corner.y()) / resolution)));
+    const Pose2D grid_from_global = p.global_from_grid.inverse();
+    const double c = std::cos(grid_from_global.theta), s = std::sin(grid_from_global.theta);
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const double wx = corner.x() + (x + 0.5) * resolution, wy = corner.y() + (y + 0.5) * resolution;
+        const Eigen::Vector2d local(grid_from_global.x + c * wx - s * wy, grid_from_global.y + s * wx + c * wy);
+        const Eigen::Vector2i cell = g.cell_of(local);
+        if (!g.inside(cell.x(), cell.y()) || !g.known(cell.x(), cell.y())) continue;
+        const std::size_t i = static_cast<std::size_t>(y) * map.width + x;
+        sum[i] += g.log_odds(cell.x(), cell.y());
+        known[i] = 1;
+      }
+    }
+  }
+  map.data.resize(cells);
+  for (std::size_t i = 0; i < cells; ++i) {
+    map.data[i] = known[i] ? static_cast<int8_t>(std::lround(100.0 * (1.0 - 1.0 / (1.0 + std::exp(std::clamp(sum[i], -20.0f, 20.0f))))))
+                           : int8_t{-1};
+  }
+  return map;
+}
+
+}  // namespace veer::slam
