@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace veer::slam {
@@ -50,6 +51,21 @@ std::size_t PrecomputationGrids::memory_bytes() const {
   return bytes;
 }
 
+long PrecomputationGrids::sum(int depth, const std::vector<Eigen::Vector2i>& cells,
+                              const Eigen::Vector2i& lo, const Eigen::Vector2i& hi, int dx,
+                              int dy) const {
+  const Level& l = levels_[depth];
+  long total = 0;
+  if (lo.x() + dx + l.pad >= 0 && lo.y() + dy + l.pad >= 0 && hi.x() + dx + l.pad < l.width &&
+      hi.y() + dy + l.pad < l.height) {
+    const uint8_t* base = l.cells.data() + static_cast<std::ptrdiff_t>(dy + l.pad) * l.width + dx + l.pad;
+    for (const auto& c : cells) total += base[static_cast<std::ptrdiff_t>(c.y()) * l.width + c.x()];
+    return total;
+  }
+  for (const auto& c : cells) total += value(depth, c.x() + dx, c.y() + dy);
+  return total;
+}
+
 CorrelativeMatcher::CorrelativeMatcher(const LogOddsGrid& grid, int depth) : grids_(grid, depth) {}
 
 std::vector<CorrelativeMatcher::DiscreteScan> CorrelativeMatcher::discretize(
@@ -57,6 +73,7 @@ std::vector<CorrelativeMatcher::DiscreteScan> CorrelativeMatcher::discretize(
     const CorrelativeSearchWindow& window) const {
   double max_range = 0.0;
   for (const auto& p : points) max_range = std::max(max_range, p.norm());
+  if (window.step_range > 0.0) max_range = std::min(max_range, window.step_range);
   const double res = grids_.resolution();
   // The heading step that moves the farthest point by one cell (Olson 2009).
   double step = max_range > res ? std::acos(1.0 - res * res / (2.0 * max_range * max_range))
@@ -70,10 +87,15 @@ std::vector<CorrelativeMatcher::DiscreteScan> CorrelativeMatcher::discretize(
     s.angle = initial.theta + k * step;
     const double c = std::cos(s.angle), si = std::sin(s.angle);
     s.cells.reserve(points.size());
+    s.lo = Eigen::Vector2i(std::numeric_limits<int>::max(), std::numeric_limits<int>::max());
+    s.hi = -s.lo;
     for (const auto& p : points) {
       const Eigen::Vector2d w(initial.x + c * p.x() - si * p.y(), initial.y + si * p.x() + c * p.y());
       const Eigen::Vector2d g = (w - grids_.origin()) / res;
-      s.cells.emplace_back(static_cast<int>(std::floor(g.x())), static_cast<int>(std::floor(g.y())));
+      const Eigen::Vector2i cell(static_cast<int>(std::floor(g.x())), static_cast<int>(std::floor(g.y())));
+      s.cells.push_back(cell);
+      s.lo = s.lo.cwiseMin(cell);
+      s.hi = s.hi.cwiseMax(cell);
     }
     scans.push_back(std::move(s));
   }
@@ -82,8 +104,7 @@ std::vector<CorrelativeMatcher::DiscreteScan> CorrelativeMatcher::discretize(
 
 double CorrelativeMatcher::score(const DiscreteScan& scan, int depth, int x, int y) const {
   if (scan.cells.empty()) return 0.0;
-  long sum = 0;
-  for (const auto& c : scan.cells) sum += grids_.value(depth, c.x() + x, c.y() + y);
+  const long sum = grids_.sum(depth, scan.cells, scan.lo, scan.hi, x, y);
   return static_cast<double>(sum) / (255.0 * static_cast<double>(scan.cells.size()));
 }
 

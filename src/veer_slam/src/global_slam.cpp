@@ -29,7 +29,10 @@ std::string GlobalSlamConfig::validate() const {
     return "need 0 <= window_angular_min <= window_angular_max and window_angular_per_metre >= 0";
   }
   if (!(max_search_distance > 0.0)) return "max_search_distance must be positive";
+  if (!(angular_step_range >= 0.0)) return "angular_step_range must be >= 0";
   if (submap_gap < 0) return "submap_gap must be >= 0";
+  if (search_every_n_nodes < 1) return "search_every_n_nodes must be positive";
+  if (!(outlier_translation > 0.0 && outlier_rotation > 0.0)) return "outlier thresholds must be positive";
   if (refine_iterations < 0) return "refine_iterations must be >= 0";
   for (double w : {intra_translation_weight, intra_rotation_weight, odometry_translation_weight,
                    odometry_rotation_weight, loop_translation_weight, loop_rotation_weight}) {
@@ -131,6 +134,7 @@ void GlobalSlam::search(int node_id, int submap_id) {
   const Node& node = nodes_[node_id];
   SubmapEntry& entry = submaps_[submap_id];
   if (node.points.empty() || node.submaps.empty()) return;
+  if (node_id % config_.search_every_n_nodes != 0) return;
   const int lo = *std::min_element(node.submaps.begin(), node.submaps.end());
   const int hi = *std::max_element(node.submaps.begin(), node.submaps.end());
   if (submap_id >= lo - config_.submap_gap && submap_id <= hi + config_.submap_gap) return;
@@ -148,6 +152,7 @@ void GlobalSlam::search(int node_id, int submap_id) {
                            config_.window_linear_min + config_.window_linear_per_metre * d);
   window.angular = std::min(config_.window_angular_max,
                             config_.window_angular_min + config_.window_angular_per_metre * d);
+  window.step_range = config_.angular_step_range;
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t evaluations = 0;
   const std::optional<CorrelativeMatch> match =
@@ -182,6 +187,11 @@ void GlobalSlam::optimize() {
   nodes_since_optimization_ = 0;
   const auto t0 = std::chrono::steady_clock::now();
   graph_.optimize();
+  const std::size_t dropped = graph_.deactivate_loop_closures(config_.outlier_translation, config_.outlier_rotation);
+  if (dropped > 0) {
+    stats_.outliers += dropped;
+    graph_.optimize();
+  }
   stats_.optimize_seconds += seconds_since(t0);
   ++stats_.optimizations;
 }

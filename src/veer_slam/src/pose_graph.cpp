@@ -12,7 +12,8 @@ RobustLoss parse_robust_loss(const std::string& name) {
   if (name == "none") return RobustLoss::kNone;
   if (name == "huber") return RobustLoss::kHuber;
   if (name == "cauchy") return RobustLoss::kCauchy;
-  throw std::invalid_argument("robust loss '" + name + "': expected none, huber or cauchy");
+  if (name == "huber_cauchy") return RobustLoss::kHuberThenCauchy;
+  throw std::invalid_argument("robust loss '" + name + "': expected none, huber, cauchy or huber_cauchy");
 }
 
 const char* to_string(RobustLoss loss) {
@@ -20,6 +21,7 @@ const char* to_string(RobustLoss loss) {
     case RobustLoss::kNone: return "none";
     case RobustLoss::kHuber: return "huber";
     case RobustLoss::kCauchy: return "cauchy";
+    case RobustLoss::kHuberThenCauchy: return "huber_cauchy";
   }
   return "?";
 }
@@ -59,6 +61,7 @@ ceres::LossFunction* make_loss(RobustLoss loss, double scale) {
     case RobustLoss::kNone: return nullptr;
     case RobustLoss::kHuber: return new ceres::HuberLoss(scale);
     case RobustLoss::kCauchy: return new ceres::CauchyLoss(scale);
+    case RobustLoss::kHuberThenCauchy: break;  // two solves, see PoseGraph::optimize
   }
   return nullptr;
 }
@@ -92,7 +95,33 @@ void PoseGraph::add_constraint(const PoseConstraint& c) {
   constraints_.push_back(c);
 }
 
+Pose2D PoseGraph::error(const PoseConstraint& c) const {
+  const Pose2D& from = c.kind == PoseConstraint::Kind::kOdometry ? nodes_.at(c.from) : submaps_.at(c.from);
+  return c.relative.between(from.between(nodes_.at(c.to)));
+}
+
+std::size_t PoseGraph::deactivate_loop_closures(double max_translation, double max_rotation) {
+  std::size_t n = 0;
+  for (auto& c : constraints_) {
+    if (!c.active || c.kind != PoseConstraint::Kind::kLoopClosure) continue;
+    const Pose2D e = error(c);
+    if (e.norm() > max_translation || std::abs(e.theta) > max_rotation) {
+      c.active = false;
+      ++n;
+    }
+  }
+  return n;
+}
+
 PoseGraphSummary PoseGraph::optimize() {
+  if (config_.loop_closure_loss != RobustLoss::kHuberThenCauchy) return solve(config_.loop_closure_loss);
+  const PoseGraphSummary huber = solve(RobustLoss::kHuber);
+  PoseGraphSummary out = solve(RobustLoss::kCauchy);
+  out.iterations += huber.iterations;
+  return out;
+}
+
+PoseGraphSummary PoseGraph::solve(RobustLoss loss_kind) {
   PoseGraphSummary out;
   if (submaps_.empty() || nodes_.empty()) return out;
   std::vector<std::array<double, 3>> nodes(nodes_.size()), submaps(submaps_.size());
@@ -102,10 +131,11 @@ PoseGraphSummary PoseGraph::optimize() {
   }
   ceres::Problem problem;
   for (const auto& c : constraints_) {
+    if (!c.active) continue;
     double* from = c.kind == PoseConstraint::Kind::kOdometry ? nodes[c.from].data()
                                                               : submaps[c.from].data();
     ceres::LossFunction* loss = c.kind == PoseConstraint::Kind::kLoopClosure
-                                    ? make_loss(config_.loop_closure_loss, config_.loop_closure_loss_scale)
+                                    ? make_loss(loss_kind, config_.loop_closure_loss_scale)
                                     : nullptr;
     problem.AddResidualBlock(RelativePoseError::create(c), loss, from, nodes[c.to].data());
   }

@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -47,8 +48,8 @@ int main(int argc, char** argv) {
   std::string log_path, out_dir = "slam_replay";
   bool stop_on_error = false, no_odometry = false, quiet = false, no_loop_closure = false;
   std::size_t max_scans = 0;
-  std::string loss = "huber";
   veer::slam::GraphSlamConfig c;
+  std::string loss = veer::slam::to_string(c.global.graph.loop_closure_loss);
   veer::slam::SlamReplayOptions ro;
   app.add_option("LOG", log_path, "CARMEN log (.log or .log.gz)")->required();
   app.add_option("--out", out_dir, "Output folder (created)");
@@ -64,9 +65,25 @@ int main(int argc, char** argv) {
   app.add_option("--insert-angle", c.local.insert_angle, "Insertion turn (rad)");
   app.add_option("--max-range", c.local.laser_max_range, "Longest beam used (m)");
   app.add_option("--min-score", c.global.min_score, "Loop-closure score threshold");
-  app.add_option("--loss", loss, "Loop-closure loss: none, huber, cauchy");
+  app.add_option("--loss", loss, "Loop-closure loss: none, huber, cauchy, huber_cauchy");
   app.add_option("--loss-scale", c.global.graph.loop_closure_loss_scale, "Loop-closure loss scale");
   app.add_option("--optimize-every", c.global.optimize_every_n_nodes, "Solve every N nodes");
+  app.add_option("--search-every", c.global.search_every_n_nodes, "Search every N-th node for closures");
+  app.add_option("--loop-translation-weight", c.global.loop_translation_weight, "1/sigma of closures (1/m)");
+  app.add_option("--loop-rotation-weight", c.global.loop_rotation_weight, "1/sigma of closures (1/rad)");
+  app.add_option("--intra-translation-weight", c.global.intra_translation_weight, "1/sigma of node-in-submap constraints (1/m)");
+  app.add_option("--intra-rotation-weight", c.global.intra_rotation_weight, "1/sigma of node-in-submap constraints (1/rad)");
+  app.add_option("--odometry-translation-weight", c.global.odometry_translation_weight, "1/sigma of consecutive nodes (1/m)");
+  app.add_option("--odometry-rotation-weight", c.global.odometry_rotation_weight, "1/sigma of consecutive nodes (1/rad)");
+  app.add_option("--outlier-translation", c.global.outlier_translation, "A closure this far off after a solve is dropped (m)");
+  app.add_option("--outlier-rotation", c.global.outlier_rotation, "... or turned this much (rad)");
+  app.add_option("--submap-gap", c.global.submap_gap, "Closures skip this many submaps before a node's own");
+  app.add_option("--iterations", c.local.iterations_per_level, "Gauss-Newton steps a level");
+  app.add_option("--prior-translation-weight", c.local.odometry_translation_weight, "Pull of the odometry guess in matching (1/m)");
+  app.add_option("--prior-rotation-weight", c.local.odometry_rotation_weight, "Pull of the odometry heading in matching (1/rad)");
+  app.add_option("--window-linear-max", c.global.window_linear_max, "Largest closure search half-window (m)");
+  app.add_option("--window-angular-max", c.global.window_angular_max, "Largest closure search half-window (rad)");
+  app.add_option("--angular-step-range", c.global.angular_step_range, "Range (m) a heading step moves by a cell");
   app.add_option("--max-time-gap", ro.max_time_gap, "Report a step in time longer than this (s)");
   app.add_flag("--quiet", quiet, "No per-line warnings");
   CLI11_PARSE(app, argc, argv);
@@ -107,6 +124,18 @@ int main(int argc, char** argv) {
     for (const auto& p : r.reference) reference_in_map.push_back(estimate_from_reference * p);
     loc::write_png(loc::render_map(map, r.estimate, reference_in_map), dir + "map.png");
     const auto& st = slam.global().stats();
+    if (std::getenv("VEER_SLAM_DEBUG") != nullptr) {
+      const auto& g = slam.global().graph();
+      int bins[6] = {0, 0, 0, 0, 0, 0};
+      for (const auto& k : g.constraints()) {
+        if (k.kind != veer::slam::PoseConstraint::Kind::kLoopClosure || !k.active) continue;
+        const loc::Pose2D pred = g.submap_pose(k.from).between(g.node_pose(k.to));
+        const double e = k.relative.between(pred).norm();
+        bins[e < 0.02 ? 0 : e < 0.05 ? 1 : e < 0.1 ? 2 : e < 0.3 ? 3 : e < 1.0 ? 4 : 5]++;
+      }
+      std::cerr << "closure residuals <2cm " << bins[0] << " <5cm " << bins[1] << " <10cm " << bins[2]
+                << " <30cm " << bins[3] << " <1m " << bins[4] << " more " << bins[5] << "\n";
+    }
     nlohmann::json extra;
     extra["log"] = std::filesystem::path(log_path).filename().string();
     extra["matched"] = r.matched;
@@ -114,7 +143,9 @@ int main(int argc, char** argv) {
     extra["submaps"] = r.submaps;
     extra["loop_closures"] = r.loop_closures;
     extra["closure_searches"] = st.searches;
+    extra["closure_evaluations"] = st.evaluations;
     extra["optimizations"] = r.optimizations;
+    extra["closure_outliers"] = st.outliers;
     extra["warnings"] = r.warnings;
     extra["skipped_records"] = r.skipped;
     extra["parse_issues"] = log.issues.size();
@@ -128,7 +159,7 @@ int main(int argc, char** argv) {
     loc::write_error_json(dir + "error.json", r.error, r.scans, extra);
     std::cout << "scans " << r.scans << " (skipped " << r.skipped << "), nodes " << r.nodes
               << ", submaps " << r.submaps << ", loop closures " << r.loop_closures << "/"
-              << st.searches << ", ATE RMSE " << r.error.ate_rmse_m << " m (max "
+              << st.searches << " (outliers " << st.outliers << ", " << st.evaluations << " candidate scores), ATE RMSE " << r.error.ate_rmse_m << " m (max "
               << r.error.ate_max_m << "), RPE " << r.error.rpe_trans_m << " m / "
               << r.error.rpe_rot_rad << " rad; CPU " << cpu << " s (search " << st.search_seconds
               << ", optimise " << st.optimize_seconds << "), real-time factor "

@@ -41,6 +41,11 @@ class PrecomputationGrids {
   }
   std::size_t memory_bytes() const;
 
+  /// The sum of the bounds at `depth` over `cells` shifted by (`dx`, `dy`); `lo`, `hi` are the
+  /// cells' bounding box (for a lookup without bounds checks where the box fits).
+  long sum(int depth, const std::vector<Eigen::Vector2i>& cells, const Eigen::Vector2i& lo,
+           const Eigen::Vector2i& hi, int dx, int dy) const;
+
  private:
   struct Level {
     int pad{0}, width{0}, height{0};  // the level covers finest cells [-pad, width - pad)
@@ -55,6 +60,9 @@ class PrecomputationGrids {
 struct CorrelativeSearchWindow {
   double linear{1.0};   ///< Half edge of the square of translations searched (m).
   double angular{0.3};  ///< Half range of headings searched (rad).
+  /// The heading step moves an end point this far (m) from the laser by one cell (Olson);
+  /// 0: the scan's farthest end point (the finest step).
+  double step_range{0.0};
 };
 
 struct CorrelativeMatch {
@@ -89,6 +97,7 @@ class CorrelativeMatcher {
   struct DiscreteScan {
     double angle;                          // heading of the laser
     std::vector<Eigen::Vector2i> cells;    // end points' cells at offset (0, 0)
+    Eigen::Vector2i lo, hi;                // their bounding box
   };
   struct Candidate {
     int scan, x, y;  // rotated scan, offset in cells

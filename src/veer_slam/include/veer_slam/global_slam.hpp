@@ -31,11 +31,16 @@ struct GlobalSlamConfig {
   double window_angular_min{0.15};    ///< Likewise for the heading (rad) ...
   double window_angular_per_metre{0.004};  ///< ... (rad a metre) ...
   double window_angular_max{0.5};     ///< ... (rad).
+  double angular_step_range{10.0};    ///< The search's heading step moves a point this far by a cell (m).
   double max_search_distance{15.0};   ///< Only submaps whose anchor is this close to the node (m).
+  int search_every_n_nodes{3};        ///< Only nodes 0, n, 2n, ... are searched for closures.
   int submap_gap{2};                  ///< A node is not searched against the submap it is in
                                       ///< nor the `submap_gap` submaps just before it.
   int refine_iterations{30};          ///< Gauss-Newton steps a level in refining a closure.
   double max_refine_shift{0.1};       ///< Refinement moving the match further is not trusted (m).
+  double outlier_translation{0.2};     ///< After a solve, a closure still this far off (m) ...
+  double outlier_rotation{0.1};        ///< ... or turned this much (rad) is dropped, and the
+                                       ///< graph solved again.
   double intra_translation_weight{20.0};  ///< 1/sigma of node-in-submap constraints (1/m) ...
   double intra_rotation_weight{50.0};     ///< ... (1/rad).
   double odometry_translation_weight{20.0};  ///< Of consecutive nodes' local motion (1/m) ...
@@ -52,6 +57,7 @@ struct GlobalSlamStats {
   std::size_t searches{0};        ///< Branch-and-bound searches run.
   std::size_t evaluations{0};     ///< Their candidate scores in all.
   std::size_t loop_closures{0};   ///< Accepted closures.
+  std::size_t outliers{0};        ///< Closures dropped after a solve.
   std::size_t optimizations{0};
   double search_seconds{0.0};     ///< CPU time in searches (steady clock), for reports only.
   double optimize_seconds{0.0};

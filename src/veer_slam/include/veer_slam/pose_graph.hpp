@@ -16,14 +16,17 @@ namespace veer::slam {
 
 using veer::localization::Pose2D;
 
-enum class RobustLoss { kNone, kHuber, kCauchy };
+/// The loss on loop closures. kHuberThenCauchy solves with Huber's (convex: closures far off
+/// after drift still pull the graph in), then again from there with Cauchy's, under which a
+/// closure that stayed far off (a wrong one) has almost no pull left.
+enum class RobustLoss { kNone, kHuber, kCauchy, kHuberThenCauchy };
 
-/// "none", "huber" or "cauchy"; throws std::invalid_argument otherwise.
+/// "none", "huber", "cauchy" or "huber_cauchy"; throws std::invalid_argument otherwise.
 RobustLoss parse_robust_loss(const std::string& name);
 const char* to_string(RobustLoss loss);
 
 struct PoseGraphConfig {
-  RobustLoss loop_closure_loss{RobustLoss::kHuber};
+  RobustLoss loop_closure_loss{RobustLoss::kHuberThenCauchy};
   double loop_closure_loss_scale{1.0};  ///< Where the loss leaves the quadratic (weighted units).
   int max_iterations{50};               ///< Ceres iterations a solve at most.
 };
@@ -38,6 +41,7 @@ struct PoseConstraint {
   double translation_weight{1.0};  ///< 1/m
   double rotation_weight{1.0};     ///< 1/rad
   double score{0.0};               ///< The match's score (loop closures).
+  bool active{true};               ///< False: left out of the optimisation (an outlier).
 };
 
 struct PoseGraphSummary {
@@ -66,9 +70,17 @@ class PoseGraph {
   void set_node_pose(int i, const Pose2D& p) { nodes_.at(i) = p; }
   void set_submap_pose(int i, const Pose2D& p) { submaps_.at(i) = p; }
   const std::vector<PoseConstraint>& constraints() const { return constraints_; }
+  /// The unweighted error of constraint `c` at the current poses: the measured relative pose
+  /// to the one the poses imply.
+  Pose2D error(const PoseConstraint& c) const;
+  /// Leaves out of later optimisations every active loop closure whose error exceeds
+  /// `max_translation` (m) or `max_rotation` (rad); returns how many.
+  std::size_t deactivate_loop_closures(double max_translation, double max_rotation);
   const PoseGraphConfig& config() const { return config_; }
 
  private:
+  PoseGraphSummary solve(RobustLoss loss);
+
   PoseGraphConfig config_;
   std::vector<Pose2D> nodes_, submaps_;
   std::vector<PoseConstraint> constraints_;
