@@ -32,7 +32,7 @@ std::string GlobalSlamConfig::validate() const {
   if (!(angular_step_range >= 0.0)) return "angular_step_range must be >= 0";
   if (submap_gap < 0) return "submap_gap must be >= 0";
   if (search_every_n_nodes < 1) return "search_every_n_nodes must be positive";
-  if (!(outlier_translation > 0.0 && outlier_rotation > 0.0)) return "outlier thresholds must be positive";
+  if (!(outlier_translation >= 0.0 && outlier_rotation >= 0.0)) return "outlier thresholds must be >= 0";
   if (refine_iterations < 0) return "refine_iterations must be >= 0";
   for (double w : {intra_translation_weight, intra_rotation_weight, odometry_translation_weight,
                    odometry_rotation_weight, loop_translation_weight, loop_rotation_weight}) {
@@ -187,7 +187,9 @@ void GlobalSlam::optimize() {
   nodes_since_optimization_ = 0;
   const auto t0 = std::chrono::steady_clock::now();
   graph_.optimize();
-  const std::size_t dropped = graph_.deactivate_loop_closures(config_.outlier_translation, config_.outlier_rotation);
+  const bool reject = config_.outlier_translation > 0.0 && config_.outlier_rotation > 0.0;
+  const std::size_t dropped =
+      reject ? graph_.deactivate_loop_closures(config_.outlier_translation, config_.outlier_rotation) : 0;
   if (dropped > 0) {
     stats_.outliers += dropped;
     graph_.optimize();

@@ -27,7 +27,7 @@ const char* to_string(RobustLoss loss);
 
 struct PoseGraphConfig {
   RobustLoss loop_closure_loss{RobustLoss::kHuberThenCauchy};
-  double loop_closure_loss_scale{1.0};  ///< Where the loss leaves the quadratic (weighted units).
+  double loop_closure_loss_scale{3.0};  ///< Where the loss leaves the quadratic (weighted units).
   int max_iterations{50};               ///< Ceres iterations a solve at most.
 };
 
@@ -44,6 +44,7 @@ struct PoseConstraint {
   bool active{true};               ///< False: left out of the optimisation (an outlier).
 };
 
+/// Of the last solve (the Cauchy one of kHuberThenCauchy); `iterations` counts both.
 struct PoseGraphSummary {
   int iterations{0};
   double initial_cost{0.0}, final_cost{0.0};
