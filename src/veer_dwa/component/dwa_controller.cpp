@@ -30,12 +30,11 @@
 // too. A stamp of zero (a driver that sets none) is timed by its arrival, with one warning;
 // so is a stamp more than input_timeout_s ahead of the clock (a warning when that begins).
 //
-// dwa/diagnostics tells the kinds of stops apart without a field of its own (the navigator
-// reads it so, veer_navigator/controller_report.hpp): a stop on a missing, stale or invalid
-// input (everything above, before the DWA search) has a stop_reason and candidates == 0; a
-// stop with no admissible velocity (the search's, or the final turn that would touch an
-// obstacle) has candidates > 0 and admissible == 0; an evasion is such a stop whose
-// stop_reason begins with veer::dwa::kEvadingReason.
+// dwa/diagnostics says what the controller did in its `state` (the navigator reads it,
+// veer_navigator/controller_report.hpp): STATE_INPUT_STOP for a stop on a missing, stale or
+// invalid input (everything above, before the search), STATE_BLOCKED for a stop with nothing
+// admissible (the search's, or the final turn that would touch an obstacle), STATE_EVADING
+// for an evasion; stop_reason says why in words, for people.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -718,9 +717,9 @@ class DwaController : public veer::Component {
     return plan_.back();
   }
 
-  // A stop before the search, on a missing, stale or invalid input: candidates == 0 on
-  // dwa/diagnostics (see the top of this file). `blocked`: a stop for want of an admissible
-  // velocity instead, one candidate and none admissible.
+  // A stop before the search, on a missing, stale or invalid input (STATE_INPUT_STOP on
+  // dwa/diagnostics). `blocked`: a stop for want of an admissible velocity instead
+  // (STATE_BLOCKED).
   void stop(const std::string& why, bool blocked = false) {
     send(0.0, 0.0);
     veer::dwa::DwaResult r;
@@ -915,7 +914,8 @@ class DwaController : public veer::Component {
                                          << r.best.heading << " score " << r.best.score
                                          << " mover_t " << r.best.mover_collision_time
                                          << " escape_t " << r.best.escape_time << " via "
-                                         << static_cast<int>(r.best.continuation));
+                                         << static_cast<int>(r.best.continuation) << " level "
+                                         << r.level << " " << r.profile);
     for (const auto& m : moving) {
       VEER_DEBUG(node().logger(), "  mover at (" << m.position.x() << ", " << m.position.y()
                                                  << ") v (" << m.velocity.x() << ", "

@@ -49,6 +49,17 @@ namespace K = veer_msgs::msg;
 
 namespace {
 
+// controller_report.hpp reads dwa/diagnostics' state by these values.
+using CS = veer::nav::ControllerState;
+namespace DC = K::DwaDiagnostics_Constants;
+static_assert(static_cast<uint8_t>(CS::kDriving) == DC::STATE_DRIVING &&
+              static_cast<uint8_t>(CS::kInputStop) == DC::STATE_INPUT_STOP &&
+              static_cast<uint8_t>(CS::kBlocked) == DC::STATE_BLOCKED &&
+              static_cast<uint8_t>(CS::kEvading) == DC::STATE_EVADING &&
+              static_cast<uint8_t>(CS::kTurningAtGoal) == DC::STATE_TURNING_AT_GOAL &&
+              static_cast<uint8_t>(CS::kAtGoal) == DC::STATE_AT_GOAL,
+              "veer::nav::ControllerState must match veer_msgs/DwaDiagnostics' STATE_ constants");
+
 // How far a plan's end may be from the goal (m): the planner may move a blocked goal within
 // its goal_tolerance (0.5 m).
 constexpr double kPlanGoalSlack = 1.0;
@@ -169,7 +180,7 @@ class Navigator : public veer::Component {
     diag_sub_ = n.create_subscription<K::DwaDiagnostics>(
         "dwa/diagnostics", veer::qos::default_profile(), [this](const K::DwaDiagnostics& m) {
           nav_->on_controller_cycle(
-              veer::nav::classify_controller_cycle(m.candidates(), m.admissible(), m.stop_reason()),
+              veer::nav::classify_controller_cycle(m.state(), m.stop_reason()),
               now_s());
         });
     timer_ = n.create_timer(veer::Duration::from_seconds(1.0 / rate), [this] { tick(); });

@@ -131,9 +131,11 @@ struct Rig {
   }
 
   // Plays the controller for `seconds`: one dwa/diagnostics a cycle (20 Hz) with these fields.
-  void report(double seconds, uint32_t candidates, uint32_t admissible, const std::string& why) {
+  void report(double seconds, uint8_t state, uint32_t candidates, uint32_t admissible,
+              const std::string& why) {
     for (int i = 0; i < static_cast<int>(std::lround(seconds / 0.05)); ++i) {
       veer_msgs::msg::DwaDiagnostics d;
+      d.state(state);
       d.candidates(candidates);
       d.admissible(admissible);
       d.stop_reason(why);
@@ -180,6 +182,10 @@ std::string rejection(Rig& rig, double x, double y, const std::string& frame = "
   }
   return {};
 }
+
+constexpr uint8_t kDriving = veer_msgs::msg::DwaDiagnostics_Constants::STATE_DRIVING;
+constexpr uint8_t kInputStop = veer_msgs::msg::DwaDiagnostics_Constants::STATE_INPUT_STOP;
+constexpr uint8_t kBlocked = veer_msgs::msg::DwaDiagnostics_Constants::STATE_BLOCKED;
 
 TEST(NavigatorComponent, RejectsEveryBadGoalAndSaysWhy) {
   Rig rig;
@@ -309,23 +315,23 @@ TEST(NavigatorComponent, TheStatusSaysWhyTheControllerStoppedAndASensorFaultRuns
   rig.send_goal(1.5, 1.5, "map", 0.0);
   rig.advance(0.1);
   rig.send_plan(1.5, 1.5);
-  rig.report(0.2, 861, 300, "");
+  rig.report(0.2, kDriving, 861, 300, "");
   ASSERT_EQ(rig.last().state(), C::CONTROLLING);
   EXPECT_EQ(rig.last().reason(), "following the plan");
   // The controller stops on frozen odometry; the robot stands twice progress_time (2 s).
   const std::string why = "odometry on '/odom' is frozen: its stamp has not advanced for 0.500000 s";
-  rig.report(4.0, 0, 0, why);
+  rig.report(4.0, kInputStop, 0, 0, why);
   EXPECT_EQ(rig.last().state(), C::CONTROLLING);
   EXPECT_EQ(rig.last().reason(), "controller stopped: " + why);
   EXPECT_FALSE(rig.saw(C::RECOVERING));
   EXPECT_EQ(rig.clears, 0);
   // The odometry returns: the reason goes.
-  rig.report(0.1, 861, 300, "");
+  rig.report(0.1, kDriving, 861, 300, "");
   EXPECT_EQ(rig.last().reason(), "following the plan");
   // A blocked controller is shown too, and still leads to the recoveries.
-  rig.report(0.1, 861, 0, "no admissible velocity: every arc of the window meets an obstacle");
+  rig.report(0.1, kBlocked, 861, 0, "no admissible velocity: every arc of the window meets an obstacle");
   EXPECT_EQ(rig.last().reason(), "controller: no admissible velocity: every arc of the window meets an obstacle");
-  rig.report(3.0, 861, 0, "no admissible velocity: every arc of the window meets an obstacle");
+  rig.report(3.0, kBlocked, 861, 0, "no admissible velocity: every arc of the window meets an obstacle");
   EXPECT_TRUE(rig.saw(C::RECOVERING));
   EXPECT_EQ(rig.clears, 1);
 }
@@ -336,11 +342,11 @@ TEST(NavigatorComponent, ASensorFaultLongerThanInputFaultTimeoutAbortsTheGoal) {
   rig.send_goal(1.5, 1.5, "map", 0.0);
   rig.advance(0.1);
   rig.send_plan(1.5, 1.5);
-  rig.report(0.2, 861, 300, "");
+  rig.report(0.2, kDriving, 861, 300, "");
   ASSERT_EQ(rig.last().state(), C::CONTROLLING);
-  rig.report(1.4, 0, 0, "no odometry for 0.500000 s");
+  rig.report(1.4, kInputStop, 0, 0, "no odometry for 0.500000 s");
   EXPECT_EQ(rig.last().state(), C::CONTROLLING);
-  rig.report(0.2, 0, 0, "no odometry for 0.500000 s");
+  rig.report(0.2, kInputStop, 0, 0, "no odometry for 0.500000 s");
   EXPECT_EQ(rig.last().state(), C::ABORTED);
   EXPECT_EQ(rig.last().reason(), "a sensor fault stopped the controller for 1.5 s: no odometry for 0.500000 s");
   EXPECT_EQ(rig.last().recoveries(), 0);

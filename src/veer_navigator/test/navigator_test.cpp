@@ -182,43 +182,37 @@ TEST(Navigator, AControllerWithNoAdmissibleVelocityTriggersARecovery) {
   EXPECT_NE(nav.reason().find("no admissible velocity"), std::string::npos) << nav.reason();
 }
 
-// What the DWA controller says on dwa/diagnostics, classified as the component does it.
-ControllerReport input_stop(const std::string& why) {
-  return veer::nav::classify_controller_cycle(0, 0, why);
+// What the local controller says on dwa/diagnostics, classified as the component does it.
+using veer::nav::ControllerState;
+ControllerReport report(ControllerState state, const std::string& why) {
+  return veer::nav::classify_controller_cycle(static_cast<uint8_t>(state), why);
 }
-const ControllerReport kDriving = veer::nav::classify_controller_cycle(861, 240, "");
-const ControllerReport kNoAdmissible = veer::nav::classify_controller_cycle(
-    861, 0, "no admissible velocity: every arc of the window meets an obstacle too near to stop before it");
+ControllerReport input_stop(const std::string& why) { return report(ControllerState::kInputStop, why); }
+const ControllerReport kDriving = report(ControllerState::kDriving, "");
+const ControllerReport kNoAdmissible = report(
+    ControllerState::kBlocked, "no admissible velocity: every arc of the window meets an obstacle too near to stop before it");
 
-TEST(ControllerReport, InputStopsAreToldFromBlockedOnes) {
-  // The controller's stops before its search (dwa_controller.cpp's stop()): no candidates.
-  for (const char* why : {"no odometry for 0.500000 s",
-                          "odometry on '/odom' is frozen: its stamp has not advanced for 0.500000 s",
-                          "odometry on '/odom' is stale: its stamp is more than 0.500000 s behind the clock",
-                          "no scan for 0.500000 s", "the robot's pose is stale",
-                          "no local costmap '/local_costmap'"}) {
+TEST(ControllerReport, TheStateSaysWhatTheControllerDid) {
+  for (const char* why : {"no odometry for 0.500000 s", "no scan for 0.500000 s", "the robot's pose is stale"}) {
     const auto r = input_stop(why);
     EXPECT_EQ(r.stop, ControllerStop::kInput) << why;
     EXPECT_EQ(r.reason, why);
   }
   EXPECT_EQ(kNoAdmissible.stop, ControllerStop::kBlocked);
-  EXPECT_EQ(veer::nav::classify_controller_cycle(
-                861, 0, "evading a moving obstacle predicted to meet every arc within 1.5 s").stop,
-            ControllerStop::kEvading);
-  EXPECT_EQ(veer::nav::classify_controller_cycle(
-                861, 0, "evading a moving obstacle: every arc of the window, held, braked or "
-                        "sped up, meets it or an obstacle within 4.000000 s").stop,
-            ControllerStop::kEvading);
-  EXPECT_EQ(veer::nav::classify_controller_cycle(861, 3, "evading a moving obstacle").stop,
-            ControllerStop::kOther)
-      << "with admissible arcs the controller is not evading";
-  EXPECT_EQ(veer::nav::classify_controller_cycle(
-                1, 0, "turning to the goal's heading would touch an obstacle").stop,
+  EXPECT_EQ(kNoAdmissible.reason, "no admissible velocity: every arc of the window meets an obstacle too near to stop before it");
+  EXPECT_EQ(report(ControllerState::kBlocked, "").reason, "no admissible velocity");
+  EXPECT_EQ(report(ControllerState::kEvading, "any words").stop, ControllerStop::kEvading)
+      << "the state, not the reason's text, says the controller evades";
+  EXPECT_EQ(report(ControllerState::kDriving, "evading a moving obstacle").stop, ControllerStop::kNone)
+      << "text that reads like an evasion does not make one";
+  EXPECT_EQ(report(ControllerState::kBlocked, "turning to the goal's heading would touch an obstacle").stop,
             ControllerStop::kBlocked);
   EXPECT_EQ(kDriving.stop, ControllerStop::kNone);
-  EXPECT_EQ(veer::nav::classify_controller_cycle(0, 0, "").stop, ControllerStop::kNone)
-      << "a turn in place towards the goal's heading";
-  EXPECT_EQ(veer::nav::classify_controller_cycle(861, 3, "something").stop, ControllerStop::kOther);
+  EXPECT_EQ(report(ControllerState::kTurningAtGoal, "").stop, ControllerStop::kNone);
+  EXPECT_EQ(report(ControllerState::kAtGoal, "").stop, ControllerStop::kNone);
+  const ControllerReport unknown = veer::nav::classify_controller_cycle(42, "");
+  EXPECT_EQ(unknown.stop, ControllerStop::kOther);
+  EXPECT_NE(unknown.reason.find("state 42"), std::string::npos) << unknown.reason;
 }
 
 TEST(Navigator, AControllerEvadingAMoverRunsNoRecoveryButTheProgressCheckHolds) {
@@ -228,8 +222,8 @@ TEST(Navigator, AControllerEvadingAMoverRunsNoRecoveryButTheProgressCheckHolds) 
   Navigator nav(c);
   nav.start(Goal{5.0, 0.0, std::nullopt}, 0.0);
   nav.on_plan(0.0);
-  const ControllerReport evading = veer::nav::classify_controller_cycle(
-      861, 0, "evading a moving obstacle: every arc of the window, held, braked or sped up, "
+  const ControllerReport evading = report(
+      ControllerState::kEvading, "evading a moving obstacle: every arc of the window, held, braked or sped up, "
               "meets it or an obstacle within 4.000000 s");
   // Four times the patience, waiting for a mover to pass: no recovery (a turn on the spot or
   // backing up, blind to the movers, would undo the evasion), and the reason says why.

@@ -207,8 +207,7 @@ Window dynamic_window(const DwaConfig& config, double v0, double w0);
 /// `add_zero` and the range holds it: the samples of a window's side.
 std::vector<double> window_samples(double lo, double hi, int n, bool add_zero);
 
-/// How an evasion's stop_reason begins: the navigator tells an evasion from a blocked window
-/// by it (veer_navigator/controller_report.hpp), and runs no recovery during one.
+/// How an evasion's stop_reason begins (words for people; DwaResult::evading says it).
 inline constexpr const char* kEvadingReason = "evading a moving obstacle";
 
 struct DwaResult {
@@ -220,6 +219,10 @@ struct DwaResult {
   /// Why it brakes or evades, when it does; an evasion's begins with kEvadingReason.
   std::string stop_reason;
   bool evading{false};      ///< Nothing admissible; the command gets out of a mover's way.
+  /// The space-time planner's selector level (0: clear of the grown discs, higher: less room
+  /// kept; -1: none admissible) and the chosen sequence's profile; -1 and "" from the DWA.
+  int level{-1};
+  const char* profile{""};
   /// The chosen trajectory, one pose a sim_dt (empty: the arc of (v, w), Dwa::rollout).
   std::vector<Pose2> path;
 };

@@ -1,37 +1,42 @@
 // One control cycle of the local controller as the navigator reads it: did the controller
-// stop, and why. The one place that classifies the DWA controller's dwa/diagnostics
-// (veer_msgs/DwaDiagnostics); no DDS here, the component passes the message's fields.
+// stop, and why. The one place that classifies the local controller's dwa/diagnostics
+// (veer_msgs/DwaDiagnostics) by its `state` field; no DDS here, the component passes the
+// message's fields.
 //
-// The convention, kept by veer_dwa's DwaController (src/veer_dwa/component/dwa_controller.cpp,
-// whose tests check it) without a field of its own in the message:
-//
-//   candidates > 0, admissible == 0,       kEvading: no arc keeps clear of a moving obstacle
-//     stop_reason "evading a moving ..."   and the controller drives the one that meets it
-//                                          latest: the robot is acting, not stuck, and a
+//   STATE_DRIVING, STATE_TURNING_AT_GOAL,  kNone: the controller drives
+//   STATE_AT_GOAL
+//   STATE_EVADING                          kEvading: nothing keeps clear of a moving obstacle
+//                                          and the controller drives the sequence that meets
+//                                          it latest: the robot is acting, not stuck, and a
 //                                          recovery (a turn on the spot, backing up) that
 //                                          does not see the movers would only undo it; the
 //                                          progress check still holds
-//   candidates > 0, admissible == 0        kBlocked: the window held no admissible velocity
-//                                          (stop_reason "no admissible velocity: ...", or
-//                                          "turning to the goal's heading would touch an
-//                                          obstacle"): the robot may be stuck, recoveries may
+//   STATE_BLOCKED                          kBlocked: the window held nothing admissible, or
+//                                          turning to the goal's heading would touch an
+//                                          obstacle: the robot may be stuck, recoveries may
 //                                          help
-//   candidates == 0, stop_reason not empty kInput: the controller stopped before its search,
-//                                          on an input that is missing, stale or invalid
-//                                          ("no odometry for 0.5 s", "odometry on '/odom' is
-//                                          frozen: ...", "no scan for ...", "the robot's pose
-//                                          is stale", "no local costmap ...", ...): a sensor
-//                                          fault, which moving the robot would not mend
-//   stop_reason empty                      kNone: the controller drives
-//   anything else                          kOther: a reason beside a command it chose
-//                                          among admissible ones (none such today): it drives
+//   STATE_INPUT_STOP                       kInput: the controller stopped before its search,
+//                                          on an input that is missing, stale or invalid: a
+//                                          sensor fault, which moving the robot would not mend
+//   any other value                        kOther: a state this navigator does not know (a
+//                                          newer controller): it drives on, and says so
 #pragma once
 
 #include <cstdint>
 #include <string>
-#include <string_view>
 
 namespace veer::nav {
+
+/// The values of veer_msgs/DwaDiagnostics' STATE_ constants (the component checks that they
+/// agree).
+enum class ControllerState : uint8_t {
+  kDriving = 0,
+  kInputStop = 1,
+  kBlocked = 2,
+  kEvading = 3,
+  kTurningAtGoal = 4,
+  kAtGoal = 5,
+};
 
 enum class ControllerStop { kNone, kInput, kEvading, kBlocked, kOther };
 
@@ -40,21 +45,22 @@ struct ControllerReport {
   std::string reason;  ///< the controller's stop_reason, as it said it
 };
 
-/// Classifies one dwa/diagnostics message by the convention above.
-inline ControllerReport classify_controller_cycle(uint32_t candidates, uint32_t admissible,
-                                                  const std::string& stop_reason) {
-  if (candidates > 0 && admissible == 0) {
-    // veer_dwa's kEvadingReason (veer_dwa/dwa.hpp; this package does not depend on it).
-    constexpr std::string_view kEvading = "evading a moving obstacle";
-    if (std::string_view(stop_reason).substr(0, kEvading.size()) == kEvading) {
+/// Classifies one dwa/diagnostics message by its state (the table above).
+inline ControllerReport classify_controller_cycle(uint8_t state, const std::string& stop_reason) {
+  switch (static_cast<ControllerState>(state)) {
+    case ControllerState::kDriving:
+    case ControllerState::kTurningAtGoal:
+    case ControllerState::kAtGoal:
+      return {ControllerStop::kNone, stop_reason};
+    case ControllerState::kEvading:
       return {ControllerStop::kEvading, stop_reason};
-    }
-    return {ControllerStop::kBlocked,
-            stop_reason.empty() ? std::string("no admissible velocity") : stop_reason};
+    case ControllerState::kBlocked:
+      return {ControllerStop::kBlocked, stop_reason.empty() ? std::string("no admissible velocity") : stop_reason};
+    case ControllerState::kInputStop:
+      return {ControllerStop::kInput, stop_reason.empty() ? std::string("an input is missing or stale") : stop_reason};
   }
-  if (stop_reason.empty()) return {ControllerStop::kNone, {}};
-  if (candidates == 0) return {ControllerStop::kInput, stop_reason};
-  return {ControllerStop::kOther, stop_reason};
+  return {ControllerStop::kOther, "controller state " + std::to_string(state) + " unknown to the navigator" +
+                                      (stop_reason.empty() ? std::string() : ": " + stop_reason)};
 }
 
 }  // namespace veer::nav
