@@ -7,19 +7,46 @@
 
 namespace veer::slam {
 
-PrecomputationGrids::PrecomputationGrids(const LogOddsGrid& grid, int depth)
+PrecomputationGrids::PrecomputationGrids(const LogOddsGrid& grid, int depth, double blur_sigma)
     : resolution_(grid.resolution()), origin_(grid.origin()), width_(grid.width()),
       height_(grid.height()) {
   if (depth < 1 || depth > 12) throw std::invalid_argument("PrecomputationGrids: depth must be 1..12");
+  if (!(blur_sigma >= 0.0)) throw std::invalid_argument("PrecomputationGrids: blur_sigma must be >= 0");
+  std::vector<float> p(static_cast<std::size_t>(width_) * height_, 0.0f);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      if (grid.known(x, y)) p[static_cast<std::size_t>(y) * width_ + x] = static_cast<float>(grid.probability(x, y));
+    }
+  }
+  // The blur's kernel: offsets within 2 sigma and their weights.
+  struct Tap {
+    int dx, dy;
+    float w;
+  };
+  std::vector<Tap> taps{{0, 0, 1.0f}};
+  const double sigma = blur_sigma / resolution_;  // cells
+  const int r = static_cast<int>(std::floor(2.0 * sigma));
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const double d2 = dx * dx + dy * dy;
+      if ((dx != 0 || dy != 0) && d2 <= 4.0 * sigma * sigma) {
+        taps.push_back({dx, dy, static_cast<float>(std::exp(-d2 / (2.0 * sigma * sigma)))});
+      }
+    }
+  }
   Level base;
   base.width = width_;
   base.height = height_;
   base.cells.resize(static_cast<std::size_t>(width_) * height_);
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
-      base.cells[static_cast<std::size_t>(y) * width_ + x] =
-          grid.known(x, y) ? static_cast<uint8_t>(std::lround(255.0 * grid.probability(x, y)))
-                           : uint8_t{0};
+      float best = 0.0f;
+      for (const Tap& t : taps) {
+        const int nx = x + t.dx, ny = y + t.dy;
+        if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+        best = std::max(best, t.w * p[static_cast<std::size_t>(ny) * width_ + nx]);
+      }
+      base.cells[static_cast<std::size_t>(y) * width_ + x] = static_cast<uint8_t>(std::lround(255.0f * best));
     }
   }
   levels_.push_back(std::move(base));
@@ -66,7 +93,8 @@ long PrecomputationGrids::sum(int depth, const std::vector<Eigen::Vector2i>& cel
   return total;
 }
 
-CorrelativeMatcher::CorrelativeMatcher(const LogOddsGrid& grid, int depth) : grids_(grid, depth) {}
+CorrelativeMatcher::CorrelativeMatcher(const LogOddsGrid& grid, int depth, double blur_sigma)
+    : grids_(grid, depth, blur_sigma) {}
 
 std::vector<CorrelativeMatcher::DiscreteScan> CorrelativeMatcher::discretize(
     const std::vector<Eigen::Vector2d>& points, const Pose2D& initial,

@@ -22,6 +22,7 @@ std::string GlobalSlamConfig::validate() const {
   if (optimize_every_n_nodes < 0) return "optimize_every_n_nodes must be >= 0";
   if (branch_and_bound_depth < 1 || branch_and_bound_depth > 12) return "branch_and_bound_depth must be 1..12";
   if (!(min_score > 0.0 && min_score <= 1.0)) return "min_score must be in (0, 1]";
+  if (!(blur_sigma >= 0.0)) return "blur_sigma must be >= 0";
   if (!(window_linear_min >= 0.0 && window_linear_max >= window_linear_min && window_linear_per_metre >= 0.0)) {
     return "need 0 <= window_linear_min <= window_linear_max and window_linear_per_metre >= 0";
   }
@@ -116,7 +117,8 @@ int GlobalSlam::add_node(const Pose2D& local_pose, std::vector<Eigen::Vector2d> 
 void GlobalSlam::finish_submap(int id) {
   SubmapEntry& e = submaps_.at(id);
   if (e.matcher) return;
-  e.matcher = std::make_unique<CorrelativeMatcher>(e.submap->finest(), config_.branch_and_bound_depth);
+  e.matcher = std::make_unique<CorrelativeMatcher>(e.submap->finest(), config_.branch_and_bound_depth,
+                                                   config_.blur_sigma);
   for (int n = 0; n < static_cast<int>(nodes_.size()); ++n) search(n, id);
 }
 
@@ -142,10 +144,12 @@ void GlobalSlam::search(int node_id, int submap_id) {
   // The node's pose in the submap's grid frame (the local frame the submap was built in).
   const Pose2D initial = submap.local_pose() *
                          graph_.submap_pose(submap_id).between(graph_.node_pose(node_id));
-  if (std::hypot(initial.x - submap.local_pose().x, initial.y - submap.local_pose().y) >
-      config_.max_search_distance) {
-    return;
-  }
+  // The distance from the node to the box of the cells the submap knows.
+  const LogOddsGrid& finest = submap.finest();
+  const Eigen::Vector2d box_lo = finest.origin() + finest.resolution() * finest.known_min().cast<double>();
+  const Eigen::Vector2d box_hi = finest.origin() + finest.resolution() * (finest.known_max().cast<double>() + Eigen::Vector2d::Ones());
+  const Eigen::Vector2d at(initial.x, initial.y);
+  if ((at - at.cwiseMax(box_lo).cwiseMin(box_hi)).norm() > config_.max_search_distance) return;
   const double d = travel_since_tie(node, entry);
   CorrelativeSearchWindow window;
   window.linear = std::min(config_.window_linear_max,

@@ -17,6 +17,29 @@ LogOddsGrid::LogOddsGrid(double resolution, int width, int height, const Eigen::
   stamp_.assign(n, 0);
 }
 
+LogOddsGrid::LogOddsGrid(double resolution, int width, int height, const Eigen::Vector2d& origin,
+                         std::vector<float> cells, std::vector<uint8_t> touched)
+    : LogOddsGrid(resolution, width, height, origin) {
+  if (cells.size() != cells_.size() || touched.size() != touched_.size()) {
+    throw std::invalid_argument("LogOddsGrid: cells do not match the size");
+  }
+  cells_ = std::move(cells);
+  touched_ = std::move(touched);
+  stamp_.clear();
+  stamp_.shrink_to_fit();
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      if (!touched_[index(x, y)]) continue;
+      if (known_min_.x() > known_max_.x()) {
+        known_min_ = known_max_ = {x, y};
+      } else {
+        known_min_ = known_min_.cwiseMin(Eigen::Vector2i(x, y));
+        known_max_ = known_max_.cwiseMax(Eigen::Vector2i(x, y));
+      }
+    }
+  }
+}
+
 LogOddsGrid LogOddsGrid::cropped(Eigen::Vector2i lo, Eigen::Vector2i hi) const {
   lo = lo.cwiseMax(Eigen::Vector2i(0, 0));
   hi = hi.cwiseMin(Eigen::Vector2i(width_ - 1, height_ - 1));

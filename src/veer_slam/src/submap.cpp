@@ -34,6 +34,11 @@ Submap::Submap(int id, const Pose2D& local_pose, const SubmapConfig& config)
   }
 }
 
+Submap::Submap(int id, const Pose2D& local_pose, std::vector<LogOddsGrid> levels, int num_scans)
+    : id_(id), local_pose_(local_pose), levels_(std::move(levels)), num_scans_(num_scans), finished_(true) {
+  if (levels_.empty()) throw std::invalid_argument("Submap: no levels");
+}
+
 void Submap::insert(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& hits) {
   if (finished_) throw std::logic_error("Submap::insert: submap " + std::to_string(id_) + " is finished");
   for (auto& level : levels_) level.update(sensor, hits, update_);

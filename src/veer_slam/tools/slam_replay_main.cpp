@@ -65,6 +65,8 @@ int main(int argc, char** argv) {
   app.add_option("--insert-angle", c.local.insert_angle, "Insertion turn (rad)");
   app.add_option("--max-range", c.local.laser_max_range, "Longest beam used (m)");
   app.add_option("--min-score", c.global.min_score, "Loop-closure score threshold");
+  app.add_option("--blur", c.global.blur_sigma, "Blur of the closure search's grid (m)");
+  app.add_option("--max-search-distance", c.global.max_search_distance, "Closure search only near a submap's box (m)");
   app.add_option("--loss", loss, "Loop-closure loss: none, huber, cauchy, huber_cauchy");
   app.add_option("--loss-scale", c.global.graph.loop_closure_loss_scale, "Loop-closure loss scale");
   app.add_option("--optimize-every", c.global.optimize_every_n_nodes, "Solve every N nodes");
@@ -85,6 +87,8 @@ int main(int argc, char** argv) {
   app.add_option("--window-angular-max", c.global.window_angular_max, "Largest closure search half-window (rad)");
   app.add_option("--angular-step-range", c.global.angular_step_range, "Range (m) a heading step moves by a cell");
   app.add_option("--max-time-gap", ro.max_time_gap, "Report a step in time longer than this (s)");
+  std::string save_graph;
+  app.add_option("--save-graph", save_graph, "Also write the pose graph to this file");
   app.add_flag("--quiet", quiet, "No per-line warnings");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -157,6 +161,7 @@ int main(int argc, char** argv) {
     extra["real_time_factor"] = cpu > 0.0 ? recorded / cpu : 0.0;
     extra["peak_rss_mb"] = peak_rss_mb();
     loc::write_error_json(dir + "error.json", r.error, r.scans, extra);
+    if (!save_graph.empty()) slam.global().save(save_graph);
     std::cout << "scans " << r.scans << " (skipped " << r.skipped << "), nodes " << r.nodes
               << ", submaps " << r.submaps << ", loop closures " << r.loop_closures << "/"
               << st.searches << " (outliers " << st.outliers << ", " << st.evaluations << " candidate scores), ATE RMSE " << r.error.ate_rmse_m << " m (max "

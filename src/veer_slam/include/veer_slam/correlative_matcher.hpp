@@ -19,12 +19,15 @@ namespace veer::slam {
 
 using veer::localization::Pose2D;
 
-/// The finest grid's occupancy probability (unknown cells 0) as 0..255 and its max-pooled
-/// copies at depths 1 .. depth-1.
+/// The finest grid's occupancy probability (unknown cells 0), blurred as Olson's rasterised
+/// cost table (each cell the maximum over its neighbours within 2 `blur_sigma` of p x
+/// exp(-d^2 / 2 blur_sigma^2), so that an end point a cell off a wall still scores), as
+/// 0..255, and its max-pooled copies at depths 1 .. depth-1.
 class PrecomputationGrids {
  public:
-  /// From `grid` (the submap's finest level), `depth` levels (at least 1).
-  PrecomputationGrids(const LogOddsGrid& grid, int depth);
+  /// From `grid` (the submap's finest level), `depth` levels (at least 1); `blur_sigma` in
+  /// metres, 0: no blur.
+  PrecomputationGrids(const LogOddsGrid& grid, int depth, double blur_sigma = 0.0);
 
   int depth() const { return static_cast<int>(levels_.size()); }
   double resolution() const { return resolution_; }
@@ -73,8 +76,9 @@ struct CorrelativeMatch {
 
 class CorrelativeMatcher {
  public:
-  /// Over `grid` (a finished submap's finest level), with `depth` precomputed levels.
-  CorrelativeMatcher(const LogOddsGrid& grid, int depth);
+  /// Over `grid` (a finished submap's finest level), with `depth` precomputed levels and the
+  /// base level blurred by `blur_sigma` (m).
+  CorrelativeMatcher(const LogOddsGrid& grid, int depth, double blur_sigma = 0.0);
 
   /// The branch-and-bound search of `window` around `initial` for `points` (end points in the
   /// laser frame): the best pose with a score of at least `min_score`, or nullopt.

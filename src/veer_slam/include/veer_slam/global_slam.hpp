@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "veer_localization/occupancy_map.hpp"
@@ -25,6 +26,7 @@ struct GlobalSlamConfig {
   int optimize_every_n_nodes{10};     ///< Solve after this many new nodes (0: only when asked).
   int branch_and_bound_depth{7};      ///< Precomputed levels: candidate sets up to 2^(d-1) cells.
   double min_score{0.60};             ///< A closure needs this mean probability of its points.
+  double blur_sigma{0.05};            ///< Blur of the search's base grid (m), 0: none.
   double window_linear_min{1.0};      ///< Search half-window (m) right after a tie ...
   double window_linear_per_metre{0.05};  ///< ... growing this much a metre travelled ...
   double window_linear_max{5.0};      ///< ... up to this (m).
@@ -32,7 +34,7 @@ struct GlobalSlamConfig {
   double window_angular_per_metre{0.004};  ///< ... (rad a metre) ...
   double window_angular_max{0.5};     ///< ... (rad).
   double angular_step_range{10.0};    ///< The search's heading step moves a point this far by a cell (m).
-  double max_search_distance{15.0};   ///< Only submaps whose anchor is this close to the node (m).
+  double max_search_distance{2.0};    ///< Only submaps whose known box is this close to the node (m).
   int search_every_n_nodes{3};        ///< Only nodes 0, n, 2n, ... are searched for closures.
   int submap_gap{2};                  ///< A node is not searched against the submap it is in
                                       ///< nor the `submap_gap` submaps just before it.
@@ -93,6 +95,16 @@ class GlobalSlam {
   /// Global poses of every submap (`submap_pose(i)` as a vector).
   std::vector<Pose2D> submap_poses() const;
   const GlobalSlamStats& stats() const { return stats_; }
+
+  /// Writes the graph (submaps with their grids, nodes with their scans, constraints) to
+  /// `path`: a line `veer_pose_graph 1`, then binary data in the host's byte order. An active
+  /// submap is written cropped to its known cells. Throws std::runtime_error naming `path`.
+  void save(const std::string& path) const;
+  /// Reads a graph that save() wrote; every submap comes back finished (searchable). Throws
+  /// std::runtime_error naming `path` and the reason: not a pose graph, another version,
+  /// truncated, or inconsistent.
+  static std::unique_ptr<GlobalSlam> load(const std::string& path, const GlobalSlamConfig& config);
+  static constexpr int kFileVersion = 1;
   const GlobalSlamConfig& config() const { return config_; }
   std::size_t memory_bytes() const;
 

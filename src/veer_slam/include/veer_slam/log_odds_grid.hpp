@@ -23,7 +23,14 @@ class LogOddsGrid {
   /// (map frame), every cell unknown (log-odds 0).
   LogOddsGrid(double resolution, int width, int height, const Eigen::Vector2d& origin);
 
+  /// A grid with the given cells (log-odds) and touched flags, row y = 0 first (a loaded map);
+  /// throws std::invalid_argument when the sizes do not match.
+  LogOddsGrid(double resolution, int width, int height, const Eigen::Vector2d& origin,
+              std::vector<float> cells, std::vector<uint8_t> touched);
+
   double resolution() const { return resolution_; }
+  const std::vector<float>& cells() const { return cells_; }
+  const std::vector<uint8_t>& touched() const { return touched_; }
   int width() const { return width_; }
   int height() const { return height_; }
   const Eigen::Vector2d& origin() const { return origin_; }

@@ -28,6 +28,8 @@ class Submap {
  public:
   /// An empty submap with index `id` anchored at `local_pose`.
   Submap(int id, const Pose2D& local_pose, const SubmapConfig& config);
+  /// A finished submap from its `levels` (finest first; a loaded pose graph).
+  Submap(int id, const Pose2D& local_pose, std::vector<LogOddsGrid> levels, int num_scans);
   Submap(const Submap&) = delete;
   Submap& operator=(const Submap&) = delete;
 
