@@ -42,6 +42,18 @@ set_target_properties(veer_slam_replay PROPERTIES INSTALL_RPATH "$ORIGIN/.."
   INSTALL_RPATH_USE_LINK_PATH TRUE)
 install(TARGETS veer_slam_replay RUNTIME DESTINATION lib/veer_slam)
 
+# The benchmark (`veer bench slam`), built only when Google Benchmark is found.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(veer_slam_bench bench/slam_bench.cpp)
+  target_link_libraries(veer_slam_bench PRIVATE veer_slam benchmark::benchmark)
+  target_compile_definitions(veer_slam_bench PRIVATE
+    VEER_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../../shared/data")
+  set_target_properties(veer_slam_bench PROPERTIES INSTALL_RPATH "$ORIGIN/../lib"
+    INSTALL_RPATH_USE_LINK_PATH TRUE)
+  install(TARGETS veer_slam_bench RUNTIME DESTINATION bin)
+endif()
+
 # The component: topics, parameters, tf.
 find_package(veer_runtime REQUIRED)
 find_package(veer_interfaces REQUIRED)

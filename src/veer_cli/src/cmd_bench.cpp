@@ -42,6 +42,8 @@ void add_bench_commands(CLI::App& root, int& rc) {
               "(Google Benchmark)."},
       {"planner", "Planner on MovingAI maps: MAP.map SCEN.scen [--planner NAME|all] "
                   "[--time-limit S] [--queries N] --out FILE.json."},
+      {"slam", "SLAM on CARMEN logs [LOG...]: local matching's scans per second, the loop-closure "
+               "search (branch and bound vs brute force), one pose-graph solve (Google Benchmark)."},
   };
   for (const auto& [name, help] : programs) {
     auto* sub = bench->add_subcommand(name, help + " Extra arguments go to the program.");

@@ -58,7 +58,7 @@ class Slam : public veer::Component {
     c.max_correction_rad = p.declare<double>("max_correction_angle", 0.6, "... or turned more (rad).", FloatingPointRange{0.0, 6.3});
     c.max_odom_step_m = p.declare<double>("max_odom_step", 2.0, "An odometry step between scans past this is a jump (m).", FloatingPointRange{0.0, 1000.0});
     c.max_odom_step_rad = p.declare<double>("max_odom_step_angle", 1.5, "... or turning past this (rad).", FloatingPointRange{0.0, 6.3});
-    loop_closure_ = p.declare<bool>("loop_closure", true, "Search nodes against finished submaps and optimise the pose graph.");
+    g.loop_closure = p.declare<bool>("loop_closure", true, "Search nodes against finished submaps for loop closures.");
     g.min_score = p.declare<double>("loop_closure_min_score", g.min_score, "A closure needs this mean occupancy probability of its end points.", FloatingPointRange{0.01, 1.0});
     g.optimize_every_n_nodes = static_cast<int>(p.declare<int64_t>("optimize_every_n_nodes", g.optimize_every_n_nodes, "Solve the pose graph after this many new nodes.", IntegerRange{1, 100000}));
     g.search_every_n_nodes = static_cast<int>(p.declare<int64_t>("loop_closure_every_n_nodes", g.search_every_n_nodes, "Only every n-th node is searched for closures.", IntegerRange{1, 100000}));
@@ -185,7 +185,7 @@ class Slam : public veer::Component {
       for (Job& job : jobs) {
         if (job.new_submap) global_->add_submap(job.new_submap);
         if (job.has_node) global_->add_node(job.local_pose, std::move(job.points), job.submaps);
-        if (job.finished_submap >= 0 && loop_closure_) global_->finish_submap(job.finished_submap);
+        if (job.finished_submap >= 0) global_->finish_submap(job.finished_submap);
       }
       const std::size_t optimizations = global_->stats().optimizations;
       std::lock_guard<std::mutex> lock(result_mutex_);
@@ -225,7 +225,7 @@ class Slam : public veer::Component {
   std::unique_ptr<veer::slam::LocalSlam> local_;       // the callback's
   std::unique_ptr<veer::slam::GlobalSlam> global_;     // the worker's
   std::vector<std::shared_ptr<const veer::slam::Submap>> submaps_;  // every submap, by id
-  bool loop_closure_{true}, use_odometry_{true}, started_{false}, map_dirty_{false};
+  bool use_odometry_{true}, started_{false}, map_dirty_{false};
   std::string map_frame_, odom_frame_, base_frame_;
   veer::Duration tolerance_{};
   Pose2D map_from_odom_{};

@@ -116,7 +116,7 @@ int GlobalSlam::add_node(const Pose2D& local_pose, std::vector<Eigen::Vector2d> 
 
 void GlobalSlam::finish_submap(int id) {
   SubmapEntry& e = submaps_.at(id);
-  if (e.matcher) return;
+  if (e.matcher || !config_.loop_closure) return;
   e.matcher = std::make_unique<CorrelativeMatcher>(e.submap->finest(), config_.branch_and_bound_depth,
                                                    config_.blur_sigma);
   for (int n = 0; n < static_cast<int>(nodes_.size()); ++n) search(n, id);

@@ -30,9 +30,7 @@ TEST(GraphSlamReplay, IntelLoopClosureBringsAteUnderTheBound) {
 
   // The same local SLAM without closures drifts: the graph is what brings the error down.
   GraphSlamConfig open;
-  open.global.min_score = 1.0;
-  open.global.window_linear_min = open.global.window_linear_max = 0.0;
-  open.global.window_angular_min = open.global.window_angular_max = 0.0;
+  open.global.loop_closure = false;
   GraphSlam local_only(open);
   const SlamReplayResult o = replay_graph_slam(log, local_only);
   EXPECT_EQ(o.loop_closures, 0u);

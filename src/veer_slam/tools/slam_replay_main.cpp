@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <ctime>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     c.global.graph.loop_closure_loss = veer::slam::parse_robust_loss(loss);
-    if (no_loop_closure) c.global.min_score = 1.0;
+    c.global.loop_closure = !no_loop_closure;
     if (const std::string bad = c.validate(); !bad.empty()) throw std::invalid_argument(bad);
     loc::CarmenOptions co;
     co.stop_on_error = stop_on_error;
@@ -158,7 +159,8 @@ int main(int argc, char** argv) {
     extra["search_seconds"] = st.search_seconds;
     extra["optimize_seconds"] = st.optimize_seconds;
     extra["recorded_seconds"] = recorded;
-    extra["real_time_factor"] = cpu > 0.0 ? recorded / cpu : 0.0;
+    extra["real_time_factor"] = recorded > 0.0 && cpu > 0.0 ? nlohmann::json(recorded / cpu) : nlohmann::json();
+    extra["scans_per_second"] = static_cast<double>(r.scans) / std::max(cpu, 1e-9);
     extra["peak_rss_mb"] = peak_rss_mb();
     loc::write_error_json(dir + "error.json", r.error, r.scans, extra);
     if (!save_graph.empty()) slam.global().save(save_graph);
@@ -167,8 +169,14 @@ int main(int argc, char** argv) {
               << st.searches << " (outliers " << st.outliers << ", " << st.evaluations << " candidate scores), ATE RMSE " << r.error.ate_rmse_m << " m (max "
               << r.error.ate_max_m << "), RPE " << r.error.rpe_trans_m << " m / "
               << r.error.rpe_rot_rad << " rad; CPU " << cpu << " s (search " << st.search_seconds
-              << ", optimise " << st.optimize_seconds << "), real-time factor "
-              << (cpu > 0.0 ? recorded / cpu : 0.0) << ", peak RSS " << peak_rss_mb()
+              << ", optimise " << st.optimize_seconds << "), "
+              << static_cast<double>(r.scans) / std::max(cpu, 1e-9) << " scans/s, real-time factor ";
+    if (recorded > 0.0 && cpu > 0.0) {
+      std::cout << recorded / cpu;
+    } else {
+      std::cout << "n/a (the timestamps give no recording time)";
+    }
+    std::cout << ", peak RSS " << peak_rss_mb()
               << " MB; wrote " << out_dir << "\n";
   } catch (const std::exception& e) {
     std::cerr << "veer_slam_replay: " << e.what() << "\n";

@@ -23,6 +23,7 @@ namespace veer::slam {
 
 struct GlobalSlamConfig {
   PoseGraphConfig graph{};
+  bool loop_closure{true};            ///< False: no closure search (local SLAM's constraints only).
   int optimize_every_n_nodes{10};     ///< Solve after this many new nodes (0: only when asked).
   int branch_and_bound_depth{7};      ///< Precomputed levels: candidate sets up to 2^(d-1) cells.
   double min_score{0.60};             ///< A closure needs this mean probability of its points.
@@ -90,6 +91,8 @@ class GlobalSlam {
   const PoseGraph& graph() const { return graph_; }
   std::size_t num_nodes() const { return nodes_.size(); }
   const Pose2D& node_local_pose(int i) const { return nodes_.at(i).local_pose; }
+  /// Node `i`'s scan end points (laser frame).
+  const std::vector<Eigen::Vector2d>& node_points(int i) const { return nodes_.at(i).points; }
   /// Every submap with its global pose, in id order.
   std::vector<std::pair<std::shared_ptr<const Submap>, Pose2D>> submaps() const;
   /// Global poses of every submap (`submap_pose(i)` as a vector).
