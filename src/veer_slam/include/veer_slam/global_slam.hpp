@@ -36,8 +36,8 @@ struct GlobalSlamConfig {
   double window_angular_max{0.5};     ///< ... (rad).
   double angular_step_range{10.0};    ///< The search's heading step moves a point this far by a cell (m).
   double max_search_distance{2.0};    ///< Only submaps whose known box is this close to the node (m).
-  int search_every_n_nodes{3};        ///< Only nodes 0, n, 2n, ... are searched for closures.
-  int submap_gap{2};                  ///< A node is not searched against the submap it is in
+  int search_every_n_nodes{1};        ///< Only nodes 0, n, 2n, ... are searched for closures.
+  int submap_gap{0};                  ///< A node is not searched against the submaps it is in
                                       ///< nor the `submap_gap` submaps just before it.
   int refine_iterations{30};          ///< Gauss-Newton steps a level in refining a closure.
   double max_refine_shift{0.1};       ///< Refinement moving the match further is not trusted (m).
