@@ -382,7 +382,10 @@ DwaResult SpaceTimePlanner::compute(const Pose2& pose, double v0, double w0,
   // the nominal ones though braking would not be safe (driving on is the way out).
   for (int level = 0; level < 3; ++level) {
     res.admissible = admissible_at(level);
-    if (res.admissible > 0) break;
+    if (res.admissible > 0) {
+      res.level = level;
+      break;
+    }
   }
 
   // The critics' raw terms, and their largest values over the admissible sequences.
@@ -425,6 +428,7 @@ DwaResult SpaceTimePlanner::compute(const Pose2& pose, double v0, double w0,
     res.best.dist = r.clearance;
     res.best.mover_collision_time = r.contact_time;
     res.best.end = r.end;
+    res.profile = profile_name(q.profile);
     res.path = trajectory(pose, v0, w0, q);
   };
   if (best >= 0) {

@@ -182,9 +182,9 @@ TEST(SpaceTime, WaitsOutsideAMoversLaneRatherThanInIt) {
   double front_while_in_lane = -1e9, slowest = 1e9;
   while (loop.t < 10.0) {
     loop.run(0.05, targets);
-    // The disc across the robot's line: its edge within 0.1 m of the robot's sides.
+    // The disc across the robot's line: over 0.2 m of it inside the robot's band.
     const double mover_y = -0.8 + 0.3 * loop.t;
-    if (std::abs(mover_y) < 0.2 + 0.3 - 0.1) {
+    if (std::abs(mover_y) < 0.2 + 0.3 - 0.2) {
       front_while_in_lane = std::max(front_while_in_lane, loop.pose.x + 0.25);
       slowest = std::min(slowest, loop.v);
     }

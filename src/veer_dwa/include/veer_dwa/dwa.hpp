@@ -84,7 +84,7 @@ struct DwaConfig {
   int second_v_samples{5};    ///< targets after the commit time: samples of v in [min(min_v, 0), max_v]
   int second_w_samples{9};    ///< and of w in [-max_w, max_w]
   /// m: the uncertainty that moving_growth adds to a mover's disc stops growing here.
-  double moving_growth_cap{0.3};
+  double moving_growth_cap{0.15};
   /// m: the room the space-time planner keeps from every mover when it can (added to the
   /// grown discs, not the nominal ones): a laser does not see what is nearer than its
   /// range_min, and a mover that near is tracked badly.
@@ -98,7 +98,7 @@ struct DwaConfig {
   double moving_safety_time{1.5};
   double moving_margin{0.05};  ///< m, added to every mover's radius in the checks
   /// m/s: and this times the prediction's time ahead (its velocity's uncertainty).
-  double moving_growth{0.1};
+  double moving_growth{0.05};
   /// m, added to every disc of the footprint's cover, in every check: the distance field
   /// measures between cell centres, so an obstacle's edge and the robot's own point each lie
   /// up to half a cell's diagonal from what it measures (a robot turning on the spot beside a
