@@ -21,6 +21,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 std::string GlobalSlamConfig::validate() const {
   if (optimize_every_n_nodes < 0) return "optimize_every_n_nodes must be >= 0";
   if (branch_and_bound_depth < 1 || branch_and_bound_depth > 12) return "branch_and_bound_depth must be 1..12";
+  if (max_cached_matchers < 1) return "max_cached_matchers must be positive";
   if (!(min_score > 0.0 && min_score <= 1.0)) return "min_score must be in (0, 1]";
   if (!(blur_sigma >= 0.0)) return "blur_sigma must be >= 0";
   if (!(window_linear_min >= 0.0 && window_linear_max >= window_linear_min && window_linear_per_metre >= 0.0)) {
@@ -105,7 +106,7 @@ int GlobalSlam::add_node(const Pose2D& local_pose, std::vector<Eigen::Vector2d> 
   }
   nodes_.push_back(std::move(n));
   for (int s = 0; s < static_cast<int>(submaps_.size()); ++s) {
-    if (submaps_[s].matcher) search(id, s);
+    if (submaps_[s].searchable) search(id, s);
   }
   ++nodes_since_optimization_;
   if (config_.optimize_every_n_nodes > 0 && nodes_since_optimization_ >= config_.optimize_every_n_nodes) {
@@ -116,10 +117,26 @@ int GlobalSlam::add_node(const Pose2D& local_pose, std::vector<Eigen::Vector2d> 
 
 void GlobalSlam::finish_submap(int id) {
   SubmapEntry& e = submaps_.at(id);
-  if (e.matcher || !config_.loop_closure) return;
-  e.matcher = std::make_unique<CorrelativeMatcher>(e.submap->finest(), config_.branch_and_bound_depth,
-                                                   config_.blur_sigma);
+  if (e.searchable || !config_.loop_closure) return;
+  e.searchable = true;
   for (int n = 0; n < static_cast<int>(nodes_.size()); ++n) search(n, id);
+}
+
+const CorrelativeMatcher& GlobalSlam::matcher(int submap) {
+  SubmapEntry& e = submaps_[submap];
+  const auto it = std::find(matcher_cache_.begin(), matcher_cache_.end(), submap);
+  if (it != matcher_cache_.end()) {
+    matcher_cache_.erase(it);
+  } else {
+    e.matcher = std::make_shared<const CorrelativeMatcher>(e.submap->finest(), config_.branch_and_bound_depth,
+                                                           config_.blur_sigma);
+    if (static_cast<int>(matcher_cache_.size()) >= config_.max_cached_matchers) {
+      submaps_[matcher_cache_.front()].matcher.reset();
+      matcher_cache_.erase(matcher_cache_.begin());
+    }
+  }
+  matcher_cache_.push_back(submap);
+  return *e.matcher;
 }
 
 double GlobalSlam::travel_since_tie(const Node& node, const SubmapEntry& submap) const {
@@ -160,7 +177,7 @@ void GlobalSlam::search(int node_id, int submap_id) {
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t evaluations = 0;
   const std::optional<CorrelativeMatch> match =
-      entry.matcher->match(node.points, initial, window, config_.min_score, &evaluations);
+      matcher(submap_id).match(node.points, initial, window, config_.min_score, &evaluations);
   ++stats_.searches;
   stats_.evaluations += evaluations;
   if (!match) {

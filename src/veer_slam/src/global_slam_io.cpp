@@ -187,7 +187,7 @@ std::unique_ptr<GlobalSlam> GlobalSlam::load(const std::string& path, const Glob
     std::vector<LogOddsGrid> grids;
     for (uint32_t l = 0; l < levels; ++l) grids.push_back(read_grid(r));
     e.submap = std::make_shared<const Submap>(id, local, std::move(grids), scans);
-    e.matcher = std::make_unique<CorrelativeMatcher>(e.submap->finest(), config.branch_and_bound_depth, config.blur_sigma);
+    e.searchable = config.loop_closure;
     slam->graph_.add_submap(global);
     slam->submaps_.push_back(std::move(e));
   }

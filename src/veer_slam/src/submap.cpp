@@ -47,6 +47,8 @@ void Submap::insert(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vect
 
 void Submap::finish() {
   if (finished_) return;
+  // Global SLAM refines closures on the two finest levels; the coarser ones served matching.
+  if (levels_.size() > 2) levels_.erase(levels_.begin() + 2, levels_.end());
   for (auto& level : levels_) level = level.cropped(level.known_min(), level.known_max());
   finished_ = true;
 }

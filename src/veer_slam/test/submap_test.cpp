@@ -40,6 +40,7 @@ TEST(Submap, FinishCropsToTheKnownCellsAndFreezes) {
   const std::size_t bytes_before = submap.memory_bytes();
   submap.finish();
   EXPECT_TRUE(submap.finished());
+  EXPECT_EQ(submap.levels().size(), 2u);  // the two finest, what closures are refined on
   // The room is 8 m x 6 m: the finest level now covers about that, not 40 m x 40 m.
   EXPECT_LT(submap.finest().width(), 8.5 / 0.05);
   EXPECT_LT(submap.finest().height(), 6.5 / 0.05);

@@ -116,6 +116,7 @@ int main(int argc, char** argv) {
     const double cpu0 = cpu_seconds();
     const auto r = veer::slam::replay_graph_slam(log, slam, ro);
     const double cpu = cpu_seconds() - cpu0;
+    const double slam_rss_mb = peak_rss_mb();  // before the map and its picture are made
     const double recorded = recorded_seconds(r.timestamps, ro.max_time_gap);
     std::filesystem::create_directories(out_dir);
     const std::string dir = out_dir + "/";
@@ -162,6 +163,7 @@ int main(int argc, char** argv) {
     extra["real_time_factor"] = recorded > 0.0 && cpu > 0.0 ? nlohmann::json(recorded / cpu) : nlohmann::json();
     extra["scans_per_second"] = static_cast<double>(r.scans) / std::max(cpu, 1e-9);
     extra["peak_rss_mb"] = peak_rss_mb();
+    extra["peak_rss_mb_slam"] = slam_rss_mb;
     loc::write_error_json(dir + "error.json", r.error, r.scans, extra);
     if (!save_graph.empty()) slam.global().save(save_graph);
     std::cout << "scans " << r.scans << " (skipped " << r.skipped << "), nodes " << r.nodes
@@ -176,8 +178,7 @@ int main(int argc, char** argv) {
     } else {
       std::cout << "n/a (the timestamps give no recording time)";
     }
-    std::cout << ", peak RSS " << peak_rss_mb()
-              << " MB; wrote " << out_dir << "\n";
+    std::cout << ", peak RSS " << slam_rss_mb << " MB in SLAM, " << peak_rss_mb() << " MB with the map written; wrote " << out_dir << "\n";
   } catch (const std::exception& e) {
     std::cerr << "veer_slam_replay: " << e.what() << "\n";
     return 1;

@@ -26,6 +26,7 @@ struct GlobalSlamConfig {
   bool loop_closure{true};            ///< False: no closure search (local SLAM's constraints only).
   int optimize_every_n_nodes{10};     ///< Solve after this many new nodes (0: only when asked).
   int branch_and_bound_depth{7};      ///< Precomputed levels: candidate sets up to 2^(d-1) cells.
+  int max_cached_matchers{64};        ///< Submaps whose search grids are kept (rebuilt when needed).
   double min_score{0.60};             ///< A closure needs this mean probability of its points.
   double blur_sigma{0.05};            ///< Blur of the search's base grid (m), 0: none.
   double window_linear_min{1.0};      ///< Search half-window (m) right after a tie ...
@@ -78,8 +79,8 @@ class GlobalSlam {
   /// `submaps`; returns its index. Searches it against the finished submaps; may optimise.
   int add_node(const Pose2D& local_pose, std::vector<Eigen::Vector2d> points,
                const std::vector<int>& submaps);
-  /// Submap `id` is finished (its grids no longer change): precomputes its matcher and
-  /// searches the earlier nodes against it.
+  /// Submap `id` is finished (its grids no longer change): it becomes searchable and the
+  /// earlier nodes are searched against it.
   void finish_submap(int id);
   /// Solves the graph now.
   void optimize();
@@ -120,11 +121,15 @@ class GlobalSlam {
   };
   struct SubmapEntry {
     std::shared_ptr<const Submap> submap;
-    std::unique_ptr<CorrelativeMatcher> matcher;  // once finished
+    bool searchable{false};                       // finished, and loop closure on
+    std::shared_ptr<const CorrelativeMatcher> matcher;  // when in the cache
     double first_travel{-1.0}, last_travel{-1.0};  // travel of the nodes inserted into it
     std::vector<double> tie_travel;                // travel of nodes tied to it by closures
   };
   void search(int node, int submap);
+  // The submap's matcher, built if it is not among the `max_cached_matchers` most recently
+  // used ones (the least recently used is dropped).
+  const CorrelativeMatcher& matcher(int submap);
   double travel_since_tie(const Node& node, const SubmapEntry& submap) const;
 
   GlobalSlamConfig config_;
@@ -132,6 +137,7 @@ class GlobalSlam {
   std::vector<Node> nodes_;
   std::vector<SubmapEntry> submaps_;
   int nodes_since_optimization_{0};
+  std::vector<int> matcher_cache_;  // submaps with a matcher, least recently used first
   GlobalSlamStats stats_;
 };
 

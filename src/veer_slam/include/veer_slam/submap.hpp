@@ -1,7 +1,7 @@
 // A submap: a multi-resolution log-odds map built from a fixed number of range scans, in the
 // local SLAM frame, anchored at `local_pose` (the pose of its first scan). While active it
-// is a fixed-size grid centred on that pose; once finished it is cropped to the cells its
-// scans touched and never changes again.
+// is a fixed-size grid centred on that pose; once finished it keeps its two finest levels,
+// cropped to the cells its scans touched, and never changes again.
 #pragma once
 
 #include <Eigen/Core>
@@ -42,7 +42,7 @@ class Submap {
   /// the local SLAM frame. Precondition: not finished.
   void insert(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& hits);
 
-  /// Crops every level to its known cells and freezes the submap.
+  /// Keeps the two finest levels, crops them to their known cells and freezes the submap.
   void finish();
 
   const std::vector<LogOddsGrid>& levels() const { return levels_; }
