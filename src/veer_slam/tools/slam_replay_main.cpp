@@ -13,6 +13,7 @@
 
 #include "veer_localization/map_io.hpp"
 #include "veer_localization/replay_output.hpp"
+#include "veer_slam/relation_error.hpp"
 #include "veer_slam/slam_replay.hpp"
 
 namespace loc = veer::localization;
@@ -88,7 +89,10 @@ int main(int argc, char** argv) {
   app.add_option("--window-angular-max", c.global.window_angular_max, "Largest closure search half-window (rad)");
   app.add_option("--angular-step-range", c.global.angular_step_range, "Range (m) a heading step moves by a cell");
   app.add_option("--max-time-gap", ro.max_time_gap, "Report a step in time longer than this (s)");
-  std::string save_graph;
+  std::string save_graph, relations_path;
+  app.add_option("--relations", relations_path,
+                 "Relations file of the SLAM benchmark (t1 t2 x y z roll pitch yaw) for the "
+                 "relation metric; without it the relations are consecutive scans' corrected poses");
   app.add_option("--save-graph", save_graph, "Also write the pose graph to this file");
   app.add_flag("--quiet", quiet, "No per-line warnings");
   CLI11_PARSE(app, argc, argv);
@@ -142,7 +146,22 @@ int main(int argc, char** argv) {
       std::cerr << "closure residuals <2cm " << bins[0] << " <5cm " << bins[1] << " <10cm " << bins[2]
                 << " <30cm " << bins[3] << " <1m " << bins[4] << " more " << bins[5] << "\n";
     }
+    std::size_t unmatched = 0;
+    const std::vector<veer::slam::Relation> relations =
+        relations_path.empty() ? veer::slam::relations_from_reference(r.reference)
+                               : veer::slam::read_relations(relations_path, r.timestamps, 1e-3, &unmatched);
+    const veer::slam::RelationError re = veer::slam::relation_error(r.estimate, relations);
+    if (unmatched > 0) {
+      std::cerr << relations_path << ": " << unmatched << " relations match no scan's timestamp: not used\n";
+    }
     nlohmann::json extra;
+    extra["relations"] = {{"source", relations_path.empty() ? "consecutive scans' corrected poses" : relations_path},
+                          {"count", re.relations},
+                          {"unmatched", unmatched},
+                          {"translation_mean_m", re.translation_mean_m},
+                          {"translation_std_m", re.translation_std_m},
+                          {"rotation_mean_rad", re.rotation_mean_rad},
+                          {"rotation_std_rad", re.rotation_std_rad}};
     extra["log"] = std::filesystem::path(log_path).filename().string();
     extra["matched"] = r.matched;
     extra["nodes"] = r.nodes;
@@ -170,7 +189,9 @@ int main(int argc, char** argv) {
               << ", submaps " << r.submaps << ", loop closures " << r.loop_closures << "/"
               << st.searches << " (outliers " << st.outliers << ", " << st.evaluations << " candidate scores), ATE RMSE " << r.error.ate_rmse_m << " m (max "
               << r.error.ate_max_m << "), RPE " << r.error.rpe_trans_m << " m / "
-              << r.error.rpe_rot_rad << " rad; CPU " << cpu << " s (search " << st.search_seconds
+              << r.error.rpe_rot_rad << " rad, relations (" << re.relations << ") "
+              << re.translation_mean_m << " +- " << re.translation_std_m << " m, "
+              << re.rotation_mean_rad << " +- " << re.rotation_std_rad << " rad; CPU " << cpu << " s (search " << st.search_seconds
               << ", optimise " << st.optimize_seconds << "), "
               << static_cast<double>(r.scans) / std::max(cpu, 1e-9) << " scans/s, real-time factor ";
     if (recorded > 0.0 && cpu > 0.0) {
