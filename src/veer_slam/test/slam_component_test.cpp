@@ -1,5 +1,6 @@
 // The Slam component over real DDS on loopback: scans and tf in, /map (latched) and
-// map -> odom out; a drift of odometry is taken up by map -> odom.
+// map -> odom out; a drift of odometry is taken up by map -> odom. Small submaps, so that
+// submaps finish and global SLAM searches and optimises in its thread while scans arrive.
 #include <gtest/gtest.h>
 
 #include <mutex>
@@ -40,7 +41,9 @@ TEST(SlamComponent, PublishesMapAndMapToOdom) {
   veer::ComponentOptions o;
   o.context = ctx;
   o.node = veer::testing::node_options("slam");
-  o.node.parameter_overrides = veer::parse_command_line_overrides({"map_publish_period:=0.2"});
+  o.node.parameter_overrides = veer::parse_command_line_overrides(
+      {"map_publish_period:=0.2", "map_update_distance_thresh:=0.05", "scans_per_submap:=4",
+       "optimize_every_n_nodes:=4"});
   auto slam = (*factory)(o);
   veer::testing::Spinner spin(*ctx);
 
