@@ -36,7 +36,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/veer_slamConfig.cmake DESTINATION shar
 
 # The replay program (`veer slam replay` runs it), in lib/veer_slam/.
 add_executable(veer_slam_replay tools/slam_replay_main.cpp)
-target_link_libraries(veer_slam_replay PRIVATE veer_slam CLI11::CLI11)
+find_package(ZLIB REQUIRED)
+target_link_libraries(veer_slam_replay PRIVATE veer_slam CLI11::CLI11 ZLIB::ZLIB)
 # It finds libveer_slam.so in ../, and veer_localization where it was linked from.
 set_target_properties(veer_slam_replay PROPERTIES INSTALL_RPATH "$ORIGIN/.."
   INSTALL_RPATH_USE_LINK_PATH TRUE)

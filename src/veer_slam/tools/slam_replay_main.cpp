@@ -3,12 +3,13 @@
 // map.yaml, DIR/map.png and DIR/error.json (errors, counts, CPU time, real-time factor,
 // peak RSS).
 #include <sys/resource.h>
+#include <zlib.h>
 
 #include <CLI/CLI.hpp>
-#include <cstdlib>
 #include <ctime>
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "veer_localization/map_io.hpp"
@@ -30,6 +31,30 @@ double peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// For a gzip file: an empty string, or why the stream does not end as a gzip stream must (a
+// truncated or corrupt file: the reader stops at the cut without saying so).
+std::string gzip_problem(const std::string& path) {
+  std::ifstream probe(path, std::ios::binary);
+  unsigned char magic[2] = {0, 0};
+  probe.read(reinterpret_cast<char*>(magic), 2);
+  if (magic[0] != 0x1f || magic[1] != 0x8b) return "";
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (f == nullptr) return "cannot open";
+  char buf[1 << 16];
+  while (gzread(f, buf, sizeof buf) > 0) {
+  }
+  int err = Z_OK;
+  const char* msg = gzerror(f, &err);
+  std::string out;
+  if (err == Z_BUF_ERROR) {
+    out = "the gzip stream is truncated";
+  } else if (err != Z_OK && err != Z_STREAM_END) {
+    out = std::string("the gzip stream is corrupt (") + (msg != nullptr ? msg : "?") + ")";
+  }
+  gzclose(f);
+  return out;
 }
 
 // The time the log took to record: the sum of its forward steps no longer than `max_gap`
@@ -106,6 +131,10 @@ int main(int argc, char** argv) {
     for (const auto& i : log.issues) {
       if (!quiet) std::cerr << log_path << ":" << i.line << ": " << i.message << "\n";
     }
+    if (const std::string bad = gzip_problem(log_path); !bad.empty()) {
+      std::cerr << log_path << ": " << bad << " after line " << (log.scans.empty() ? 0 : log.scans.back().line)
+                << " (the last FLASER read): the replay uses what was read\n";
+    }
     if (log.scans.empty()) throw std::invalid_argument(log_path + ": no FLASER scans in the log");
     if (log.flaser_odometry_is_reference) {
       std::cerr << log_path << ": the FLASER odom fields equal the corrected poses; odometry is "
@@ -134,18 +163,6 @@ int main(int argc, char** argv) {
     for (const auto& p : r.reference) reference_in_map.push_back(estimate_from_reference * p);
     loc::write_png(loc::render_map(map, r.estimate, reference_in_map), dir + "map.png");
     const auto& st = slam.global().stats();
-    if (std::getenv("VEER_SLAM_DEBUG") != nullptr) {
-      const auto& g = slam.global().graph();
-      int bins[6] = {0, 0, 0, 0, 0, 0};
-      for (const auto& k : g.constraints()) {
-        if (k.kind != veer::slam::PoseConstraint::Kind::kLoopClosure || !k.active) continue;
-        const loc::Pose2D pred = g.submap_pose(k.from).between(g.node_pose(k.to));
-        const double e = k.relative.between(pred).norm();
-        bins[e < 0.02 ? 0 : e < 0.05 ? 1 : e < 0.1 ? 2 : e < 0.3 ? 3 : e < 1.0 ? 4 : 5]++;
-      }
-      std::cerr << "closure residuals <2cm " << bins[0] << " <5cm " << bins[1] << " <10cm " << bins[2]
-                << " <30cm " << bins[3] << " <1m " << bins[4] << " more " << bins[5] << "\n";
-    }
     std::size_t unmatched = 0;
     const std::vector<veer::slam::Relation> relations =
         relations_path.empty() ? veer::slam::relations_from_reference(r.reference)
