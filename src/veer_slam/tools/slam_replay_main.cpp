@@ -114,6 +114,10 @@ int main(int argc, char** argv) {
   app.add_option("--window-angular-max", c.global.window_angular_max, "Largest closure search half-window (rad)");
   app.add_option("--angular-step-range", c.global.angular_step_range, "Range (m) a heading step moves by a cell");
   app.add_option("--max-time-gap", ro.max_time_gap, "Report a step in time longer than this (s)");
+  bool reference_poses = false;
+  app.add_flag("--reference-poses", reference_poses,
+               "Map with the log's corrected poses, no matching: a check of the log and of the "
+               "scan conventions, not SLAM (one grid, no submaps)");
   std::string save_graph, relations_path;
   app.add_option("--relations", relations_path,
                  "Relations file of the SLAM benchmark (t1 t2 x y z roll pitch yaw) for the "
@@ -146,6 +150,28 @@ int main(int argc, char** argv) {
     ro.on_warning = [&](std::size_t line, const std::string& w) {
       if (!quiet) std::cerr << log_path << ":" << line << ": " << w << "\n";
     };
+    if (reference_poses) {
+      veer::slam::HectorSlamConfig hc;
+      hc.resolution = c.local.submap.resolution;
+      hc.laser_min_range = c.local.laser_min_range;
+      hc.laser_max_range = c.local.laser_max_range;
+      hc.map_size = 2.0 * c.local.submap.size;
+      veer::slam::HectorSlam mapper(hc);
+      ro.reference_poses = true;
+      const auto r = veer::slam::replay_slam(log, mapper, ro);
+      std::filesystem::create_directories(out_dir);
+      const std::string dir = out_dir + "/";
+      loc::write_trajectory_csv(dir + "trajectory.csv", r.timestamps, r.estimate, r.reference, r.odometry);
+      const loc::OccupancyMap map = mapper.occupancy_map();
+      loc::save_map(map, dir + "map");
+      loc::write_png(loc::render_map(map, r.estimate, r.reference), dir + "map.png");
+      nlohmann::json extra;
+      extra["log"] = std::filesystem::path(log_path).filename().string();
+      extra["reference_poses"] = true;
+      loc::write_error_json(dir + "error.json", r.error, r.scans, extra);
+      std::cout << "scans " << r.scans << " mapped at the corrected poses; wrote " << out_dir << "\n";
+      return 0;
+    }
     const double cpu0 = cpu_seconds();
     const auto r = veer::slam::replay_graph_slam(log, slam, ro);
     const double cpu = cpu_seconds() - cpu0;
