@@ -313,17 +313,31 @@ class NavigationStackTest(ScenarioBase):
         self.assertTrue(r["oracle"])
         self.assertNotIn("old: none are predicted", proc.stderr)
 
-    def test_the_defaults_get_past_a_mover_that_turns_back(self):
-        # A solid world (movers that keep apart), the tracker's movers and the defaults alone
-        # (the space-time planner, prediction on, movers turning back at the map's walls):
-        # a disc turns back at the end of its lane as the robot crosses beside it.
-        proc, r, _ = self.run_world(os.path.join(HERE, "moving_solid", "moving_11.yaml"), "--stack", NAV,
-                                    timeout=300)
-        self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
+    def test_the_defaults_get_through_a_small_set_of_moving_worlds(self):
+        # Four solid worlds (movers that keep apart) with the tracker's movers and the defaults
+        # alone (the space-time planner, prediction on, movers turning back at the map's
+        # walls): two to five discs and boxes crossing the robot's line, in moving_11 a disc
+        # turning back at the end of its lane as the robot crosses beside it. Every run
+        # reaches its goal without touching anything.
+        out = os.path.join(self.tmp.name, "moving_set")
+        pattern = os.path.join(HERE, "moving_solid", "moving_1[1678].yaml")
+        proc = veer(["scenario", "suite", pattern, "--jobs", "2", "--out", out, "--stack", NAV],
+                    self.env, timeout=600)
+        self.assertEqual(proc.returncode, 0, proc.stderr[-2000:])
+        with open(os.path.join(out, "summary.json")) as f:
+            s = json.load(f)
+        self.assertEqual(s["runs"], 4)
+        for r in s["results"]:
+            self.assertEqual(r["outcome"], "succeeded", "%s: %s" % (r["world"], r["reason"]))
+            self.assertIsNone(r["collision"], r["world"])
+        self.assertEqual(s["collision_rate"], 0.0)
+        # The controller's counts are in each result: every cycle, and how often the safety
+        # layer after it slowed or stopped the robot.
+        run_dir = [r["dir"] for r in s["results"] if r["world"].endswith("moving_11.yaml")][0]
+        with open(os.path.join(run_dir, "result.json")) as f:
+            r = json.load(f)
         self.assertEqual(r["collisions"], 0)
         self.assertFalse(r["oracle"])
-        # The controller's counts are in the result: every cycle, and how often the safety
-        # layer after it slowed or stopped the robot.
         self.assertGreater(r["controller"]["cycles"], 100)
         for key in ("evading_cycles", "safety_slowed_cycles", "safety_stopped_cycles"):
             self.assertIn(key, r["controller"])
