@@ -100,8 +100,8 @@ void DwaConfig::validate() const {
   require(finite_positive(dec_v), "dec_v", "must be positive");
   require(finite_positive(acc_w), "acc_w", "must be positive");
   require(finite_positive(control_period), "control_period", "must be positive");
-  require(v_samples >= 1 && v_samples <= 10000, "v_samples", "must lie in [1, 10000]");
-  require(w_samples >= 1 && w_samples <= 10000, "w_samples", "must lie in [1, 10000]");
+  require(v_samples >= 1 && v_samples <= 1000, "v_samples", "must lie in [1, 1000]");
+  require(w_samples >= 1 && w_samples <= 1000, "w_samples", "must lie in [1, 1000]");
   require(finite_positive(sim_dt), "sim_dt", "must be positive");
   require(std::isfinite(sim_time) && sim_time >= sim_dt, "sim_time", "must be at least sim_dt");
   require(std::isfinite(alpha) && alpha >= 0.0, "alpha", "must not be negative");
