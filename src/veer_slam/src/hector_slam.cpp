@@ -46,12 +46,12 @@ void HectorSlam::set_initial_pose(const Pose2D& pose) {
   if (map_updates_ == 0) make_levels({pose.x, pose.y});
 }
 
-std::vector<Eigen::Vector2d> HectorSlam::scan_points(const LaserScan2D& scan) const {
+std::vector<Eigen::Vector2d> scan_points_in_range(const LaserScan2D& scan, double min_range,
+                                                  double max_range) {
   std::vector<Eigen::Vector2d> points;
   points.reserve(scan.ranges.size());
-  const double lo = std::max(config_.laser_min_range, scan.range_min);
-  const double hi = scan.range_max > 0.0 ? std::min(config_.laser_max_range, scan.range_max)
-                                         : config_.laser_max_range;
+  const double lo = std::max(min_range, scan.range_min);
+  const double hi = scan.range_max > 0.0 ? std::min(max_range, scan.range_max) : max_range;
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
     // A reading at the sensor's maximum is "no return", not an obstacle.
@@ -62,22 +62,34 @@ std::vector<Eigen::Vector2d> HectorSlam::scan_points(const LaserScan2D& scan) co
   return points;
 }
 
+std::optional<Pose2D> odometry_guess(const Pose2D& pose, const Pose2D& last_odometry,
+                                     const Pose2D& odometry, double max_step_m,
+                                     double max_step_rad, std::string& warning) {
+  const Pose2D step = last_odometry.between(odometry);
+  if (!std::isfinite(step.x) || !std::isfinite(step.y) || !std::isfinite(step.theta) ||
+      step.norm() > max_step_m || std::abs(step.theta) > max_step_rad) {
+    std::ostringstream m;
+    m << "odometry jump of " << step.norm() << " m, " << step.theta
+      << " rad since the last scan (limits " << max_step_m << " m, " << max_step_rad
+      << " rad): odometry ignored for this scan";
+    warning = m.str();
+    return std::nullopt;
+  }
+  return pose * step;
+}
+
+std::vector<Eigen::Vector2d> HectorSlam::scan_points(const LaserScan2D& scan) const {
+  return scan_points_in_range(scan, config_.laser_min_range, config_.laser_max_range);
+}
+
 SlamStep HectorSlam::process(const LaserScan2D& scan, const std::optional<Pose2D>& odometry) {
   SlamStep out;
   ++scans_;
   Pose2D guess = pose_;
   if (odometry && last_odometry_) {
-    const Pose2D step = last_odometry_->between(*odometry);
-    if (!std::isfinite(step.x) || !std::isfinite(step.y) || !std::isfinite(step.theta) ||
-        step.norm() > config_.max_odom_step_m ||
-        std::abs(step.theta) > config_.max_odom_step_rad) {
-      std::ostringstream m;
-      m << "odometry jump of " << step.norm() << " m, " << step.theta
-        << " rad since the last scan (limits " << config_.max_odom_step_m << " m, "
-        << config_.max_odom_step_rad << " rad): odometry ignored for this scan";
-      out.warning = m.str();
-    } else {
-      guess = pose_ * step;
+    if (const auto g = odometry_guess(pose_, *last_odometry_, *odometry, config_.max_odom_step_m,
+                                      config_.max_odom_step_rad, out.warning)) {
+      guess = *g;
       out.odometry_used = true;
     }
   }

@@ -25,19 +25,7 @@ LocalSlam::LocalSlam(const LocalSlamConfig& config) : config_(config) {
 }
 
 std::vector<Eigen::Vector2d> LocalSlam::scan_points(const LaserScan2D& scan) const {
-  std::vector<Eigen::Vector2d> points;
-  points.reserve(scan.ranges.size());
-  const double lo = std::max(config_.laser_min_range, scan.range_min);
-  const double hi = scan.range_max > 0.0 ? std::min(config_.laser_max_range, scan.range_max)
-                                         : config_.laser_max_range;
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double r = scan.ranges[i];
-    // A reading at the sensor's maximum is "no return", not an obstacle.
-    if (!std::isfinite(r) || r < lo || r >= hi) continue;
-    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    points.emplace_back(r * std::cos(a), r * std::sin(a));
-  }
-  return points;
+  return scan_points_in_range(scan, config_.laser_min_range, config_.laser_max_range);
 }
 
 void LocalSlam::insert(const Pose2D& pose, LocalStep& step) {
@@ -71,17 +59,9 @@ LocalStep LocalSlam::process(const LaserScan2D& scan, const std::optional<Pose2D
   ++scans_;
   Pose2D guess = pose_;
   if (odometry && last_odometry_) {
-    const Pose2D step = last_odometry_->between(*odometry);
-    if (!std::isfinite(step.x) || !std::isfinite(step.y) || !std::isfinite(step.theta) ||
-        step.norm() > config_.max_odom_step_m ||
-        std::abs(step.theta) > config_.max_odom_step_rad) {
-      std::ostringstream m;
-      m << "odometry jump of " << step.norm() << " m, " << step.theta
-        << " rad since the last scan (limits " << config_.max_odom_step_m << " m, "
-        << config_.max_odom_step_rad << " rad): odometry ignored for this scan";
-      out.warning = m.str();
-    } else {
-      guess = pose_ * step;
+    if (const auto g = odometry_guess(pose_, *last_odometry_, *odometry, config_.max_odom_step_m,
+                                      config_.max_odom_step_rad, out.warning)) {
+      guess = *g;
       out.odometry_used = true;
     }
   }

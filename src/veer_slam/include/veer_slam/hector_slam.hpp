@@ -54,6 +54,18 @@ struct SlamStep {
   std::string warning;       ///< Empty, or why the scan was not used as usual.
 };
 
+/// The scan's returns as points in the laser frame: finite ranges in [max(min_range,
+/// scan.range_min), min(max_range, scan.range_max)) (a reading at the maximum is "no return").
+std::vector<Eigen::Vector2d> scan_points_in_range(const LaserScan2D& scan, double min_range,
+                                                  double max_range);
+
+/// The pose that odometry predicts from `pose` for the step from `last_odometry` to
+/// `odometry`; nullopt, with `warning` saying why, when that step is not finite or exceeds
+/// max_step_m or max_step_rad (an odometry jump).
+std::optional<Pose2D> odometry_guess(const Pose2D& pose, const Pose2D& last_odometry,
+                                     const Pose2D& odometry, double max_step_m,
+                                     double max_step_rad, std::string& warning);
+
 class HectorSlam {
  public:
   explicit HectorSlam(const HectorSlamConfig& config);
