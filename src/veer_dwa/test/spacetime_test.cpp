@@ -307,6 +307,13 @@ TEST(SpaceTime, TheSamplerHasEveryProfileWithinTheLimits) {
   EXPECT_EQ(seqs.back().first + 1, 45u);
 }
 
+// Scan returns of a wall across the robot's way at x, from y = -1 to 1 m every 2 cm.
+std::vector<Eigen::Vector2d> wall_at(double x) {
+  std::vector<Eigen::Vector2d> wall;
+  for (double y = -1.0; y <= 1.0; y += 0.02) wall.emplace_back(x, y);
+  return wall;
+}
+
 TEST(Safety, StopsBeforeAWallAndSlowsForAnApproachingMover) {
   SafetyConfig sc;
   sc.enabled = true;
@@ -315,8 +322,7 @@ TEST(Safety, StopsBeforeAWallAndSlowsForAnApproachingMover) {
   sc.dec_w = 100.0;
   const CollisionMonitor monitor(sc, kPaperFootprint);
   // A wall of returns 0.3 m ahead of the front: at 0.6 m/s contact in 0.5 s... just under.
-  std::vector<Eigen::Vector2d> wall;
-  for (double y = -1.0; y <= 1.0; y += 0.02) wall.emplace_back(0.25 + 0.03, y);
+  const std::vector<Eigen::Vector2d> wall = wall_at(0.25 + 0.03);
   const SafetyVerdict stop = monitor.check(0, 0, 0, 0.6, 0.0, wall, {});
   EXPECT_EQ(stop.action, SafetyAction::kStopped);
   EXPECT_DOUBLE_EQ(stop.v, 0.0);
@@ -355,8 +361,7 @@ TEST(Safety, StopsACommandThatCannotBeBrakedInTime) {
   sc.enabled = true;
   sc.dec_v = 0.3;
   const CollisionMonitor monitor(sc, kPaperFootprint);
-  std::vector<Eigen::Vector2d> wall;
-  for (double y = -1.0; y <= 1.0; y += 0.02) wall.emplace_back(0.25 + 0.5, y);
+  const std::vector<Eigen::Vector2d> wall = wall_at(0.25 + 0.5);
   // From 0.6 m/s braking at 0.3 m/s^2 takes 0.6 m: a wall 0.5 m off the front is met.
   const SafetyVerdict stop = monitor.check(0, 0, 0, 0.6, 0.0, wall, {});
   EXPECT_EQ(stop.action, SafetyAction::kStopped);
