@@ -52,6 +52,7 @@ void add_bench_commands(CLI::App& root, int& rc) {
       exec_installed("bin/" + program, sub->remaining(), "it is built when libbenchmark-dev is present");
     });
   }
+  add_bench_bridge_command(*bench, rc);
 }
 
 }  // namespace veer::cli

@@ -16,5 +16,9 @@ void add_costmap_commands(CLI::App& root, int& rc);
 void add_nav_commands(CLI::App& root, int& rc);
 void add_map_commands(CLI::App& root, int& rc);
 void add_security_commands(CLI::App& root, int& rc);
+void add_action_commands(CLI::App& root, int& rc);
+void add_bag_commands(CLI::App& root, int& rc);
+// `veer bench bridge`, under the bench command.
+void add_bench_bridge_command(CLI::App& bench, int& rc);
 
 }  // namespace veer::cli

@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
   veer::cli::add_nav_commands(app, rc);
   veer::cli::add_map_commands(app, rc);
   veer::cli::add_security_commands(app, rc);
+  veer::cli::add_action_commands(app, rc);
+  veer::cli::add_bag_commands(app, rc);
   veer::cli::add_bench_commands(app, rc);
   try {
     app.parse(argc, argv);
