@@ -25,7 +25,8 @@ set(VEER_GENERATED_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated")
 set(VEER_PREPARED_IDL_DIR "${CMAKE_CURRENT_BINARY_DIR}/fastddsgen_idl")
 
 file(GLOB VEER_IDL_FILES RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS
-  "${CMAKE_CURRENT_SOURCE_DIR}/*/msg/*.idl" "${CMAKE_CURRENT_SOURCE_DIR}/*/srv/*.idl")
+  "${CMAKE_CURRENT_SOURCE_DIR}/*/msg/*.idl" "${CMAKE_CURRENT_SOURCE_DIR}/*/srv/*.idl"
+  "${CMAKE_CURRENT_SOURCE_DIR}/*/action/*.idl")
 list(SORT VEER_IDL_FILES)
 
 set(VEER_FASTDDSGEN_SOURCES "")
@@ -63,7 +64,7 @@ set_source_files_properties(${VEER_LIBRARY_SOURCES} PROPERTIES COMPILE_OPTIONS "
 set_target_properties(veer_interfaces PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # Installation: the library, every header, the CMake package, and the
-# interface definitions under share/veer_interfaces/<pkg>/<msg|srv>/.
+# interface definitions under share/veer_interfaces/<pkg>/<msg|srv|action>/.
 include(CMakePackageConfigHelpers)
 install(TARGETS veer_interfaces EXPORT veer_interfacesTargets
   LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin
@@ -89,7 +90,7 @@ endforeach()
 list(REMOVE_DUPLICATES VEER_INTERFACE_PACKAGES)
 foreach(package IN LISTS VEER_INTERFACE_PACKAGES)
   install(DIRECTORY "${package}" DESTINATION share/veer_interfaces
-    FILES_MATCHING PATTERN "*.idl" PATTERN "*.msg" PATTERN "*.srv")
+    FILES_MATCHING PATTERN "*.idl" PATTERN "*.msg" PATTERN "*.srv" PATTERN "*.action")
 endforeach()
 install(FILES package.xml DESTINATION share/veer_interfaces)
 

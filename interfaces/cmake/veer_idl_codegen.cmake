@@ -31,6 +31,12 @@ function(veer_fastddsgen_idl relative sources_var headers_var)
     string(REGEX REPLACE "^#include \"([^\"]+)\".*$" "\\1" include_path "${line}")
     list(APPEND included "${VEER_PREPARED_IDL_DIR}/${include_path}")
   endforeach()
+  # An action's copy also includes what its derived structs use.
+  if(subfolder MATCHES "/action$")
+    list(APPEND included "${VEER_PREPARED_IDL_DIR}/builtin_interfaces/msg/Time.idl"
+                         "${VEER_PREPARED_IDL_DIR}/unique_identifier_msgs/msg/UUID.idl")
+    list(REMOVE_DUPLICATES included)
+  endif()
 
   set(outputs "${out}/${name}.h" "${out}/${name}.cxx" "${out}/${name}PubSubTypes.h"
               "${out}/${name}PubSubTypes.cxx")

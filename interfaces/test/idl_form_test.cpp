@@ -1,5 +1,5 @@
 // The committed .idl files are exactly what rosidl_adapter makes of the
-// .msg and .srv files beside them.
+// .msg, .srv and .action files beside them.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -44,12 +44,14 @@ std::vector<fs::path> definition_files() {
   std::vector<fs::path> files = interface_files("msg", ".msg");
   const std::vector<fs::path> services = interface_files("srv", ".srv");
   files.insert(files.end(), services.begin(), services.end());
+  const std::vector<fs::path> actions = interface_files("action", ".action");
+  files.insert(files.end(), actions.begin(), actions.end());
   return files;
 }
 
 class IdlForm : public ::testing::Test {
  protected:
-  // Runs rosidl_adapter on every .msg and .srv into a fresh folder.
+  // Runs rosidl_adapter on every .msg, .srv and .action into a fresh folder.
   static void SetUpTestSuite() {
     output_ = fs::path(VEER_INTERFACES_TEST_TMP) / ("idl_form_" + std::to_string(::getpid()));
     fs::remove_all(output_);
@@ -95,8 +97,10 @@ TEST_F(IdlForm, EveryCommittedIdlHasItsSource) {
   std::vector<fs::path> committed = interface_files("msg", ".idl");
   const std::vector<fs::path> services = interface_files("srv", ".idl");
   committed.insert(committed.end(), services.begin(), services.end());
+  const std::vector<fs::path> actions = interface_files("action", ".idl");
+  committed.insert(committed.end(), actions.begin(), actions.end());
   for (const fs::path& idl : committed) {
-    EXPECT_EQ(expected.count(idl), 1u) << idl << " has no .msg or .srv beside it";
+    EXPECT_EQ(expected.count(idl), 1u) << idl << " has no .msg, .srv or .action beside it";
   }
 }
 

@@ -59,7 +59,60 @@ struct ServiceTraits<{service.package}::srv::{service.name}> {{
 """
 
 
-def header_text(infos, types, hashes, service=None):
+def _action_service(service):
+    return f"""\
+// The tag type of the {service.ros_name} service of the action.
+struct {service.name} {{
+  using Request = {service.request.name};
+  using Response = {service.response.name};
+}};
+"""
+
+
+def _action_service_traits(service):
+    return f"""\
+template <>
+struct ServiceTraits<{service.package}::action::{service.name}> {{
+  using Request = {service.request.cpp_name};
+  using Response = {service.response.cpp_name};
+  static constexpr const char* ros_name = "{service.ros_name}";
+}};
+"""
+
+
+def _action(action):
+    tags = _action_service(action.send_goal) + '\n' + _action_service(action.get_result)
+    traits = (_action_service_traits(action.send_goal) + '\n' +
+              _action_service_traits(action.get_result))
+    return f"""\
+namespace {action.package}::action {{
+
+{tags}
+// The tag type of the {action.ros_name} action.
+struct {action.name} {{
+  using Goal = {action.goal.name};
+  using Result = {action.result.name};
+  using Feedback = {action.feedback.name};
+  using SendGoalService = {action.send_goal.name};
+  using GetResultService = {action.get_result.name};
+  using FeedbackMessage = {action.feedback_message.name};
+}};
+
+}}  // namespace {action.package}::action
+
+namespace veer {{
+
+{traits}
+template <>
+struct ActionTraits<{action.package}::action::{action.name}> {{
+  static constexpr const char* ros_name = "{action.ros_name}";
+}};
+
+}}  // namespace veer
+"""
+
+
+def header_text(infos, types, hashes, service=None, action=None):
     """The text of one interface header; infos are the types of its .idl file."""
     first = infos[0]
     idl = f'{first.package}/{first.subfolder}/{first.interface}.idl'
@@ -73,12 +126,19 @@ def header_text(infos, types, hashes, service=None):
     parts.append('\n}  // namespace veer\n')
     if service is not None:
         parts.append('\n' + _service(service))
+    if action is not None:
+        parts.append('\n' + _action(action))
     return ''.join(parts)
 
 
-def interface_headers(types, services, hashes):
+def interface_headers(types, services, hashes, actions=()):
     """Yield (relative path, text) for every interface header."""
     service_types = set()
+    for action in actions:
+        infos = action.types()
+        service_types.update(i.ros_name for i in infos)
+        path = type_model.interface_header(action.package, 'action', action.name)
+        yield path, header_text(infos, types, hashes, action=action)
     for service in services:
         infos = [service.request, service.response]
         service_types.update(i.ros_name for i in infos)

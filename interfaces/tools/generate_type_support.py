@@ -4,7 +4,7 @@
 Run with an interpreter that can import rosidl_parser (Debian's /usr/bin/python3).
 It writes, below --output-dir:
 
-  include/<pkg>/<msg|srv>/<snake_name>.hpp  traits binding each fastddsgen type
+  include/<pkg>/<msg|srv|action>/<snake_name>.hpp  traits binding each fastddsgen type
   src/type_registry_data.cpp                the introspection table and type hashes
   test/all_types_test.cpp                   per-type GoogleTest checks
 
@@ -29,10 +29,10 @@ import type_model  # noqa: E402
 
 def outputs(root):
     """Return {relative path: text} of every generated file."""
-    types, services = type_model.load(root)
+    types, services, actions = type_model.load_all(root)
     hashes = {name: type_hash.type_hash(info, types) for name, info in types.items()}
     files = {}
-    for path, text in emit_headers.interface_headers(types, services, hashes):
+    for path, text in emit_headers.interface_headers(types, services, hashes, actions):
         files[f'include/{path}'] = text
     files['src/type_registry_data.cpp'] = emit_registry.registry_text(types, hashes)
     headers = [p[len('include/'):] for p in files if p.startswith('include/')]
@@ -48,7 +48,7 @@ def write(path, text):
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument('--idl-root', required=True, help='folder holding <pkg>/<msg|srv>/*.idl')
+    parser.add_argument('--idl-root', required=True, help='folder holding <pkg>/<msg|srv|action>/*.idl')
     parser.add_argument('--output-dir', help='folder to write the generated files into')
     parser.add_argument('--print-outputs', action='store_true',
                         help='print the relative paths of the generated files and stop')

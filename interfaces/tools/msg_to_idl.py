@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Convert the .msg and .srv files of the interfaces folder to .idl.
+"""Convert the .msg, .srv and .action files of the interfaces folder to .idl.
 
 The conversion is done by Debian's rosidl_adapter, exactly as ROS 2 does it.
-With --output-dir the .idl files go to <output-dir>/<pkg>/<msg|srv>/; without
-it they are written beside their .msg or .srv file, which is how the committed
+With --output-dir the .idl files go to <output-dir>/<pkg>/<msg|srv|action>/;
+without it they are written beside their .msg, .srv or .action file, which is how the committed
 .idl files are produced.
 """
 
@@ -11,13 +11,15 @@ import argparse
 import pathlib
 import sys
 
+from rosidl_adapter.action import convert_action_to_idl
 from rosidl_adapter.msg import convert_msg_to_idl
 from rosidl_adapter.srv import convert_srv_to_idl
 
 
 def interface_files(root):
-    """Yield (package_dir, relative_file) for every .msg and .srv below root."""
-    for path in sorted(root.glob('*/msg/*.msg')) + sorted(root.glob('*/srv/*.srv')):
+    """Yield (package_dir, relative_file) for every .msg, .srv and .action below root."""
+    found = sorted(root.glob('*/msg/*.msg')) + sorted(root.glob('*/srv/*.srv'))
+    for path in found + sorted(root.glob('*/action/*.action')):
         package_dir = path.parent.parent
         yield package_dir, path.relative_to(package_dir)
 
@@ -29,7 +31,8 @@ def convert(package_dir, relative_file, output_dir):
     needs the real stdout, so those lines are not suppressed.
     """
     output_dir.mkdir(parents=True, exist_ok=True)
-    function = convert_msg_to_idl if relative_file.suffix == '.msg' else convert_srv_to_idl
+    function = {'.msg': convert_msg_to_idl, '.srv': convert_srv_to_idl,
+                '.action': convert_action_to_idl}[relative_file.suffix]
     return function(package_dir, package_dir.name, relative_file, output_dir)
 
 

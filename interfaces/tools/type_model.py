@@ -57,10 +57,11 @@ class Constant:
 
 @dataclasses.dataclass
 class TypeInfo:
-    """A struct that travels on the wire: a message, or a service request or response."""
+    """A struct that travels on the wire: a message, a service request or response, or one of
+    an action's goal, result, feedback and the messages rosidl derives from them."""
 
     package: str
-    subfolder: str  # 'msg' or 'srv'.
+    subfolder: str  # 'msg', 'srv' or 'action'.
     name: str  # 'Twist', or 'GetParameters_Request'.
     interface: str  # The .idl stem: 'Twist', or 'GetParameters'.
     fields: list
@@ -104,10 +105,36 @@ class ServiceInfo:
     name: str
     request: TypeInfo
     response: TypeInfo
+    subfolder: str = 'srv'  # 'action' for an action's SendGoal and GetResult.
 
     @property
     def ros_name(self):
-        return f'{self.package}/srv/{self.name}'
+        return f'{self.package}/{self.subfolder}/{self.name}'
+
+
+@dataclasses.dataclass
+class ActionInfo:
+    """An action: its goal, result and feedback and what rosidl derives from them (the
+    SendGoal and GetResult services and the FeedbackMessage)."""
+
+    package: str
+    name: str
+    goal: TypeInfo
+    result: TypeInfo
+    feedback: TypeInfo
+    send_goal: ServiceInfo
+    get_result: ServiceInfo
+    feedback_message: TypeInfo
+
+    @property
+    def ros_name(self):
+        return f'{self.package}/action/{self.name}'
+
+    def types(self):
+        """Every struct of the action, in the order rosidl defines them."""
+        return [self.goal, self.result, self.feedback, self.send_goal.request,
+                self.send_goal.response, self.get_result.request, self.get_result.response,
+                self.feedback_message]
 
 
 def snake_case(name):
@@ -172,16 +199,32 @@ def _describe_message(message, subfolder, interface):
 
 
 def idl_files(root):
-    """Every .idl below root as a path relative to it, msg before srv, sorted."""
+    """Every .idl below root as a path relative to it, msg, then srv, then action, sorted."""
     root = pathlib.Path(root)
     found = sorted(root.glob('*/msg/*.idl')) + sorted(root.glob('*/srv/*.idl'))
+    found += sorted(root.glob('*/action/*.idl'))
     return [p.relative_to(root) for p in found]
 
 
-def load(root):
-    """Parse every .idl below root; return (types by ros_name, services)."""
+def _describe_action(action, interface):
+    def service(definition_service):
+        request = _describe_message(definition_service.request_message, 'action', interface)
+        response = _describe_message(definition_service.response_message, 'action', interface)
+        name = definition_service.namespaced_type.name
+        return ServiceInfo(request.package, name, request, response, 'action')
+    return ActionInfo(action.namespaced_type.namespaces[0], interface,
+                      _describe_message(action.goal, 'action', interface),
+                      _describe_message(action.result, 'action', interface),
+                      _describe_message(action.feedback, 'action', interface),
+                      service(action.send_goal_service), service(action.get_result_service),
+                      _describe_message(action.feedback_message, 'action', interface))
+
+
+def load_all(root):
+    """Parse every .idl below root; return (types by ros_name, services, actions). An action's
+    structs are in types; its SendGoal and GetResult services are not in services."""
     root = pathlib.Path(root)
-    types, services = {}, []
+    types, services, actions = {}, [], []
     for relative in idl_files(root):
         subfolder, interface = relative.parts[1], relative.stem
         content = parse_idl_file(definition.IdlLocator(root, relative)).content
@@ -194,8 +237,19 @@ def load(root):
             types[request.ros_name] = request
             types[response.ros_name] = response
             services.append(ServiceInfo(request.package, interface, request, response))
+        for action in content.get_elements_of_type(definition.Action):
+            info = _describe_action(action, interface)
+            for t in info.types():
+                types[t.ros_name] = t
+            actions.append(info)
     for info in types.values():
         for field in info.fields:
             if field.nested_type and field.nested_type not in types:
                 raise ValueError(f'{info.ros_name}.{field.name}: unknown type {field.nested_type}')
+    return types, services, actions
+
+
+def load(root):
+    """Parse every .idl below root; return (types by ros_name, services)."""
+    types, services, _ = load_all(root)
     return types, services

@@ -31,6 +31,14 @@ struct MessageTraits;
 template <class T>
 struct ServiceTraits;
 
+// Specialized for every action tag type by the generated action headers, e.g.
+// nav2_msgs/action/navigate_to_pose.hpp, which also defines the tag type
+// nav2_msgs::action::NavigateToPose with the aliases Goal, Result, Feedback,
+// SendGoalService, GetResultService and FeedbackMessage:
+//   static constexpr const char* ros_name = "<pkg>/action/<Name>";
+template <class T>
+struct ActionTraits;
+
 namespace detail {
 
 template <class T, class = void>
@@ -45,6 +53,12 @@ struct has_service_traits : std::false_type {};
 template <class T>
 struct has_service_traits<T, std::void_t<decltype(ServiceTraits<T>::ros_name)>> : std::true_type {};
 
+template <class T, class = void>
+struct has_action_traits : std::false_type {};
+
+template <class T>
+struct has_action_traits<T, std::void_t<decltype(ActionTraits<T>::ros_name)>> : std::true_type {};
+
 }  // namespace detail
 
 // True when T is a message (or service request or response) type whose
@@ -55,5 +69,9 @@ inline constexpr bool is_message_v = detail::has_message_traits<T>::value;
 // True when T is a service tag type whose generated header has been included.
 template <class T>
 inline constexpr bool is_service_v = detail::has_service_traits<T>::value;
+
+// True when T is an action tag type whose generated header has been included.
+template <class T>
+inline constexpr bool is_action_v = detail::has_action_traits<T>::value;
 
 }  // namespace veer
