@@ -4,13 +4,17 @@
 #   veer launch launch-scripts/robot.launch.yaml map:=MAP.yaml
 #   veer nav goto 2.0 1.0          # or a 2D Goal Pose from RViz, or /initialpose first
 # For a map made on the spot, run veer_slam::Slam in place of the map server and AMCL, then
-# `veer map save NAME`.
+# `veer map save NAME`. The Foxglove bridge serves the live view on http://127.0.0.1:8765/
+# (bridge_address:=0.0.0.0 to watch from another machine; docs/viewing.md).
 launch:
   - arg: {name: map, description: "map_server YAML of the map (veer map save writes one)."}
   - arg: {name: robot_params, default: "$(dirname)/../params/robot_paper.yaml",
           description: "The robot's parameters (costmaps, planner, controller, navigator)."}
   - arg: {name: weights, default: "$(dirname)/../params/paper_case1.yaml",
           description: "The DWA's alpha, beta, gamma."}
+  - arg: {name: bridge_address, default: "127.0.0.1", description: "Address of the bridge."}
+  - arg: {name: bridge_port, default: "8765",
+          description: "Port of the bridge's WebSocket and page (0: any free port)."}
   - node_container:
       pkg: veer_runtime
       exec: component_container
@@ -56,3 +60,8 @@ launch:
           name: navigator
           param:
             - from: $(var robot_params)
+  - include:
+      file: $(dirname)/bridge.launch.yaml
+      arg:
+        - {name: bridge_address, value: $(var bridge_address)}
+        - {name: bridge_port, value: $(var bridge_port)}

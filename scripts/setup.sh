@@ -23,7 +23,11 @@ VEER_PACKAGES=(
   cyclonedds-dev cyclonedds-tools iproute2 openssl
   clang libclang-rt-14-dev
   python3-matplotlib python3-rosidl
+  libwebsocketpp-dev libasio-dev nodejs
 )
+# npm comes with Debian's own package; a Node.js that bundles npm (and conflicts with that
+# package) is taken as it is.
+if ! command -v npm >/dev/null 2>&1; then VEER_PACKAGES+=(npm); fi
 
 veer_install_packages() {
   local missing=()
