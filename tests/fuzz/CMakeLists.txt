@@ -27,6 +27,7 @@ find_package(veer_core REQUIRED)
 find_package(veer_sim REQUIRED)
 find_package(veer_localization REQUIRED)
 find_package(veer_planner REQUIRED)
+find_package(veer_bridge REQUIRED)
 find_package(yaml-cpp REQUIRED)
 if(VEER_FUZZ)
   find_package(Eigen3 REQUIRED NO_MODULE)
@@ -94,6 +95,10 @@ veer_fuzz_harness(fuzz_map harness/fuzz_map.cpp
   LIBS veer_localization::veer_localization yaml-cpp)
 veer_fuzz_harness(fuzz_movingai harness/fuzz_movingai.cpp
   SOURCES ${VEER_REPO}/src/veer_planner/src/movingai.cpp LIBS veer_planner::veer_planner)
+set(BRIDGE "${VEER_REPO}/src/veer_bridge/src")
+veer_fuzz_harness(fuzz_bridge harness/fuzz_bridge.cpp
+  SOURCES ${BRIDGE}/protocol.cpp ${BRIDGE}/bridge_core.cpp ${BRIDGE}/parameter_json.cpp
+  INCLUDES ${VEER_REPO}/src/veer_bridge/include LIBS veer_bridge::veer_bridge)
 # Normal build: the component libraries are loaded as the container loads them in a stack, by
 # package and class from the installed component index (AMENT_PREFIX_PATH / CMAKE_PREFIX_PATH).
 # Under VEER_FUZZ their sources (component, its library, veer_runtime's message path) are
