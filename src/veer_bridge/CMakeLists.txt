@@ -34,6 +34,7 @@ target_include_directories(veer_bridge PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(veer_bridge PUBLIC veer_runtime::veer_runtime veer_interfaces::veer_interfaces
   nlohmann_json::nlohmann_json PRIVATE Threads::Threads)
+set_target_properties(veer_bridge PROPERTIES INSTALL_RPATH_USE_LINK_PATH TRUE)
 target_compile_definitions(veer_bridge PRIVATE ASIO_STANDALONE)
 
 install(DIRECTORY include/ DESTINATION include)
@@ -55,7 +56,7 @@ set_target_properties(veer_bridge_components PROPERTIES INSTALL_RPATH "$ORIGIN"
 veer_register_component(veer_bridge_components "veer_bridge::FoxgloveBridge")
 veer_install_component_index()
 install(TARGETS veer_bridge_components LIBRARY DESTINATION lib)
-# The folder the bridge serves over HTTP (share/veer_bridge/web).
+# The folder the bridge serves over HTTP (share/veer_bridge/web; the built-in view below).
 install(DIRECTORY DESTINATION share/veer_bridge/web)
 
 # The npm packages of web/package-lock.json, installed with `npm ci` into the build tree.
@@ -70,9 +71,23 @@ if(VEER_NODE AND VEER_NPM)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/web
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/package-lock.json
     COMMENT "veer_bridge: npm ci (web/package-lock.json)")
-  add_custom_target(veer_bridge_npm ALL DEPENDS ${VEER_BRIDGE_NODE_MODULES}/.package-lock.json)
+  # The built-in view: web/src bundled with esbuild into the folder the bridge serves.
+  file(GLOB VEER_BRIDGE_WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/src/*)
+  set(VEER_BRIDGE_SITE ${CMAKE_CURRENT_BINARY_DIR}/web/site)
+  add_custom_command(OUTPUT ${VEER_BRIDGE_SITE}/view.js ${VEER_BRIDGE_SITE}/index.html
+      ${VEER_BRIDGE_SITE}/view.css
+    COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${VEER_BRIDGE_NODE_MODULES} ${VEER_BRIDGE_NODE_MODULES}/.bin/esbuild
+      ${CMAKE_CURRENT_SOURCE_DIR}/web/src/view.js --bundle --format=iife --platform=browser
+      --target=es2020 --minify --log-level=warning --outfile=${VEER_BRIDGE_SITE}/view.js
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/web/src/index.html
+      ${CMAKE_CURRENT_SOURCE_DIR}/web/src/view.css ${VEER_BRIDGE_SITE}/
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/web
+    DEPENDS ${VEER_BRIDGE_WEB_SOURCES} ${VEER_BRIDGE_NODE_MODULES}/.package-lock.json
+    COMMENT "veer_bridge: the built-in view (esbuild)")
+  add_custom_target(veer_bridge_site ALL DEPENDS ${VEER_BRIDGE_SITE}/view.js)
+  install(DIRECTORY ${VEER_BRIDGE_SITE}/ DESTINATION share/veer_bridge/web)
 else()
-  message(WARNING "veer_bridge: node or npm not found; the Node.js tests are skipped")
+  message(WARNING "veer_bridge: node or npm not found; no built-in view, the Node.js tests are skipped")
 endif()
 
 include(CTest)
@@ -96,6 +111,7 @@ if(BUILD_TESTING)
     ENVIRONMENT "VEER_REPO_ROOT=${CMAKE_CURRENT_SOURCE_DIR}/../..")
 
   # Node.js tests against a running stack (node's test runner), one ctest each.
+  # view_page drives Debian's chromium with puppeteer-core.
   file(GLOB VEER_BRIDGE_NODE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/test/*.test.js)
   foreach(test_file ${VEER_BRIDGE_NODE_TESTS})
     get_filename_component(test_name ${test_file} NAME_WE)
@@ -107,6 +123,6 @@ if(BUILD_TESTING)
     endif()
     set_tests_properties(bridge_${test_name} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
       RESOURCE_LOCK veer_bridge_stack
-      ENVIRONMENT "NODE_PATH=${VEER_BRIDGE_NODE_MODULES};VEER_REPO_ROOT=${CMAKE_CURRENT_SOURCE_DIR}/../..")
+      ENVIRONMENT "NODE_PATH=${VEER_BRIDGE_NODE_MODULES};VEER_REPO_ROOT=${CMAKE_CURRENT_SOURCE_DIR}/../..;VEER_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/test_output")
   endforeach()
 endif()

@@ -1,6 +1,6 @@
 """scripts/demo.sh, as installed and built (--no-build): --headless runs the paper's case 2 in
-lockstep to exit 0 and a report; the live demo prints the view's URL, the bridge serves it
-(the WebSocket handshake with foxglove.websocket.v1), and SIGINT stops every process the script
+lockstep to exit 0 and a report; the live demo prints the view's URL, the bridge serves the page
+there and the WebSocket handshake with foxglove.websocket.v1, and SIGINT stops every process the script
 started within 2 s, leaving none behind. Needs the shared world beside the repository (skipped,
 saying so, when absent)."""
 import fcntl
@@ -14,6 +14,7 @@ import subprocess
 import tempfile
 import time
 import unittest
+import urllib.request
 
 REPO = os.environ.get("VEER_REPO_ROOT", os.path.join(os.path.dirname(__file__), "..", "..", ".."))
 DEMO = os.path.join(REPO, "scripts", "demo.sh")
@@ -140,6 +141,9 @@ class DemoScript(unittest.TestCase):
             if m:
                 url = m.group(1)
         self.assertEqual(url, "http://127.0.0.1:%d/" % port, "".join(lines))
+        with urllib.request.urlopen(url, timeout=10) as page:
+            self.assertEqual(page.status, 200)
+            self.assertIn("<title>Veer", page.read().decode())
         answer = websocket_handshake(port)
         self.assertIn("101", answer.splitlines()[0], answer)
         self.assertIn("foxglove.websocket.v1", answer)
