@@ -26,11 +26,14 @@ target_include_directories(veer_runtime PUBLIC
 target_link_libraries(veer_runtime PUBLIC veer_interfaces::veer_interfaces fastrtps fastcdr
   yaml-cpp Eigen3::Eigen Threads::Threads ${CMAKE_DL_LIBS})
 
-# Demo components: a talker and a listener (the first main job of the README).
-add_library(veer_demo_components SHARED component/talker.cpp component/listener.cpp)
+# Demo components: a talker and a listener (the first main job of the README), and an action
+# server (Nav2's wait behaviour in small).
+add_library(veer_demo_components SHARED component/talker.cpp component/listener.cpp
+  component/waiter.cpp)
 target_link_libraries(veer_demo_components PRIVATE veer_runtime)
 veer_register_component(veer_demo_components "veer_demo::Talker")
 veer_register_component(veer_demo_components "veer_demo::Listener")
+veer_register_component(veer_demo_components "veer_demo::Waiter")
 
 install(DIRECTORY include/ DESTINATION include)
 install(FILES cmake/veer_component.cmake DESTINATION share/veer_runtime/cmake)

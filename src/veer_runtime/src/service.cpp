@@ -1,6 +1,7 @@
 #include "veer_runtime/service.hpp"
 
 #include "callback_fault.hpp"
+#include "dds_endpoints.hpp"
 
 #include <fastdds/rtps/common/WriteParams.h>
 
@@ -28,52 +29,11 @@ namespace veer {
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::rtps::GUID_t;
 using eprosima::fastrtps::rtps::SampleIdentity;
-using eprosima::fastrtps::rtps::SequenceNumber_t;
 using eprosima::fastrtps::rtps::WriteParams;
 
-namespace {
-
-int64_t to_int64(const SequenceNumber_t& s) {
-  return (static_cast<int64_t>(s.high) << 32) | static_cast<int64_t>(s.low);
-}
-
-SequenceNumber_t from_int64(int64_t v) {
-  SequenceNumber_t s;
-  s.high = static_cast<int32_t>(v >> 32);
-  s.low = static_cast<uint32_t>(v & 0xffffffff);
-  return s;
-}
-
-/// rmw marks reader entity ids with bit 0x04 of the last byte.
-bool is_reader_guid(const GUID_t& g) { return (g.entityId.value[3] & 0x04) != 0; }
-
-dds::DataWriter* make_writer(Context& ctx, const std::string& topic, const std::string& type,
-                             const std::string& hash, uint32_t size,
-                             dds::DataWriterListener* listener) {
-  dds::Topic* t = ctx.topic(topic, type, size);
-  dds::DataWriterQos q = ctx.dds_publisher()->get_default_datawriter_qos();
-  to_writer_qos(qos::services_default(), q);
-  q.user_data().setValue(endpoint_user_data(hash));
-  auto* w = ctx.dds_publisher()->create_datawriter(t, q, listener,
-                                                   dds::StatusMask::publication_matched());
-  if (w == nullptr) throw Error("cannot create the DDS writer of '" + topic + "'");
-  return w;
-}
-
-dds::DataReader* make_reader(Context& ctx, const std::string& topic, const std::string& type,
-                             const std::string& hash, uint32_t size,
-                             dds::DataReaderListener* listener) {
-  dds::Topic* t = ctx.topic(topic, type, size);
-  dds::DataReaderQos q = ctx.dds_subscriber()->get_default_datareader_qos();
-  to_reader_qos(qos::services_default(), q);
-  q.user_data().setValue(endpoint_user_data(hash));
-  auto* r = ctx.dds_subscriber()->create_datareader(
-      t, q, listener, dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
-  if (r == nullptr) throw Error("cannot create the DDS reader of '" + topic + "'");
-  return r;
-}
-
-}  // namespace
+using detail::from_int64;
+using detail::is_reader_guid;
+using detail::to_int64;
 
 // ---------------------------------------------------------------- server
 
@@ -122,10 +82,12 @@ void ServiceBase::start() {
   if (!context_->dds_enabled()) return;
   reply_listener_ = std::make_unique<ReplyListener>(*this);
   request_listener_ = std::make_unique<RequestListener>(*this);
-  writer_ = make_writer(*context_, names::service_reply_to_dds(name_), types_.response_dds_type,
-                        types_.response_hash, types_.response_size, reply_listener_.get());
-  reader_ = make_reader(*context_, names::service_request_to_dds(name_), types_.request_dds_type,
-                        types_.request_hash, types_.request_size, request_listener_.get());
+  writer_ = detail::make_service_writer(*context_, names::service_reply_to_dds(name_),
+                                        types_.response_dds_type, types_.response_hash,
+                                        types_.response_size, reply_listener_.get());
+  reader_ = detail::make_service_reader(*context_, names::service_request_to_dds(name_),
+                                        types_.request_dds_type, types_.request_hash,
+                                        types_.request_size, request_listener_.get());
   reader_gid_ = detail::to_gid(reader_->guid());
   writer_gid_ = detail::to_gid(writer_->guid());
   context_->graph().add_endpoint(node_fqn_, reader_gid_, false);
@@ -236,10 +198,12 @@ ClientBase::ClientBase(Node& node, const std::string& service, const ServiceType
   if (!context_->dds_enabled()) throw Error("service client '" + name_ + "' needs DDS");
   writer_listener_ = std::make_unique<RequestWriterListener>(*this);
   reader_listener_ = std::make_unique<ReplyListener>(*this);
-  reader_ = make_reader(*context_, names::service_reply_to_dds(name_), types_.response_dds_type,
-                        types_.response_hash, types_.response_size, reader_listener_.get());
-  writer_ = make_writer(*context_, names::service_request_to_dds(name_), types_.request_dds_type,
-                        types_.request_hash, types_.request_size, writer_listener_.get());
+  reader_ = detail::make_service_reader(*context_, names::service_reply_to_dds(name_),
+                                        types_.response_dds_type, types_.response_hash,
+                                        types_.response_size, reader_listener_.get());
+  writer_ = detail::make_service_writer(*context_, names::service_request_to_dds(name_),
+                                        types_.request_dds_type, types_.request_hash,
+                                        types_.request_size, writer_listener_.get());
   reader_gid_ = detail::to_gid(reader_->guid());
   writer_gid_ = detail::to_gid(writer_->guid());
   context_->graph().add_endpoint(node_fqn_, writer_gid_, true);
@@ -286,8 +250,10 @@ void ClientBase::on_replies() {
   dds::SampleInfo info;
   while (reader_->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
-    // Replies go to every client of the service; ours carry our request writer's GUID.
-    if (info.related_sample_identity.writer_guid() != writer_->guid()) continue;
+    // Replies go to every client of the service; ours carry our request writer's GUID, or
+    // (rmw_fastrtps servers) the GUID of our reply reader that the request named.
+    const GUID_t& to = info.related_sample_identity.writer_guid();
+    if (to != writer_->guid() && to != reader_->guid()) continue;
     ReplyHandler handler;
     {
       std::lock_guard<std::mutex> lock(mutex_);
