@@ -3,7 +3,8 @@
 // each with @foxglove/rosmsg2-serialization from the schema the bridge advertised; the values
 // are Veer's (the map as `veer topic echo` prints it, the robot at the world's start); a
 // clientPublish of /goal_pose is accepted by the navigator; getParameters returns
-// /dwa_controller's alpha; bad input gets its error status while a second client is served.
+// /dwa_controller's alpha; bad input gets its error status while a second client is served; a
+// topic of another process is advertised while it has a publisher and unadvertised after.
 //
 // Needs: `veer` on PATH (colcon test), VEER_REPO_ROOT, the shared world beside the repository
 // (skipped, saying so, when absent), NODE_PATH holding the npm packages of web/package-lock.
@@ -137,4 +138,20 @@ test("bad input gets an error status and a second client is still served", { ski
   await waitFor("more odometry for the second client", () => served.messages.get("/odom").length > count + 5);
   bad.close();
   served.close();
+});
+
+test("a topic of another process is advertised while it has a publisher and unadvertised after", { skip: SKIP }, async () => {
+  const viewer = await stack.connect();
+  const publisher = stack.veer(["topic", "pub", "/bridge_probe", "std_msgs/msg/String", "{data: probe}",
+    "-r", "10", "-t", "40"]);
+  const channel = await waitFor("/bridge_probe advertised", () => viewer.channels.get("/bridge_probe"));
+  assert.equal(channel.schemaName, "std_msgs/msg/String");
+  assert.equal(channel.schemaEncoding, "ros2msg");
+  viewer.subscribe("/bridge_probe");
+  const message = await waitFor("a message on /bridge_probe", () => viewer.latest("/bridge_probe"));
+  assert.equal(message.data, "probe");
+  const done = await publisher;
+  assert.equal(done.code, 0, done.stderr);
+  await waitFor("/bridge_probe unadvertised", () => !viewer.channels.has("/bridge_probe"), 30000);
+  viewer.close();
 });
