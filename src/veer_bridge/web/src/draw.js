@@ -68,7 +68,10 @@ export class Renderer {
     this.view = new View(canvas);
     this.ctx = canvas.getContext("2d");
     this.images = new Map(); // color function -> {grid, canvas}: the last image of each kind
-    this.drawn = { map: false, robot: false, scanPoints: 0, robotPixel: null };
+    this.lines = new Map(); // "style|width" -> segment end points, for one frame
+    // What the last frame drew (read by tests): the map, the robot (its centre's pixel), the
+    // scan points, the marker lines.
+    this.drawn = { map: false, robot: false, scanPoints: 0, robotPixel: null, markerLines: 0 };
   }
 
   image(grid, color) {
@@ -127,14 +130,28 @@ export class Renderer {
     const color = rgba(m.color);
     const width = Math.max(1, (m.scale.x || 0.02) * this.view.scale);
     const ctx = this.ctx;
+    // A line's colour: its first point's (per-point colours), else the marker's. Lines are
+    // gathered by colour (in steps of 1/16) and width, and stroked once per group.
+    const lineWidth = Math.min(width, 3);
+    const segment = (a, b) => {
+      const c = m.colors && m.colors.length > a ? m.colors[a] : m.color;
+      if (!(c.a > 0)) return;
+      const q = (v) => Math.round(v * 16) / 16;
+      const key = `${rgba({ r: q(c.r), g: q(c.g), b: q(c.b), a: q(c.a) })}|${lineWidth}`;
+      let group = this.lines.get(key);
+      if (!group) {
+        group = [];
+        this.lines.set(key, group);
+      }
+      group.push(this.view.toCanvas(...place(m.points[a])), this.view.toCanvas(...place(m.points[b])));
+      this.drawn.markerLines++;
+    };
     switch (m.type) {
       case 4: // LINE_STRIP
-        this.polyline(m.points.map(place), color, Math.min(width, 3));
+        for (let k = 0; k + 1 < m.points.length; k++) segment(k, k + 1);
         break;
       case 5: // LINE_LIST
-        for (let k = 0; k + 1 < m.points.length; k += 2) {
-          this.polyline([place(m.points[k]), place(m.points[k + 1])], color, Math.min(width, 3));
-        }
+        for (let k = 0; k + 1 < m.points.length; k += 2) segment(k, k + 1);
         break;
       case 6: // CUBE_LIST
       case 7: // SPHERE_LIST
@@ -168,10 +185,23 @@ export class Renderer {
     const { canvas } = this.view;
     this.view.fit(scene);
     ctx.clearRect(0, 0, canvas.width, canvas.height);
+    this.drawn.markerLines = 0;
     if (scene.map) this.drawn.map = this.grid(scene, scene.map, mapColor);
     if (scene.costmap) this.grid(scene, scene.costmap, costColor);
     this.polyline(scene.plan, "#2e7d32", 2);
+    this.lines = new Map();
     for (const markers of scene.markers.values()) for (const m of markers.values()) this.marker(scene, m);
+    for (const [key, points] of this.lines) {
+      const [style, lineWidth] = key.split("|");
+      ctx.strokeStyle = style;
+      ctx.lineWidth = Number(lineWidth);
+      ctx.beginPath();
+      for (let k = 0; k + 1 < points.length; k += 2) {
+        ctx.moveTo(points[k][0], points[k][1]);
+        ctx.lineTo(points[k + 1][0], points[k + 1][1]);
+      }
+      ctx.stroke();
+    }
     ctx.fillStyle = "#e53935";
     for (const [x, y] of scene.scanPoints) {
       const [px, py] = this.view.toCanvas(x, y);

@@ -125,9 +125,9 @@ test("the page draws the map, the robot where /odom says and the scan; a click s
   const pixel = 1 / drawn.scale;
   assert.ok(near(goal, GOAL, 2 * pixel), `goal ${JSON.stringify(goal)} for a click at ${JSON.stringify(GOAL)}`);
   // Driving: the plan, the controller's markers and the trail on the page.
-  await waitOnPage(page, "the plan, the markers and the trail",
+  await waitOnPage(page, "the plan, the controller's candidate lines and the trail",
     () => window.veerView.scene.plan.length > 1 && window.veerView.scene.trail.length > 40 &&
-      window.veerView.scene.markers.size > 0);
+      window.veerView.scene.markers.has("/dwa/trajectories") && window.veerView.drawn.markerLines > 50);
   await page.screenshot({ path: path.join(OUTPUT, "live_view_driving.png") });
   const errors = await page.evaluate(() => window.veerView.errors);
   assert.deepEqual(errors, []);
