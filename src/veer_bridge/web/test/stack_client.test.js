@@ -46,6 +46,18 @@ test("a Foxglove client sees the stack, drives it and reads its parameters", { s
   assert.ok(Math.abs(scan.ranges.length - expected) <= 1, `${scan.ranges.length} ranges, ${expected} expected`);
   assert.ok(scan.ranges.some((r) => r >= scan.range_min && r <= scan.range_max), "no range within limits");
   const odom = await waitFor("odometry", () => viewer.latest("/odom"));
+  // Sim time: time frames that move forward, and receive times on the same clock as the
+  // messages' stamps.
+  await waitFor("time frames", () => viewer.times.length >= 10);
+  const times = viewer.times.slice(0, 10);
+  assert.ok(times.every((t, k) => k === 0 || t >= times[k - 1]), "time frames go forward");
+  assert.ok(times[9] > times[0], "time frames move");
+  const odomList = viewer.messages.get("/odom");
+  const last = odomList[odomList.length - 1];
+  const received = viewer.receiveTimes.get("/odom")[odomList.length - 1];
+  const stamp = BigInt(last.header.stamp.sec) * 1000000000n + BigInt(last.header.stamp.nanosec);
+  const lag = Number(received - stamp) / 1e9;
+  assert.ok(lag >= 0 && lag < 2, `/odom received ${lag} s after its stamp (sim time)`);
   assert.equal(odom.header.frame_id, "odom");
   assert.equal(odom.child_frame_id, "base_link");
   // Odometry starts at the odom frame's origin; map -> odom puts it at the world's start.

@@ -92,7 +92,10 @@ class Viewer {
     this.client.on("unadvertise", (ids) => {
       for (const [topic, c] of this.channels) if (ids.includes(c.id)) this.channels.delete(topic);
     });
-    this.client.on("message", ({ subscriptionId, data }) => {
+    this.times = []; // the time frames' timestamps (ns)
+    this.receiveTimes = new Map(); // topic -> the message data frames' receive times (ns)
+    this.client.on("time", ({ timestamp }) => this.times.push(timestamp));
+    this.client.on("message", ({ subscriptionId, timestamp, data }) => {
       const topic = this.topicOfSubscription.get(subscriptionId);
       const channel = this.channels.get(topic);
       let reader = this.readers.get(channel.id);
@@ -105,6 +108,9 @@ class Viewer {
       const list = this.messages.get(topic) || [];
       list.push(reader.readMessage(data));
       this.messages.set(topic, list);
+      const times = this.receiveTimes.get(topic) || [];
+      times.push(timestamp);
+      this.receiveTimes.set(topic, times);
     });
   }
   subscribe(topic) {
