@@ -1,8 +1,15 @@
 // veer_navigator::Navigator: goal handling and the plan -> follow -> goal check cycle, with
-// recoveries, as a component. A goal on goal_pose is checked (finite, a unit quaternion or
-// none, a frame with a transform to the global costmap's, inside that costmap, not in an
-// obstacle, not in unknown space) and then preempts the current one; a refused goal gets a
-// REJECTED status that says why, and a goal already running goes on.
+// recoveries, as a component. Goals come as navigate_to_pose action goals (Nav2's
+// nav2_msgs/action/NavigateToPose); a pose on goal_pose is sent to that action by the
+// navigator's own client, as Nav2's bt_navigator does, so both are the same. Every goal is
+// accepted, then checked (finite, a unit quaternion or none, a frame with a transform to the
+// global costmap's, inside that costmap, not in an obstacle, not in unknown space): a good goal
+// preempts the current one (which ends ABORTED, as Nav2's servers end a preempted goal); a
+// refused goal ends ABORTED with Nav2's error code and a REJECTED status that says why, and a
+// goal already running goes on. A cancel stops the robot and ends the goal CANCELED. While a
+// goal runs, its feedback (pose, navigation time, estimated time remaining, recoveries,
+// distance remaining) goes out with each status; its result carries Nav2 Jazzy's error code
+// (nav2_error_codes.hpp) and the reason.
 //
 // The planner and the controller (use_navigator: true) take their orders from the status:
 // the planner plans for the status's goal when the state turns to PLANNING, the controller
@@ -11,6 +18,7 @@
 // stop_reason from dwa/diagnostics ("controller stopped: no odometry for 0.5 s"); a stop on a
 // missing or stale input pauses the progress check and, after input_fault_timeout, aborts.
 //
+// Actions: serves navigate_to_pose (nav2_msgs/action/NavigateToPose)
 // Topics:
 //   subscribes goal_pose (geometry_msgs/PoseStamped), navigation/cancel (std_msgs/Empty),
 //              plan (nav_msgs/Path), planner/status (veer_msgs/PlannerStatus),
@@ -22,10 +30,12 @@
 // The global and local costmaps are read in-process from veer_costmap's registry (goal
 // checks, and the collision checks of the recovery motions).
 // Parameters: declared in the constructor, one line each.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
+#include <nav2_msgs/action/navigate_to_pose.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <std_msgs/msg/empty.hpp>
 #include <veer_msgs/msg/dwa_diagnostics.hpp>
@@ -35,7 +45,10 @@
 #include "veer_core/footprint_checker.hpp"
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_navigator/goal_check.hpp"
+#include "veer_navigator/nav2_error_codes.hpp"
 #include "veer_navigator/navigator.hpp"
+#include "veer_runtime/action_client.hpp"
+#include "veer_runtime/action_server.hpp"
 #include "veer_runtime/cmd_vel.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
@@ -46,6 +59,8 @@ namespace veer_navigator {
 using veer::FloatingPointRange;
 using veer::nav::State;
 namespace K = veer_msgs::msg;
+using NavigateToPose = nav2_msgs::action::NavigateToPose;
+using NavHandle = veer::ServerGoalHandle<NavigateToPose>;
 
 namespace {
 
@@ -63,6 +78,21 @@ static_assert(static_cast<uint8_t>(CS::kDriving) == DC::STATE_DRIVING &&
 // How far a plan's end may be from the goal (m): the planner may move a blocked goal within
 // its goal_tolerance (0.5 m).
 constexpr double kPlanGoalSlack = 1.0;
+
+builtin_interfaces::msg::Duration to_duration(double seconds) {
+  const veer::Time t = veer::Time::from_seconds(std::max(0.0, seconds));
+  builtin_interfaces::msg::Duration d;
+  d.sec(t.sec());
+  d.nanosec(t.nanosec());
+  return d;
+}
+
+NavigateToPose::Result result_of(uint16_t code, const std::string& why) {
+  NavigateToPose::Result r;
+  r.error_code(code);
+  r.error_msg(why);
+  return r;
+}
 
 uint8_t to_msg(State s) {
   switch (s) {
@@ -159,13 +189,27 @@ class Navigator : public veer::Component {
     status_pub_ = n.create_publisher<K::NavigationStatus>("navigation/status", veer::qos::default_profile());
     clear_pub_ = n.create_publisher<std_msgs::msg::Empty>("local_costmap/clear", veer::qos::default_profile());
     cmd_ = std::make_unique<veer::CmdVelPublisher>(n, "cmd_vel", stamped_, base_frame_);
+    nav_server_ = veer::create_action_server<NavigateToPose>(
+        n, "navigate_to_pose",
+        [](const veer::GoalId&, const NavigateToPose::Goal&) { return veer::GoalResponse::Accept; },
+        [](const std::shared_ptr<NavHandle>&) { return veer::CancelResponse::Accept; },
+        [this](const std::shared_ptr<NavHandle>& h) { on_accepted(h); });
+    self_client_ = veer::create_action_client<NavigateToPose>(n, "navigate_to_pose");
     goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
-        "goal_pose", veer::qos::default_profile(),
-        [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
+        "goal_pose", veer::qos::default_profile(), [this](const geometry_msgs::msg::PoseStamped& m) {
+          NavigateToPose::Goal g;
+          g.pose(m);
+          self_client_->async_send_goal(g, {});
+        });
     cancel_sub_ = n.create_subscription<std_msgs::msg::Empty>(
         "navigation/cancel", veer::qos::default_profile(), [this](const std_msgs::msg::Empty&) {
           nav_->cancel("cancelled on navigation/cancel", now_s());
           pending_.reset();
+          if (pending_handle_ && pending_handle_->is_active()) {
+            pending_handle_->abort(result_of(veer::nav::nav2_error::kNone,
+                                             "cancelled on navigation/cancel"));
+          }
+          pending_handle_.reset();
           tick();
         });
     plan_sub_ = n.create_subscription<nav_msgs::msg::Path>(
@@ -190,6 +234,19 @@ class Navigator : public veer::Component {
   double now_s() const { return node().now().seconds(); }
 
   // ------------------------------------------------------------------ goals
+
+  // A navigate_to_pose goal was accepted: it is checked next; a goal still being checked is
+  // dropped for it.
+  void on_accepted(const std::shared_ptr<NavHandle>& h) {
+    h->execute();
+    if (pending_handle_ && pending_handle_->is_active()) {
+      pending_handle_->abort(result_of(veer::nav::nav2_error::kNone,
+                                       "preempted by a newer goal before it was checked"));
+    }
+    pending_handle_ = h;
+    pending_.reset();
+    on_goal(h->goal().pose());
+  }
 
   void on_goal(const geometry_msgs::msg::PoseStamped& m) {
     const auto& q = m.pose().position();
@@ -260,6 +317,13 @@ class Navigator : public veer::Component {
     }
     plan_.clear();
     goal_accepted_ = node().now();
+    if (active_handle_ && active_handle_->is_active()) {
+      active_handle_->abort(result_of(veer::nav::nav2_error::kNone, "preempted by a new goal"));
+    }
+    active_handle_ = std::move(pending_handle_);
+    pending_handle_.reset();
+    last_pose_.reset();
+    speed_ = 0.0;
     nav_->start(goal, now_s());
     VEER_INFO(node().logger(), "goal accepted: (" << goal.x << ", " << goal.y << ") in '"
                                                   << global_frame_ << "'");
@@ -268,6 +332,10 @@ class Navigator : public veer::Component {
 
   void reject(const geometry_msgs::msg::PoseStamped& m, const std::string& why) {
     VEER_WARN(node().logger(), "goal rejected: " << why);
+    if (pending_handle_ && pending_handle_->is_active()) {
+      pending_handle_->abort(result_of(veer::nav::goal_error_code(why), "goal rejected: " + why));
+    }
+    pending_handle_.reset();
     K::NavigationStatus s = status();
     s.state(K::NavigationStatus_Constants::REJECTED);
     s.reason("goal rejected: " + why);
@@ -334,10 +402,82 @@ class Navigator : public veer::Component {
     }
   }
 
+  // A cancel of the goal being checked, or of the running one (which stops the robot).
+  void take_cancels(double now) {
+    if (pending_handle_ && pending_handle_->is_canceling()) {
+      pending_.reset();
+      pending_handle_->canceled(result_of(veer::nav::nav2_error::kNone, "canceled"));
+      pending_handle_.reset();
+    }
+    if (active_handle_ && active_handle_->is_canceling() && veer::nav::is_active(nav_->state())) {
+      VEER_INFO(node().logger(), "navigate_to_pose: goal canceled, stopping");
+      nav_->cancel("canceled by the navigate_to_pose client", now);
+    }
+  }
+
+  // Ends the running action goal once the navigator is done with it.
+  void end_goal() {
+    if (!active_handle_ || !active_handle_->is_active() || veer::nav::is_active(nav_->state())) {
+      return;
+    }
+    const std::string& why = nav_->reason();
+    switch (nav_->state()) {
+      case State::kSucceeded:
+        active_handle_->succeed(result_of(veer::nav::nav2_error::kNone, ""));
+        break;
+      case State::kStopped:
+        if (active_handle_->is_canceling()) {
+          active_handle_->canceled(result_of(veer::nav::nav2_error::kNone, why));
+        } else {
+          active_handle_->abort(result_of(veer::nav::nav2_error::kNone, why));
+        }
+        break;
+      default:
+        active_handle_->abort(result_of(veer::nav::abort_error_code(why), why));
+        break;
+    }
+    active_handle_.reset();
+  }
+
+  void publish_feedback(double now, const std::optional<veer::nav::Pose2D>& pose) {
+    if (!active_handle_ || !active_handle_->is_active()) return;
+    NavigateToPose::Feedback f;
+    if (pose) {
+      veer::set_header(f.current_pose().header(), node().now(), global_frame_);
+      f.current_pose().pose().position().x(pose->x);
+      f.current_pose().pose().position().y(pose->y);
+      f.current_pose().pose().orientation().z(std::sin(0.5 * pose->yaw));
+      f.current_pose().pose().orientation().w(std::cos(0.5 * pose->yaw));
+    }
+    f.navigation_time(to_duration(nav_->elapsed(now)));
+    // As Nav2: the estimate needs a speed above 1 cm/s and more than 10 cm to go.
+    if (speed_ > 0.01 && remaining_ > 0.1) {
+      f.estimated_time_remaining(to_duration(remaining_ / speed_));
+    }
+    f.number_of_recoveries(static_cast<int16_t>(nav_->recoveries()));
+    f.distance_remaining(static_cast<float>(remaining_));
+    active_handle_->publish_feedback(f);
+  }
+
+  // The robot's speed over the ground, from its poses (smoothed over about half a second).
+  void track_speed(double now, const std::optional<veer::nav::Pose2D>& pose) {
+    if (!pose) return;
+    if (last_pose_ && now > last_pose_time_) {
+      const double dt = now - last_pose_time_;
+      const double v = std::hypot(pose->x - last_pose_->x, pose->y - last_pose_->y) / dt;
+      const double a = std::min(1.0, dt / 0.5);
+      speed_ += a * (v - speed_);
+    }
+    last_pose_ = pose;
+    last_pose_time_ = now;
+  }
+
   void tick() {
     try_pending();
     const double now = now_s();
+    take_cancels(now);
     const auto pose = robot_pose();
+    track_speed(now, pose);
     const auto out = nav_->step(now, pose, [this](const veer::nav::Pose2D& p) { return clearance(p); });
     if (out.clear_local_costmap) {
       VEER_INFO(node().logger(), "recovery: clearing the local costmap");
@@ -354,8 +494,10 @@ class Navigator : public veer::Component {
     const double period = active ? status_period_s_ : 1.0;
     if (out.changed || out.request_plan || now - last_status_ >= period) {
       status_pub_->publish(status());
+      publish_feedback(now, pose);
       last_status_ = now;
     }
+    end_goal();
   }
 
   K::NavigationStatus status() const {
@@ -388,6 +530,12 @@ class Navigator : public veer::Component {
   veer::TransformBuffer tf_;
   std::unique_ptr<veer::TransformListener> listener_;
 
+  std::shared_ptr<NavHandle> pending_handle_, active_handle_;  // being checked, running
+  std::optional<veer::nav::Pose2D> last_pose_;
+  double last_pose_time_{0.0}, speed_{0.0};
+
+  std::shared_ptr<veer::ActionServer<NavigateToPose>> nav_server_;
+  std::shared_ptr<veer::ActionClient<NavigateToPose>> self_client_;
   std::shared_ptr<veer::Publisher<K::NavigationStatus>> status_pub_;
   std::shared_ptr<veer::Publisher<std_msgs::msg::Empty>> clear_pub_;
   std::unique_ptr<veer::CmdVelPublisher> cmd_;

@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <geometry_msgs/msg/twist.hpp>
+#include <nav2_msgs/action/navigate_to_pose.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <std_msgs/msg/empty.hpp>
 #include <veer_msgs/msg/dwa_diagnostics.hpp>
@@ -18,6 +20,8 @@
 #include "veer_core/cost_values.hpp"
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_costmap/costmap_snapshot.hpp"
+#include "veer_navigator/nav2_error_codes.hpp"
+#include "veer_runtime/action_client.hpp"
 #include "veer_runtime/component_loader.hpp"
 #include "veer_runtime/container.hpp"
 #include "veer_runtime/tf.hpp"
@@ -373,6 +377,169 @@ TEST(NavigatorComponent, UnknownRecoveryNamesAreAConfigError) {
     EXPECT_NE(what.find("'recoveries'"), std::string::npos) << what;
     EXPECT_NE(what.find("'dance'"), std::string::npos) << what;
   }
+}
+
+// ------------------------------------------------------------------ navigate_to_pose
+
+using NavigateToPose = nav2_msgs::action::NavigateToPose;
+using NavClient = veer::ActionClient<NavigateToPose>;
+namespace E = veer::nav::nav2_error;
+
+// What a navigate_to_pose client saw of one goal.
+struct GoalSeen {
+  std::optional<NavClient::GoalAnswer> answer;
+  std::vector<NavigateToPose::Feedback> feedback;
+  std::optional<NavClient::WrappedResult> result;
+};
+
+veer::GoalId send_action_goal(NavClient& client, GoalSeen& seen, double x, double y,
+                              const std::string& frame = "map", double qw = 1.0) {
+  NavigateToPose::Goal g;
+  g.pose().header().frame_id(frame);
+  g.pose().pose().position().x(x);
+  g.pose().pose().position().y(y);
+  g.pose().pose().orientation().w(qw);
+  NavClient::SendGoalOptions o;
+  o.goal_response = [&seen](const NavClient::GoalAnswer& a) { seen.answer = a; };
+  o.feedback = [&seen](const veer::GoalId&, const NavigateToPose::Feedback& f) {
+    seen.feedback.push_back(f);
+  };
+  o.result = [&seen](const NavClient::WrappedResult& r) { seen.result = r; };
+  return client.async_send_goal(g, o);
+}
+
+TEST(NavigatorAction, GoalFeedbackAndSuccess) {
+  Rig rig;
+  rig.offer_costmaps();
+  auto client = veer::create_action_client<NavigateToPose>(*rig.node, "/navigate_to_pose");
+  ASSERT_TRUE(client->action_server_is_ready());
+  GoalSeen seen;
+  send_action_goal(*client, seen, 1.5, 0.0, "map", 0.0);
+  rig.advance(0.2);
+  ASSERT_TRUE(seen.answer.has_value());
+  EXPECT_TRUE(seen.answer->accepted);
+  EXPECT_EQ(rig.last().state(), C::PLANNING);
+  rig.send_plan(1.5, 0.0);
+  rig.advance(0.5);
+  ASSERT_FALSE(seen.feedback.empty());
+  EXPECT_NEAR(seen.feedback.back().distance_remaining(), 1.5, 1e-3);
+  EXPECT_EQ(seen.feedback.back().current_pose().header().frame_id(), "map");
+  for (int i = 0; i < 14; ++i) {
+    rig.pose.x += 0.1;
+    rig.advance(0.1);
+  }
+  ASSERT_TRUE(seen.result.has_value());
+  EXPECT_EQ(seen.result->status, veer::GoalStatus::Succeeded);
+  EXPECT_EQ(seen.result->result.error_code(), E::kNone);
+  // While driving (1 m/s here) the feedback estimated the time left, counted the time spent,
+  // and the distance shrank.
+  bool estimated = false;
+  for (const auto& f : seen.feedback) estimated |= f.estimated_time_remaining().sec() > 0 ||
+                                                   f.estimated_time_remaining().nanosec() > 0;
+  EXPECT_TRUE(estimated);
+  EXPECT_LT(seen.feedback.back().distance_remaining(), 0.5f);
+  EXPECT_GT(seen.feedback.back().navigation_time().sec(), 0);
+  EXPECT_EQ(seen.feedback.back().number_of_recoveries(), 0);
+}
+
+TEST(NavigatorAction, CancelStopsTheRobotAndEndsCanceled) {
+  Rig rig;
+  rig.offer_costmaps();
+  auto client = veer::create_action_client<NavigateToPose>(*rig.node, "/navigate_to_pose");
+  GoalSeen seen;
+  const veer::GoalId id = send_action_goal(*client, seen, 1.5, 0.0);
+  rig.advance(0.1);
+  rig.send_plan(1.5, 0.0);
+  rig.advance(0.2);
+  ASSERT_EQ(rig.last().state(), C::CONTROLLING);
+  std::optional<int8_t> code;
+  client->async_cancel_goal(id, [&code](const action_msgs::srv::CancelGoal_Response& r) {
+    code = r.return_code();
+  });
+  rig.advance(0.1);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0);
+  // The status leaves CONTROLLING, so the controller stops driving.
+  EXPECT_EQ(rig.last().state(), C::STOPPED);
+  ASSERT_TRUE(seen.result.has_value());
+  EXPECT_EQ(seen.result->status, veer::GoalStatus::Canceled);
+}
+
+TEST(NavigatorAction, BadGoalsEndAbortedWithNav2sCodes) {
+  Rig rig;
+  rig.offer_costmaps();
+  auto client = veer::create_action_client<NavigateToPose>(*rig.node, "/navigate_to_pose");
+  const struct {
+    double x;
+    const char* frame;
+    uint16_t code;
+  } cases[] = {{std::nan(""), "map", E::kGoalOutsideMap},
+               {1.0, "no_such_frame", E::kTfError},
+               {9.0, "map", E::kGoalOutsideMap},
+               {2.5, "map", E::kGoalOccupied},
+               {-2.5, "map", E::kGoalOccupied}};
+  for (const auto& c : cases) {
+    GoalSeen seen;
+    send_action_goal(*client, seen, c.x, 0.0, c.frame);
+    rig.advance(0.8);  // past goal_wait_s
+    ASSERT_TRUE(seen.result.has_value()) << c.x << " " << c.frame;
+    EXPECT_EQ(seen.result->status, veer::GoalStatus::Aborted) << c.x << " " << c.frame;
+    EXPECT_EQ(seen.result->result.error_code(), c.code) << c.x << " " << c.frame;
+    EXPECT_NE(seen.result->result.error_msg().find("goal rejected"), std::string::npos)
+        << seen.result->result.error_msg();
+  }
+  EXPECT_FALSE(rig.saw(C::PLANNING));
+}
+
+TEST(NavigatorAction, ANewGoalPreemptsAndGoalPoseIsTheSameAsAGoal) {
+  Rig rig;
+  rig.offer_costmaps();
+  auto client = veer::create_action_client<NavigateToPose>(*rig.node, "/navigate_to_pose");
+  GoalSeen first;
+  send_action_goal(*client, first, 3.5, 1.0);
+  rig.advance(0.2);
+  GoalSeen second;
+  const veer::GoalId id = send_action_goal(*client, second, -1.0, 1.0);
+  rig.advance(0.2);
+  ASSERT_TRUE(first.result.has_value());
+  EXPECT_EQ(first.result->status, veer::GoalStatus::Aborted);
+  EXPECT_EQ(client->last_status(id), veer::GoalStatus::Executing);
+  // A pose on goal_pose becomes a navigate_to_pose goal too: it preempts the action's goal.
+  rig.send_goal(1.0, -1.0);
+  rig.advance(0.2);
+  ASSERT_TRUE(second.result.has_value());
+  EXPECT_EQ(second.result->status, veer::GoalStatus::Aborted);
+  EXPECT_EQ(second.result->result.error_msg(), "preempted by a new goal");
+  EXPECT_DOUBLE_EQ(rig.last().goal().pose().position().x(), 1.0);
+  EXPECT_EQ(rig.last().state(), C::PLANNING);
+}
+
+TEST(NavigatorAction, AbortsCarryTheCodeOfWhy) {
+  Rig rig;
+  rig.offer_costmaps();
+  auto client = veer::create_action_client<NavigateToPose>(*rig.node, "/navigate_to_pose");
+  GoalSeen seen;
+  send_action_goal(*client, seen, 1.5, 1.5);
+  rig.advance(3.5);  // plan_timeout 3 s and no planner
+  ASSERT_TRUE(seen.result.has_value());
+  EXPECT_EQ(seen.result->status, veer::GoalStatus::Aborted);
+  EXPECT_EQ(seen.result->result.error_code(), E::kPlannerTimeout);
+  EXPECT_NE(seen.result->result.error_msg().find("no plan from the planner"), std::string::npos);
+}
+
+TEST(Nav2ErrorCodes, EveryReasonOfTheNavigatorMapsToItsCode) {
+  EXPECT_EQ(veer::nav::abort_error_code("the planner gave up: no path"), E::kNoValidPath);
+  EXPECT_EQ(veer::nav::abort_error_code("no plan from the planner within 3 s"), E::kPlannerTimeout);
+  EXPECT_EQ(veer::nav::abort_error_code(
+                "the controller found no admissible velocity for 3 s; gave up after 4 recoveries"),
+            E::kPatienceExceeded);
+  EXPECT_EQ(veer::nav::abort_error_code(
+                "no progress: the robot moved less than 0.5 m in 10 s; gave up after 4 recoveries"),
+            E::kFailedToMakeProgress);
+  EXPECT_EQ(veer::nav::abort_error_code("a sensor fault stopped the controller for 30 s: x"),
+            E::kNoValidControl);
+  EXPECT_EQ(veer::nav::goal_error_code("there is no global costmap '/g' to check the goal against"),
+            E::kPlannerUnknown);
 }
 
 }  // namespace
