@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, then runs the paper's case 2 (the box coming
 # head-on) with the whole stack (simulator, costmaps, planner, DWA, navigator) in real time,
-# with the Foxglove bridge serving the live view, and prints the outcome and the report at the
-# end. Ctrl-C stops every process it started.
+# with the Foxglove bridge serving the live view and a recording of every topic, and prints the
+# outcome, the report and the recording at the end. Ctrl-C stops every process it started.
 #
 #   ./scripts/demo.sh                   # paper case 2, live: open the URL it prints
 #   ./scripts/demo.sh --world FILE      # another world (world-format.md)
@@ -117,6 +117,11 @@ for i in $(seq 300); do
 done
 echo "Live view: http://127.0.0.1:$port/ (Foxglove or Lichtblick: ws://127.0.0.1:$port)"
 
+# The recording of the run (every topic), in rosbag2's MCAP layout.
+rm -rf "$out/bag"
+setsid veer bag record -o "$out/bag" -a >"$out/bag.log" 2>&1 &
+groups+=("$!")
+
 setsid veer scenario run "$world" "${params[@]}" --realtime --dds --out "$out" &
 run=$!
 groups+=("$run")
@@ -125,4 +130,5 @@ wait "$run" || rc=$?
 stop_all
 trap - INT TERM
 print_result
+echo "Recording: $out/bag (veer bag info $out/bag)"
 exit "$rc"

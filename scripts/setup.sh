@@ -23,7 +23,7 @@ VEER_PACKAGES=(
   cyclonedds-dev cyclonedds-tools iproute2 openssl
   clang libclang-rt-14-dev
   python3-matplotlib python3-rosidl
-  libwebsocketpp-dev libasio-dev nodejs chromium
+  libwebsocketpp-dev libasio-dev nodejs chromium libzstd-dev
 )
 # npm comes with Debian's own package; a Node.js that bundles npm (and conflicts with that
 # package) is taken as it is.

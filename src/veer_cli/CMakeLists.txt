@@ -16,8 +16,9 @@ find_package(CLI11 CONFIG QUIET)
 
 file(GLOB VEER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(veer ${VEER_CLI_SOURCES})
+# zstd compresses the chunks of `veer bag` recordings, zlib checks them.
 target_link_libraries(veer PRIVATE veer_runtime::veer_runtime veer_sim::veer_sim_components
-  veer_localization::veer_localization nlohmann_json::nlohmann_json)
+  veer_localization::veer_localization nlohmann_json::nlohmann_json zstd z)
 if(TARGET CLI11::CLI11)
   target_link_libraries(veer PRIVATE CLI11::CLI11)
 endif()

@@ -2,7 +2,7 @@
 <package format="3">
   <name>veer_cli</name>
   <version>0.1.0</version>
-  <description>The veer command: launch, run, topic, node, param, scenario, bench.</description>
+  <description>The veer command: launch, run, topic, node, param, scenario, bench, bag.</description>
   <maintainer email="dev@veer.invalid">Veer developers</maintainer>
   <license>Apache-2.0</license>
   <buildtool_depend>cmake</buildtool_depend>
@@ -11,6 +11,8 @@
   <depend>veer_sim</depend>
   <depend>veer_localization</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
+  <!-- Debian: libzstd-dev and zlib1g-dev for veer bag. -->
+  <build_depend>libzstd-dev</build_depend>
   <export>
     <build_type>cmake</build_type>
   </export>

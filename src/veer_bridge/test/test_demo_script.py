@@ -1,7 +1,7 @@
 """scripts/demo.sh, as installed and built (--no-build): --headless runs the paper's case 2 in
 lockstep to exit 0 and a report; the live demo prints the view's URL, the bridge serves the page
-there and the WebSocket handshake with foxglove.websocket.v1, and SIGINT stops every process the script
-started within 2 s, leaving none behind. Needs the shared world beside the repository (skipped,
+there and the WebSocket handshake with foxglove.websocket.v1, the run is recorded, and SIGINT
+stops every process the script started within 2 s, leaving none behind and a bag that opens. Needs the shared world beside the repository (skipped,
 saying so, when absent)."""
 import fcntl
 import json
@@ -153,6 +153,19 @@ class DemoScript(unittest.TestCase):
                 "scenario" in cmdline(p) for p in descendants(demo.pid)):
             time.sleep(0.02)
         self.assertTrue(any("scenario" in cmdline(p) for p in descendants(demo.pid)))
+        # ... and recorded: the bag has its first chunk (the chunk record names "zstd").
+        bag_file = os.path.join(self.out, "bag", "bag_0.mcap")
+
+        def recorded():
+            try:
+                with open(bag_file, "rb") as f:
+                    return b"zstd" in f.read()
+            except OSError:
+                return False
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not recorded():
+            time.sleep(0.05)
+        self.assertTrue(recorded(), "no chunk in " + bag_file)
         started = descendants(demo.pid)
         self.assertGreaterEqual(len(started), 2)
         t0 = time.monotonic()
@@ -165,6 +178,15 @@ class DemoScript(unittest.TestCase):
         self.assertEqual(left, [], "processes left %.2f s after SIGINT" % elapsed)
         self.assertIsNotNone(demo.poll())
         self.assertLessEqual(elapsed, 2.0, "stopping took %.2f s" % elapsed)
+        # The recording of the run so far.
+        bag = os.path.join(self.out, "bag")
+        self.assertTrue(any(f.endswith(".mcap") for f in os.listdir(bag)), os.listdir(bag))
+        info = subprocess.run(["veer", "bag", "info", bag], env=self.lease.env,
+                              capture_output=True, text=True, timeout=60)
+        self.assertEqual(info.returncode, 0, info.stdout + info.stderr)
+        messages = re.search(r"^Messages: +(\d+)$", info.stdout, re.M)
+        self.assertIsNotNone(messages, info.stdout)
+        self.assertGreater(int(messages.group(1)), 0, info.stdout)
 
 
 if __name__ == "__main__":

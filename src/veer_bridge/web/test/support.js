@@ -1,6 +1,7 @@
 // What the bridge's Node.js tests share: a DDS domain of their own, a free port, waiting on
 // conditions with deadlines, a Foxglove client that decodes what it receives from the advertised
-// schemas, and paper case 2 launched with the bridge.
+// schemas, and paper case 2 launched with the bridge (or only a domain, for tests that start
+// their own processes).
 "use strict";
 
 const assert = require("node:assert/strict");
@@ -129,6 +130,13 @@ class Viewer {
 // ------------------------------------------------------------------ the stack
 // paper_case2.launch.yaml with the bridge on a free port, on a domain of its own.
 class Stack {
+  // A domain and a port of its own, without launching anything.
+  async lease() {
+    this.domain = leaseDomain();
+    this.port = await freePort();
+    this.env = { ...process.env, ROS_DOMAIN_ID: String(this.domain.id), ROS_AUTOMATIC_DISCOVERY_RANGE: "LOCALHOST" };
+  }
+
   async start() {
     this.domain = leaseDomain();
     this.port = await freePort();
@@ -196,4 +204,4 @@ function transform(viewer, parent, child) {
   return undefined;
 }
 
-module.exports = { REPO, WORLD, MISSING_WORLD, Stack, Viewer, waitFor, near, transform };
+module.exports = { REPO, WORLD, MISSING_WORLD, LAUNCH, Stack, Viewer, waitFor, near, transform };

@@ -125,9 +125,16 @@ test("the page draws the map, the robot where /odom says and the scan; a click s
   const pixel = 1 / drawn.scale;
   assert.ok(near(goal, GOAL, 2 * pixel), `goal ${JSON.stringify(goal)} for a click at ${JSON.stringify(GOAL)}`);
   // Driving: the plan, the controller's markers and the trail on the page.
+  // (A trail a metre long: a loaded machine's browser may get few of the poses, the bridge
+  // dropping what a slow client cannot take.)
   await waitOnPage(page, "the plan, the controller's candidate lines and the trail",
-    () => window.veerView.scene.plan.length > 1 && window.veerView.scene.trail.length > 40 &&
-      window.veerView.scene.markers.has("/dwa/trajectories") && window.veerView.drawn.markerLines > 50);
+    () => {
+      const s = window.veerView.scene;
+      const t = s.trail;
+      return s.plan.length > 1 && t.length > 1 &&
+        Math.hypot(t[t.length - 1][0] - t[0][0], t[t.length - 1][1] - t[0][1]) > 1.0 &&
+        s.markers.has("/dwa/trajectories") && window.veerView.drawn.markerLines > 50;
+    });
   await page.screenshot({ path: path.join(OUTPUT, "live_view_driving.png") });
   const errors = await page.evaluate(() => window.veerView.errors);
   assert.deepEqual(errors, []);
