@@ -155,16 +155,18 @@ class CycloneAgainstTheStack(unittest.TestCase):
                 if e["type"] in TYPE_HASH:
                     self.assertEqual(ud.decode(), "typehash=%s;" % TYPE_HASH[e["type"]],
                                      "%s %s" % (kind, e["topic"]))
-                self.assertRegex(e["type"], r"^[a-z0-9_]+::(msg|srv)::dds_::[A-Za-z0-9_]+_$")
+                self.assertRegex(e["type"], r"^[a-z0-9_]+::(msg|srv|action)::dds_::[A-Za-z0-9_]+_$")
                 self.assertRegex(e["topic"], r"^(rt/|rq/.*Request$|rr/.*Reply$|ros_discovery_info$)")
                 if key in DESIGN_QOS:
                     dds_type, rel, dur = DESIGN_QOS[key]
                     self.assertEqual((e["type"], e["reliability"], e["durability"]),
                                      (dds_type, rel, dur), "%s %s" % (kind, e["topic"]))
                     checked.add(key)
+                # An action's status is transient local (rcl_action's profile) for its clients.
                 if kind == "reader" and e["topic"].startswith("rt/") and e["topic"] not in (
                         "rt/map", "rt/tf_static", "rt/global_costmap/costmap",
-                        "rt/local_costmap/costmap", "rt/sim/status"):
+                        "rt/local_costmap/costmap", "rt/sim/status") and not e[
+                            "topic"].endswith("/_action/status"):
                     self.assertEqual(e["durability"], "volatile", e["topic"])
         self.assertEqual(checked, set(DESIGN_QOS))
 
