@@ -3,14 +3,19 @@
 // the time left every `feedback_period` seconds; the goal succeeds once the time has passed
 // (result: the time waited), ends as canceled on a cancel, and a new goal preempts (aborts)
 // the one running. Goals of a negative or longer than `max_wait` time are rejected.
+// It is a managed node (veer_runtime/lifecycle.hpp): it takes goals only while active, and
+// deactivating it aborts the goal running. With `autostart` it configures and activates itself.
 //
 // Actions:    serves /wait (nav2_msgs/action/Wait)
+// Services:   the lifecycle services of /waiter (~/get_state, ~/change_state, ...)
 // Parameters: feedback_period (double, 0.1, [0.001, 10]), max_wait (double, 3600, [0, 1e6]),
-//             result_timeout (double, 900, [0, 1e6]: seconds a finished goal's result is kept)
+//             result_timeout (double, 900, [0, 1e6]: seconds a finished goal's result is kept),
+//             autostart (bool, true: configure and activate at start)
 #include <nav2_msgs/action/wait.hpp>
 
 #include "veer_runtime/action_server.hpp"
 #include "veer_runtime/component.hpp"
+#include "veer_runtime/lifecycle.hpp"
 
 namespace veer_demo {
 
@@ -34,6 +39,22 @@ class Waiter : public veer::Component {
         [](const std::shared_ptr<Handle>&) { return veer::CancelResponse::Accept; },
         [this](const std::shared_ptr<Handle>& h) { on_accepted(h); }, server_options);
     timer_ = node().create_timer(veer::Duration::from_seconds(period), [this] { tick(); });
+    const bool autostart =
+        p.declare<bool>("autostart", true, "Configure and activate the node at start.");
+    veer::LifecycleCallbacks callbacks;
+    callbacks.on_deactivate = [this] {
+      if (current_ && current_->is_active()) {
+        VEER_INFO(node().logger(),
+                  "deactivated: aborting goal " << veer::to_string(current_->goal_id()));
+        end(current_, veer::GoalStatus::Aborted);
+      }
+      return veer::CallbackReturn::Success;
+    };
+    lifecycle_ = std::make_unique<veer::Lifecycle>(node(), callbacks);
+    if (autostart) {
+      lifecycle_->configure();
+      lifecycle_->activate();
+    }
   }
 
  private:
@@ -49,6 +70,11 @@ class Waiter : public veer::Component {
   }
 
   veer::GoalResponse on_goal(const Wait::Goal& g) {
+    if (!lifecycle_->is_active()) {
+      VEER_WARN(node().logger(), "wait goal rejected: the node is "
+                                     << veer::to_string(lifecycle_->state()) << ", not active");
+      return veer::GoalResponse::Reject;
+    }
     const veer::Duration asked = of(g.time());
     if (asked.ns < 0 || asked.seconds() > max_wait_) {
       VEER_WARN(node().logger(), "wait goal of " << asked.seconds()
@@ -95,6 +121,7 @@ class Waiter : public veer::Component {
   }
 
   double max_wait_{3600.0};
+  std::unique_ptr<veer::Lifecycle> lifecycle_;
   std::shared_ptr<veer::ActionServer<Wait>> server_;
   std::shared_ptr<Handle> current_;
   veer::Time started_;
