@@ -720,6 +720,8 @@ int bag_play(const std::string& dir, double rate, bool loop, double delay_s) {
     pubs[id] = s.node->create_generic_publisher(c.topic, c.type, q);
   }
   Executor::install_signal_handlers();
+  std::cout << "Playing " << bag.messages.size() << " messages from '" << bag.file << "'"
+            << (loop ? " in a loop" : "") << " (Ctrl-C stops)" << std::endl;
   // Time for subscribers to match the new publishers, as ros2 bag play --delay.
   std::this_thread::sleep_for(std::chrono::duration<double>(delay_s));
   std::size_t played = 0;

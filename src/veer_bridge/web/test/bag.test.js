@@ -131,15 +131,16 @@ test("a recording holds exactly what was published, as @mcap/core reads it", asy
   assert.match(info.stdout, new RegExp(`Messages: +${PROBES}\\n`));
   assert.match(info.stdout, /Topic: \/bag_probe \| Type: std_msgs\/msg\/String \| Count: 40/);
 
-  // Played back into veer topic echo.
+  // Played back (in a loop, whenever echo's subscription matches) into veer topic echo.
   const echo = stack.veer(["topic", "echo", "/bag_probe", "std_msgs/msg/String", "--once", "--timeout", "60"]);
-  await new Promise((r) => setTimeout(r, 1500));
-  const play = await stack.veer(["bag", "play", dir, "--rate", "4"]);
-  assert.equal(play.code, 0, play.stderr);
-  assert.match(play.stdout, new RegExp(`Played ${PROBES} messages`));
+  const play = await startVeer(["bag", "play", dir, "--rate", "4", "--loop"], /Playing 40 messages/);
   const echoed = await echo;
-  assert.equal(echoed.code, 0, echoed.stderr);
+  assert.equal(echoed.code, 0, echoed.stderr + play.output);
   assert.match(echoed.stdout, /data: probe/);
+  play.kill("SIGINT");
+  const played = await play.exited;
+  assert.equal(played.code, 0, play.output);
+  assert.match(play.output, /Played \d+ messages/);
 });
 
 test("a recorder killed with SIGKILL leaves a bag that opens up to its last complete chunk", async () => {
