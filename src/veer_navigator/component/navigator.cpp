@@ -11,6 +11,11 @@
 // distance remaining) goes out with each status; its result carries Nav2 Jazzy's error code
 // (nav2_error_codes.hpp) and the reason.
 //
+// The navigator is a managed node (veer_runtime/lifecycle.hpp; autostart: configured and
+// activated at start): it takes goals only while active; deactivating it cancels the running
+// goal (ABORTED: "the navigator was deactivated"), and the status then leaves CONTROLLING, so the
+// controller stops the robot.
+//
 // The planner and the controller (use_navigator: true) take their orders from the status:
 // the planner plans for the status's goal when the state turns to PLANNING, the controller
 // drives only while it is CONTROLLING. During a rotate or back-up recovery the navigator
@@ -19,6 +24,7 @@
 // missing or stale input pauses the progress check and, after input_fault_timeout, aborts.
 //
 // Actions: serves navigate_to_pose (nav2_msgs/action/NavigateToPose)
+// Services: the lifecycle services of the node (~/get_state, ~/change_state, ...)
 // Topics:
 //   subscribes goal_pose (geometry_msgs/PoseStamped), navigation/cancel (std_msgs/Empty),
 //              plan (nav_msgs/Path), planner/status (veer_msgs/PlannerStatus),
@@ -52,6 +58,7 @@
 #include "veer_runtime/cmd_vel.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
+#include "veer_runtime/lifecycle.hpp"
 #include "veer_runtime/tf.hpp"
 
 namespace veer_navigator {
@@ -191,7 +198,14 @@ class Navigator : public veer::Component {
     cmd_ = std::make_unique<veer::CmdVelPublisher>(n, "cmd_vel", stamped_, base_frame_);
     nav_server_ = veer::create_action_server<NavigateToPose>(
         n, "navigate_to_pose",
-        [](const veer::GoalId&, const NavigateToPose::Goal&) { return veer::GoalResponse::Accept; },
+        [this](const veer::GoalId&, const NavigateToPose::Goal&) {
+          if (lifecycle_ && lifecycle_->is_active()) return veer::GoalResponse::Accept;
+          VEER_WARN(node().logger(), "navigate_to_pose goal rejected: the navigator is "
+                                         << (lifecycle_ ? veer::to_string(lifecycle_->state())
+                                                        : "starting")
+                                         << ", not active");
+          return veer::GoalResponse::Reject;
+        },
         [](const std::shared_ptr<NavHandle>&) { return veer::CancelResponse::Accept; },
         [this](const std::shared_ptr<NavHandle>& h) { on_accepted(h); });
     self_client_ = veer::create_action_client<NavigateToPose>(n, "navigate_to_pose");
@@ -228,6 +242,18 @@ class Navigator : public veer::Component {
               now_s());
         });
     timer_ = n.create_timer(veer::Duration::from_seconds(1.0 / rate), [this] { tick(); });
+    const bool autostart = p.declare<bool>("autostart", true,
+                                           "Configure and activate the navigator at start.");
+    veer::LifecycleCallbacks callbacks;
+    callbacks.on_deactivate = [this] {
+      deactivate();
+      return veer::CallbackReturn::Success;
+    };
+    lifecycle_ = std::make_unique<veer::Lifecycle>(n, callbacks);
+    if (autostart) {
+      lifecycle_->configure();
+      lifecycle_->activate();
+    }
   }
 
  private:
@@ -402,6 +428,21 @@ class Navigator : public veer::Component {
     }
   }
 
+  // Deactivated: the goals go, and the status leaves CONTROLLING (the controller stops).
+  void deactivate() {
+    const std::string why = "the navigator was deactivated";
+    pending_.reset();
+    if (pending_handle_ && pending_handle_->is_active()) {
+      pending_handle_->abort(result_of(veer::nav::nav2_error::kNone, why));
+    }
+    pending_handle_.reset();
+    if (veer::nav::is_active(nav_->state())) {
+      VEER_INFO(node().logger(), why << ": stopping");
+      nav_->cancel(why, now_s());
+    }
+    tick();
+  }
+
   // A cancel of the goal being checked, or of the running one (which stops the robot).
   void take_cancels(double now) {
     if (pending_handle_ && pending_handle_->is_canceling()) {
@@ -545,6 +586,7 @@ class Navigator : public veer::Component {
   std::shared_ptr<veer::Subscription<K::PlannerStatus>> planner_sub_;
   std::shared_ptr<veer::Subscription<K::DwaDiagnostics>> diag_sub_;
   std::shared_ptr<veer::Timer> timer_;
+  std::unique_ptr<veer::Lifecycle> lifecycle_;
 };
 
 }  // namespace veer_navigator

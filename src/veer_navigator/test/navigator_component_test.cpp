@@ -23,6 +23,8 @@
 #include "veer_navigator/nav2_error_codes.hpp"
 #include "veer_runtime/action_client.hpp"
 #include "veer_runtime/component_loader.hpp"
+#include "lifecycle_msgs/srv/change_state.hpp"
+#include "lifecycle_msgs/srv/get_state.hpp"
 #include "veer_runtime/container.hpp"
 #include "veer_runtime/tf.hpp"
 #include "veer_runtime/testing.hpp"
@@ -33,9 +35,9 @@ namespace C = veer_msgs::msg::NavigationStatus_Constants;
 using Status = veer_msgs::msg::NavigationStatus;
 
 struct Rig {
-  explicit Rig(std::vector<std::string> extra = {}) {
-    veer::ContextOptions o;
-    o.dds_enabled = false;
+  explicit Rig(std::vector<std::string> extra = {}, bool dds = false) {
+    veer::ContextOptions o = dds ? veer::ContextOptions::from_environment() : veer::ContextOptions{};
+    o.dds_enabled = dds;
     context = veer::Context::create(o);
     context->time_source()->set_active(true);
     context->time_source()->set_sim_time(veer::Time::from_seconds(1.0));
@@ -540,6 +542,46 @@ TEST(Nav2ErrorCodes, EveryReasonOfTheNavigatorMapsToItsCode) {
             E::kNoValidControl);
   EXPECT_EQ(veer::nav::goal_error_code("there is no global costmap '/g' to check the goal against"),
             E::kPlannerUnknown);
+}
+
+TEST(NavigatorLifecycle, DeactivatedItStopsTheRobotAndRejectsGoals) {
+  veer::testing::DomainLease domain;
+  Rig rig({}, true);  // the lifecycle services need DDS
+  rig.offer_costmaps();
+  auto client = veer::create_action_client<NavigateToPose>(*rig.node, "/navigate_to_pose");
+  GoalSeen seen;
+  send_action_goal(*client, seen, 1.5, 0.0);
+  rig.advance(0.1);
+  rig.send_plan(1.5, 0.0);
+  rig.advance(0.2);
+  ASSERT_EQ(rig.last().state(), C::CONTROLLING);
+
+  auto other = veer::Context::create();
+  veer::Node cli(other, veer::testing::node_options("cli"));
+  auto change = cli.create_client<lifecycle_msgs::srv::ChangeState>("/navigator/change_state");
+  ASSERT_TRUE(change->wait_for_service(std::chrono::seconds(20)));
+  lifecycle_msgs::srv::ChangeState_Request deactivate;
+  deactivate.transition().id(4);
+  auto answer = change->async_send_request(deactivate);
+  // The rig's executor runs the service while sim time advances.
+  for (int i = 0; i < 2000 && answer.wait_for(std::chrono::milliseconds(0)) !=
+                                  std::future_status::ready;
+       ++i) {
+    rig.advance(0.01);
+  }
+  ASSERT_EQ(answer.wait_for(std::chrono::seconds(5)), std::future_status::ready);
+  EXPECT_TRUE(answer.get().success());
+  rig.advance(0.1);
+  // The status left CONTROLLING at once: the controller stops the robot on it.
+  EXPECT_EQ(rig.last().state(), C::STOPPED);
+  ASSERT_TRUE(seen.result.has_value());
+  EXPECT_EQ(seen.result->status, veer::GoalStatus::Aborted);
+  EXPECT_EQ(seen.result->result.error_msg(), "the navigator was deactivated");
+  GoalSeen refused;
+  send_action_goal(*client, refused, 1.0, 0.0);
+  rig.advance(0.1);
+  ASSERT_TRUE(refused.answer.has_value());
+  EXPECT_FALSE(refused.answer->accepted);
 }
 
 }  // namespace

@@ -1,10 +1,11 @@
-"""Drives Veer with Nav2 Jazzy's nav2_simple_commander, as a Nav2 user's script would: goToPose,
-then getFeedback until isTaskComplete, then getResult. Exit status 0 when the task SUCCEEDED.
+"""Drives Veer with Nav2 Jazzy's nav2_simple_commander, as a Nav2 user's script would:
+waitUntilNav2Active, goToPose, then getFeedback until isTaskComplete, then getResult. Exit
+status 0 when the task SUCCEEDED.
 
   simple_commander_goto.py X Y
 
-Veer has no lifecycle nodes: BasicNavigator.waitUntilNav2Active() would wait for
-bt_navigator/get_state forever, so the script does not call it (docs/ros2.md).
+Veer's navigator is the managed node `navigator` (Nav2's is `bt_navigator`), and the simulated
+stack localizes without AMCL: waitUntilNav2Active is told so (docs/ros2.md).
 """
 import json
 import sys
@@ -17,6 +18,7 @@ from nav2_simple_commander.robot_navigator import BasicNavigator, TaskResult
 def main():
     rclpy.init()
     navigator = BasicNavigator()
+    navigator.waitUntilNav2Active(navigator="navigator", localizer="robot_localization")
     goal = PoseStamped()
     goal.header.frame_id = "map"
     goal.header.stamp = navigator.get_clock().now().to_msg()
