@@ -68,3 +68,13 @@ set_target_properties(veer_planner_components PROPERTIES INSTALL_RPATH "$ORIGIN"
 veer_register_component(veer_planner_components "veer_planner::Planner")
 veer_install_component_index()
 install(TARGETS veer_planner_components LIBRARY DESTINATION lib)
+
+if(BUILD_TESTING)
+  # The component in one process; linking its library registers veer_planner::Planner.
+  add_executable(veer_planner_component_tests test/component/planner_component_test.cpp)
+  target_link_libraries(veer_planner_component_tests PRIVATE veer_planner veer_planner_components
+    veer_runtime::veer_runtime veer_costmap::veer_costmap GTest::gtest GTest::gtest_main)
+  target_link_options(veer_planner_component_tests PRIVATE "LINKER:--no-as-needed")
+  gtest_discover_tests(veer_planner_component_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 120)
+endif()

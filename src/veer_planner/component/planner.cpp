@@ -8,6 +8,14 @@
 // pauses while RECOVERING and drops the goal in any other state. Without a navigator it
 // publishes its own failures on navigation/status (ABORTED with the reason).
 //
+// It also serves Nav2's compute_path_to_pose action (nav2_msgs/action/ComputePathToPose, as
+// Nav2's planner_server): a path from the robot (or, with use_start, the goal's start) to the
+// goal on the global costmap, planned at once; the result carries the path, the planning time
+// and ComputePathToPose's error code (TF_ERROR, START/GOAL_OUTSIDE_MAP, START/GOAL_OCCUPIED,
+// NO_VALID_PATH, INVALID_PLANNER for a planner_id other than `planner`). Such a path goes to the
+// caller only, not on plan, and does not change the goal the planner follows.
+//
+// Actions: serves compute_path_to_pose (nav2_msgs/action/ComputePathToPose)
 // Topics:
 //   subscribes goal_pose (geometry_msgs/PoseStamped; without use_navigator),
 //              navigation/status (veer_msgs/NavigationStatus; with use_navigator), tf
@@ -18,6 +26,7 @@
 #include <optional>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
+#include <nav2_msgs/action/compute_path_to_pose.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <veer_msgs/msg/navigation_status.hpp>
 #include <veer_msgs/msg/planner_status.hpp>
@@ -26,6 +35,7 @@
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_planner/global_planner.hpp"
 #include "veer_planner/path_check.hpp"
+#include "veer_runtime/action_server.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
 #include "veer_runtime/tf.hpp"
@@ -36,6 +46,8 @@ using veer::FloatingPointRange;
 
 namespace S = veer_msgs::msg;
 namespace Status = veer_msgs::msg::NavigationStatus_Constants;
+using ComputePathToPose = nav2_msgs::action::ComputePathToPose;
+namespace Code = nav2_msgs::action::ComputePathToPose_Result_Constants;
 
 class Planner : public veer::Component {
  public:
@@ -97,6 +109,14 @@ class Planner : public veer::Component {
           "goal_pose", veer::qos::default_profile(),
           [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
     }
+    path_server_ = veer::create_action_server<ComputePathToPose>(
+        n, "compute_path_to_pose",
+        [](const veer::GoalId&, const ComputePathToPose::Goal&) { return veer::GoalResponse::Accept; },
+        nullptr,
+        [this](const std::shared_ptr<veer::ServerGoalHandle<ComputePathToPose>>& h) {
+          h->execute();
+          compute_path(h);
+        });
     // Blocked checks at 5 Hz; full replans at replan_frequency.
     check_timer_ = n.create_timer(veer::Duration::from_seconds(0.2), [this] { check(); });
     replan_period_s_ = rate > 0.0 ? 1.0 / rate : 0.0;
@@ -161,24 +181,7 @@ class Planner : public veer::Component {
   void plan_now(const std::string& why_now) {
     const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
     if (!view || view->empty()) return pending("no global costmap '" + costmap_name_ + "' yet");
-    if (!footprint_) {
-      footprint_ = veer::costmap::CostmapRegistry::instance().find_footprint(costmap_name_);
-      if (footprint_) {
-        // The costmap's footprint, padded further: a plan the local controller (whose checks
-        // may be more conservative than the costmap's) can follow.
-        config_.footprint = footprint_->is_circle()
-                                ? veer::core::Footprint::circle(
-                                      footprint_->circumscribed_radius() + extra_padding_)
-                                : veer::core::Footprint::polygon(footprint_->points(), extra_padding_);
-        planner_ = std::make_unique<veer::planner::GlobalPlanner>(config_);
-        // For a start that touches an obstacle (the robot squeezed past one): the robot's
-        // centre alone, on the same inflated costs, until it is clear again.
-        veer::planner::PlannerConfig centre = config_;
-        centre.footprint = veer::core::Footprint::circle(0.0);
-        centre_planner_ = std::make_unique<veer::planner::GlobalPlanner>(centre);
-      }
-    }
-    if (!planner_) return pending("the global costmap has no footprint yet");
+    if (!make_planners()) return pending("the global costmap has no footprint yet");
     std::string why;
     const auto start = lookup(view->frame_id(), why);
     if (!start) return pending("no robot pose in '" + view->frame_id() + "': " + why);
@@ -235,6 +238,111 @@ class Planner : public veer::Component {
     publish_plan(r.length, r.planning_time);
     VEER_DEBUG(node().logger(), "plan (" << why_now << "): " << r.length << " m, " << path_.size()
                                           << " poses in " << r.planning_time << " s");
+  }
+
+  // The planners, once the costmap's footprint is known; false until then.
+  bool make_planners() {
+    if (!footprint_) {
+      footprint_ = veer::costmap::CostmapRegistry::instance().find_footprint(costmap_name_);
+      if (footprint_) {
+        // The costmap's footprint, padded further: a plan the local controller (whose checks
+        // may be more conservative than the costmap's) can follow.
+        config_.footprint = footprint_->is_circle()
+                                ? veer::core::Footprint::circle(
+                                      footprint_->circumscribed_radius() + extra_padding_)
+                                : veer::core::Footprint::polygon(footprint_->points(), extra_padding_);
+        planner_ = std::make_unique<veer::planner::GlobalPlanner>(config_);
+        // For a start that touches an obstacle (the robot squeezed past one): the robot's
+        // centre alone, on the same inflated costs, until it is clear again.
+        veer::planner::PlannerConfig centre = config_;
+        centre.footprint = veer::core::Footprint::circle(0.0);
+        centre_planner_ = std::make_unique<veer::planner::GlobalPlanner>(centre);
+      }
+    }
+    return planner_ != nullptr;
+  }
+
+  // A pose of `m` in the costmap's frame; empty (and `why`) when there is no transform.
+  std::optional<veer::planner::Pose2D> in_frame(const geometry_msgs::msg::PoseStamped& m,
+                                                const std::string& frame, std::string& why) {
+    try {
+      const auto t = tf_.lookup(frame, m.header().frame_id().empty() ? frame : m.header().frame_id(),
+                                veer::Time{0});
+      const auto& q = m.pose().position();
+      const auto& o = m.pose().orientation();
+      const Eigen::Vector3d g = t.transform * Eigen::Vector3d(q.x(), q.y(), 0.0);
+      return veer::planner::Pose2D{g.x(), g.y(),
+                                   2.0 * std::atan2(o.z(), o.w()) + veer::yaw_of(t.transform)};
+    } catch (const veer::TransformError& e) {
+      why = "the frame '" + m.header().frame_id() + "' has no transform to '" + frame + "': " +
+            e.what();
+      return std::nullopt;
+    }
+  }
+
+  // compute_path_to_pose: plans at once and ends the goal with the path or Nav2's error code.
+  void compute_path(const std::shared_ptr<veer::ServerGoalHandle<ComputePathToPose>>& h) {
+    const auto& g = h->goal();
+    ComputePathToPose::Result result;
+    auto give_up = [&](uint16_t code, const std::string& why) {
+      VEER_WARN(node().logger(), "compute_path_to_pose: " << why);
+      result.error_code(code);
+      result.error_msg(why);
+      h->abort(result);
+    };
+    if (!g.planner_id().empty() && g.planner_id() != config_.planner) {
+      return give_up(Code::INVALID_PLANNER, "planner_id '" + g.planner_id() +
+                                                "' is not this planner's ('" + config_.planner +
+                                                "')");
+    }
+    const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
+    if (!view || view->empty()) {
+      return give_up(Code::UNKNOWN, "there is no global costmap '" + costmap_name_ + "'");
+    }
+    if (!make_planners()) return give_up(Code::UNKNOWN, "the global costmap has no footprint yet");
+    std::string why;
+    const auto start = g.use_start() ? in_frame(g.start(), view->frame_id(), why)
+                                     : lookup(view->frame_id(), why);
+    if (!start) return give_up(Code::TF_ERROR, "no start: " + why);
+    const auto goal = in_frame(g.goal(), view->frame_id(), why);
+    if (!goal) return give_up(Code::TF_ERROR, "no goal: " + why);
+    int mx, my;
+    if (!std::isfinite(start->x) || !std::isfinite(start->y) ||
+        !view->world_to_map(start->x, start->y, mx, my)) {
+      return give_up(Code::START_OUTSIDE_MAP, "the start is outside the global costmap");
+    }
+    if (!std::isfinite(goal->x) || !std::isfinite(goal->y) ||
+        !view->world_to_map(goal->x, goal->y, mx, my)) {
+      return give_up(Code::GOAL_OUTSIDE_MAP, "the goal is outside the global costmap");
+    }
+    const auto r = planner_->plan(*view, *start, *goal);
+    if (!r.ok) {
+      // GlobalPlanner says "start (x, y, yaw) is in a lethal cell" and the like (path_check).
+      const bool at_start = r.error.rfind("start (", 0) == 0;
+      const bool at_goal = r.error.rfind("goal (", 0) == 0;
+      const bool blocked = r.error.find("collision") != std::string::npos ||
+                           r.error.find("lethal") != std::string::npos ||
+                           r.error.find("unknown cell") != std::string::npos;
+      const uint16_t code = blocked && at_start  ? Code::START_OCCUPIED
+                            : blocked && at_goal ? Code::GOAL_OCCUPIED
+                                                 : Code::NO_VALID_PATH;
+      return give_up(code, r.error);
+    }
+    const veer::Time now = node().now();
+    veer::set_header(result.path().header(), now, view->frame_id());
+    for (const auto& p : r.poses) {
+      geometry_msgs::msg::PoseStamped ps;
+      veer::set_header(ps.header(), now, view->frame_id());
+      ps.pose().position().x(p.x);
+      ps.pose().position().y(p.y);
+      ps.pose().orientation().z(std::sin(0.5 * p.yaw));
+      ps.pose().orientation().w(std::cos(0.5 * p.yaw));
+      result.path().poses().push_back(ps);
+    }
+    const veer::Time t = veer::Time::from_seconds(r.planning_time);
+    result.planning_time().sec(t.sec());
+    result.planning_time().nanosec(t.nanosec());
+    h->succeed(result);
   }
 
   void publish_plan(double length, double planning_time) {
@@ -342,6 +450,7 @@ class Planner : public veer::Component {
   std::shared_ptr<veer::Subscription<S::NavigationStatus>> nav_sub_;
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::shared_ptr<veer::Timer> check_timer_;
+  std::shared_ptr<veer::ActionServer<ComputePathToPose>> path_server_;
 };
 
 }  // namespace veer_planner

@@ -5,7 +5,9 @@ case 1 world, real time).
 `ros2 action list -t` and `ros2 action info -t` (both RMWs), then with rmw_fastrtps_cpp: an rclpy
 ActionClient (jazzy/navigate_probe.py) sees feedback while the robot drives, cancels and sees the
 robot stop, preempts a goal with a second one; a goal with a NaN and one in an unknown frame end
-ABORTED with Nav2's error codes; `ros2 action send_goal --feedback` drives the robot 1 m ahead;
+ABORTED with Nav2's error codes; nav2_simple_commander's getPath gets a path from the planner's compute_path_to_pose (and
+GOAL_OUTSIDE_MAP for a goal off the map); `ros2 action send_goal --feedback` drives the robot
+1 m ahead;
 and last Nav2's nav2_simple_commander (jazzy/simple_commander_goto.py: goToPose, getFeedback,
 isTaskComplete, getResult) drives it across the world to 0.6 m short of the world's goal, where
 the simulator's ground truth (/sim/status) finds it. (Goals need services, which do not
@@ -93,6 +95,17 @@ class JazzyNavigateToPose(unittest.TestCase):
         self.assertEqual(p["first"], ABORTED, p)
         self.assertEqual(p["first_msg"], "preempted by a new goal")
         self.assertEqual(p["second"], CANCELED, p)
+
+    def test_x_simple_commander_get_path(self):
+        r = s.run(["python3", jz.script("simple_commander_path.py"), str(GOAL[0]), str(GOAL[1])],
+                  self.jenv, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-3000:])
+        out = json.loads(r.stdout.strip().splitlines()[-1])
+        self.assertGreater(out["poses"], 10, out)
+        self.assertEqual(out["frame"], "map")
+        self.assertLess(abs(out["last"][0] - GOAL[0]) + abs(out["last"][1] - GOAL[1]), 0.6, out)
+        self.assertEqual(out["off_status"], ABORTED, out)
+        self.assertEqual(out["off_code"], GOAL_OUTSIDE_MAP, out)
 
     def test_y_ros2_action_send_goal_with_feedback(self):
         goal = ("{pose: {header: {frame_id: map}, pose: {position: {x: %s, y: %s}, "

@@ -1,0 +1,149 @@
+// The Planner component's compute_path_to_pose action (Nav2's planner_server interface), on sim
+// time in one process with DDS off: a path from the robot to the goal, from a given start, and
+// each refusal with ComputePathToPose's error code.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nav2_msgs/action/compute_path_to_pose.hpp>
+#include <optional>
+
+#include "veer_core/cost_values.hpp"
+#include "veer_costmap/costmap_registry.hpp"
+#include "veer_costmap/costmap_snapshot.hpp"
+#include "veer_runtime/action_client.hpp"
+#include "veer_runtime/component_loader.hpp"
+#include "veer_runtime/container.hpp"
+#include "veer_runtime/tf.hpp"
+#include "veer_runtime/testing.hpp"
+
+namespace {
+
+using ComputePathToPose = nav2_msgs::action::ComputePathToPose;
+using Client = veer::ActionClient<ComputePathToPose>;
+namespace Code = nav2_msgs::action::ComputePathToPose_Result_Constants;
+
+struct Rig {
+  Rig() {
+    veer::ContextOptions o;
+    o.dds_enabled = false;
+    context = veer::Context::create(o);
+    context->time_source()->set_active(true);
+    context->time_source()->set_sim_time(veer::Time::from_seconds(1.0));
+    container = std::make_unique<veer::Container>(context);
+    veer::ComponentSpec spec;
+    spec.package = "";  // linked into the test: the class is registered already
+    spec.plugin = "veer_planner::Planner";
+    spec.name = "planner";
+    spec.parameters = veer::parse_command_line_overrides(
+        {"use_sim_time:=true", "costmap:=/test_planner_global", "planner:=astar"});
+    container->load(spec);
+    node = std::make_unique<veer::Node>(context, veer::testing::node_options("probe"));
+    tf = std::make_unique<veer::TransformBroadcaster>(*node);
+    client = veer::create_action_client<ComputePathToPose>(*node, "/compute_path_to_pose");
+    // A 10 m x 10 m map around the origin with a wall at x 2..3 from y -5 to 3.
+    veer::core::GridGeometry g;
+    g.size_x = g.size_y = 100;
+    g.resolution = 0.1;
+    g.origin = {-5.0, -5.0};
+    std::vector<uint8_t> costs(100 * 100, veer::core::kFreeSpace);
+    for (int y = 0; y < 80; ++y) {
+      for (int x = 70; x < 80; ++x) costs[g.index(x, y)] = veer::core::kLethalObstacle;
+    }
+    veer::costmap::CostmapRegistry::instance().publish(
+        "/test_planner_global",
+        veer::costmap::share_view(std::make_shared<const veer::costmap::CostmapSnapshot>(
+            g, "map", costs, std::nullopt, 1)),
+        std::make_shared<const veer::core::Footprint>(veer::core::Footprint::circle(0.2)));
+  }
+  ~Rig() { veer::costmap::CostmapRegistry::instance().remove("/test_planner_global"); }
+
+  // The robot at the origin of map, then runs everything pending.
+  void settle() {
+    const veer::Time t = context->time_source()->sim_now() + veer::Duration::from_seconds(0.01);
+    context->time_source()->set_sim_time(t);
+    tf->send({veer::StampedTransform{t, "map", "base_link", Eigen::Isometry3d::Identity()}});
+    for (int i = 0; i < 10; ++i) context->executor().spin_until_idle();
+  }
+
+  std::optional<Client::WrappedResult> ask(double x, double y, const std::string& frame = "map",
+                                           const std::string& planner_id = "",
+                                           std::optional<std::pair<double, double>> start = {}) {
+    ComputePathToPose::Goal goal;
+    goal.goal().header().frame_id(frame);
+    goal.goal().pose().position().x(x);
+    goal.goal().pose().position().y(y);
+    goal.goal().pose().orientation().w(1.0);
+    goal.planner_id(planner_id);
+    if (start) {
+      goal.use_start(true);
+      goal.start().header().frame_id("map");
+      goal.start().pose().position().x(start->first);
+      goal.start().pose().position().y(start->second);
+      goal.start().pose().orientation().w(1.0);
+    }
+    std::optional<Client::WrappedResult> result;
+    Client::SendGoalOptions o;
+    o.result = [&result](const Client::WrappedResult& r) { result = r; };
+    client->async_send_goal(goal, o);
+    settle();
+    return result;
+  }
+
+  std::shared_ptr<veer::Context> context;
+  std::unique_ptr<veer::Container> container;
+  std::unique_ptr<veer::Node> node;
+  std::unique_ptr<veer::TransformBroadcaster> tf;
+  std::shared_ptr<Client> client;
+};
+
+TEST(PlannerComputePathToPose, APathFromTheRobotAroundTheWall) {
+  Rig rig;
+  rig.settle();
+  const auto r = rig.ask(4.0, 0.0);
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->status, veer::GoalStatus::Succeeded) << r->result.error_msg();
+  EXPECT_EQ(r->result.error_code(), Code::NONE);
+  const auto& poses = r->result.path().poses();
+  ASSERT_GE(poses.size(), 2u);
+  EXPECT_EQ(r->result.path().header().frame_id(), "map");
+  EXPECT_NEAR(poses.front().pose().position().x(), 0.0, 0.11);
+  EXPECT_NEAR(poses.back().pose().position().x(), 4.0, 0.11);
+  // Around the wall's end at y 3: the path goes above it.
+  double top = -1e9;
+  for (const auto& p : poses) top = std::max(top, p.pose().position().y());
+  EXPECT_GT(top, 3.0);
+}
+
+TEST(PlannerComputePathToPose, FromAGivenStart) {
+  Rig rig;
+  rig.settle();
+  const auto r = rig.ask(1.0, -3.0, "map", "", std::make_pair(-3.0, -3.0));
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->status, veer::GoalStatus::Succeeded) << r->result.error_msg();
+  EXPECT_NEAR(r->result.path().poses().front().pose().position().x(), -3.0, 0.11);
+}
+
+TEST(PlannerComputePathToPose, RefusalsCarryNav2sCodes) {
+  Rig rig;
+  rig.settle();
+  const struct {
+    double x, y;
+    const char* frame;
+    const char* planner_id;
+    uint16_t code;
+  } cases[] = {{20.0, 0.0, "map", "", Code::GOAL_OUTSIDE_MAP},
+               {std::nan(""), 0.0, "map", "", Code::GOAL_OUTSIDE_MAP},
+               {2.5, -2.0, "map", "", Code::GOAL_OCCUPIED},
+               {1.0, 0.0, "no_such_frame", "", Code::TF_ERROR},
+               {1.0, 0.0, "map", "GridBased", Code::INVALID_PLANNER}};
+  for (const auto& c : cases) {
+    const auto r = rig.ask(c.x, c.y, c.frame, c.planner_id);
+    ASSERT_TRUE(r.has_value()) << c.x << " " << c.frame;
+    EXPECT_EQ(r->status, veer::GoalStatus::Aborted) << c.x << " " << c.frame;
+    EXPECT_EQ(r->result.error_code(), c.code) << c.x << " " << c.frame << ": "
+                                              << r->result.error_msg();
+    EXPECT_FALSE(r->result.error_msg().empty());
+  }
+}
+
+}  // namespace
