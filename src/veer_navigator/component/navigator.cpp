@@ -23,7 +23,10 @@
 // stop_reason from dwa/diagnostics ("controller stopped: no odometry for 0.5 s"); a stop on a
 // missing or stale input pauses the progress check and, after input_fault_timeout, aborts.
 //
-// Actions: serves navigate_to_pose (nav2_msgs/action/NavigateToPose)
+// It also serves Nav2's follow_waypoints (waypoint_follower.hpp), over its own navigate_to_pose.
+//
+// Actions: serves navigate_to_pose (nav2_msgs/action/NavigateToPose),
+//          follow_waypoints (nav2_msgs/action/FollowWaypoints)
 // Services: the lifecycle services of the node (~/get_state, ~/change_state, ...)
 // Topics:
 //   subscribes goal_pose (geometry_msgs/PoseStamped), navigation/cancel (std_msgs/Empty),
@@ -52,6 +55,7 @@
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_navigator/goal_check.hpp"
 #include "veer_navigator/nav2_error_codes.hpp"
+#include "waypoint_follower.hpp"
 #include "veer_navigator/navigator.hpp"
 #include "veer_runtime/action_client.hpp"
 #include "veer_runtime/action_server.hpp"
@@ -209,6 +213,7 @@ class Navigator : public veer::Component {
         [](const std::shared_ptr<NavHandle>&) { return veer::CancelResponse::Accept; },
         [this](const std::shared_ptr<NavHandle>& h) { on_accepted(h); });
     self_client_ = veer::create_action_client<NavigateToPose>(n, "navigate_to_pose");
+    waypoints_ = std::make_unique<WaypointFollower>(n, self_client_);
     goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
         "goal_pose", veer::qos::default_profile(), [this](const geometry_msgs::msg::PoseStamped& m) {
           NavigateToPose::Goal g;
@@ -516,6 +521,7 @@ class Navigator : public veer::Component {
   void tick() {
     try_pending();
     const double now = now_s();
+    waypoints_->tick();
     take_cancels(now);
     const auto pose = robot_pose();
     track_speed(now, pose);
@@ -577,6 +583,7 @@ class Navigator : public veer::Component {
 
   std::shared_ptr<veer::ActionServer<NavigateToPose>> nav_server_;
   std::shared_ptr<veer::ActionClient<NavigateToPose>> self_client_;
+  std::unique_ptr<WaypointFollower> waypoints_;
   std::shared_ptr<veer::Publisher<K::NavigationStatus>> status_pub_;
   std::shared_ptr<veer::Publisher<std_msgs::msg::Empty>> clear_pub_;
   std::unique_ptr<veer::CmdVelPublisher> cmd_;

@@ -10,6 +10,7 @@
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <geometry_msgs/msg/twist.hpp>
+#include <nav2_msgs/action/follow_waypoints.hpp>
 #include <nav2_msgs/action/navigate_to_pose.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <std_msgs/msg/empty.hpp>
@@ -582,6 +583,86 @@ TEST(NavigatorLifecycle, DeactivatedItStopsTheRobotAndRejectsGoals) {
   rig.advance(0.1);
   ASSERT_TRUE(refused.answer.has_value());
   EXPECT_FALSE(refused.answer->accepted);
+}
+
+TEST(NavigatorFollowWaypoints, DrivesEachInTurnAndRecordsTheMissedOnes) {
+  using FollowWaypoints = nav2_msgs::action::FollowWaypoints;
+  Rig rig;
+  rig.offer_costmaps();
+  auto client = veer::create_action_client<FollowWaypoints>(*rig.node, "/follow_waypoints");
+  ASSERT_TRUE(client->action_server_is_ready());
+  FollowWaypoints::Goal goal;
+  for (const auto& [x, y] : {std::pair{1.0, 0.0}, std::pair{2.5, 0.0}, std::pair{1.0, 1.0}}) {
+    geometry_msgs::msg::PoseStamped p;
+    p.header().frame_id("map");
+    p.pose().position().x(x);
+    p.pose().position().y(y);
+    goal.poses().push_back(p);  // orientation all zeros: any heading
+  }
+  std::vector<uint32_t> waypoints;
+  std::optional<veer::ActionClient<FollowWaypoints>::WrappedResult> result;
+  veer::ActionClient<FollowWaypoints>::SendGoalOptions o;
+  o.feedback = [&](const veer::GoalId&, const FollowWaypoints::Feedback& f) {
+    if (waypoints.empty() || waypoints.back() != f.current_waypoint()) {
+      waypoints.push_back(f.current_waypoint());
+    }
+  };
+  o.result = [&](const veer::ActionClient<FollowWaypoints>::WrappedResult& r) { result = r; };
+  client->async_send_goal(goal, o);
+  rig.advance(0.2);
+  ASSERT_EQ(rig.last().state(), C::PLANNING);
+  rig.send_plan(1.0, 0.0);
+  rig.advance(0.2);
+  rig.pose.x = 1.0;
+  rig.advance(0.3);
+  // Waypoint 1 is in the obstacle: refused (missed), and waypoint 2 follows.
+  rig.advance(0.8);
+  ASSERT_EQ(rig.last().state(), C::PLANNING) << rig.last().reason();
+  EXPECT_DOUBLE_EQ(rig.last().goal().pose().position().y(), 1.0);
+  rig.send_plan(1.0, 1.0);
+  rig.advance(0.2);
+  rig.pose.y = 1.0;
+  rig.advance(0.3);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->status, veer::GoalStatus::Succeeded);
+  ASSERT_EQ(result->result.missed_waypoints().size(), 1u);
+  EXPECT_EQ(result->result.missed_waypoints()[0].index(), 1u);
+  EXPECT_EQ(result->result.missed_waypoints()[0].error_code(), E::kGoalOccupied);
+  EXPECT_EQ(waypoints, (std::vector<uint32_t>{0, 1, 2}));
+}
+
+TEST(NavigatorFollowWaypoints, ACancelStopsTheWaypointAndEndsCanceled) {
+  using FollowWaypoints = nav2_msgs::action::FollowWaypoints;
+  Rig rig;
+  rig.offer_costmaps();
+  auto client = veer::create_action_client<FollowWaypoints>(*rig.node, "/follow_waypoints");
+  FollowWaypoints::Goal goal;
+  geometry_msgs::msg::PoseStamped p;
+  p.header().frame_id("map");
+  p.pose().position().x(1.5);
+  goal.poses().push_back(p);
+  std::optional<veer::ActionClient<FollowWaypoints>::WrappedResult> result;
+  veer::ActionClient<FollowWaypoints>::SendGoalOptions o;
+  o.result = [&](const veer::ActionClient<FollowWaypoints>::WrappedResult& r) { result = r; };
+  const veer::GoalId id = client->async_send_goal(goal, o);
+  rig.advance(0.1);
+  rig.send_plan(1.5, 0.0);
+  rig.advance(0.2);
+  ASSERT_EQ(rig.last().state(), C::CONTROLLING);
+  client->async_cancel_goal(id, nullptr);
+  rig.advance(0.3);
+  EXPECT_EQ(rig.last().state(), C::STOPPED);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->status, veer::GoalStatus::Canceled);
+
+  FollowWaypoints::Goal empty;
+  std::optional<veer::ActionClient<FollowWaypoints>::WrappedResult> refused;
+  o.result = [&](const veer::ActionClient<FollowWaypoints>::WrappedResult& r) { refused = r; };
+  client->async_send_goal(empty, o);
+  rig.advance(0.1);
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_EQ(refused->status, veer::GoalStatus::Aborted);
+  EXPECT_EQ(refused->result.error_code(), 600);  // FollowWaypoints' UNKNOWN
 }
 
 }  // namespace

@@ -5,7 +5,7 @@ case 1 world, real time).
 `ros2 action list -t` and `ros2 action info -t` (both RMWs), then with rmw_fastrtps_cpp: an rclpy
 ActionClient (jazzy/navigate_probe.py) sees feedback while the robot drives, cancels and sees the
 robot stop, preempts a goal with a second one; a goal with a NaN and one in an unknown frame end
-ABORTED with Nav2's error codes; nav2_simple_commander's getPath gets a path from the planner's compute_path_to_pose (and
+ABORTED with Nav2's error codes; nav2_simple_commander follows two waypoints (follow_waypoints); its getPath gets a path from the planner's compute_path_to_pose (and
 GOAL_OUTSIDE_MAP for a goal off the map); `ros2 action send_goal --feedback` drives the robot
 1 m ahead;
 and last Nav2's nav2_simple_commander (jazzy/simple_commander_goto.py: goToPose, getFeedback,
@@ -95,6 +95,16 @@ class JazzyNavigateToPose(unittest.TestCase):
         self.assertEqual(p["first"], ABORTED, p)
         self.assertEqual(p["first_msg"], "preempted by a new goal")
         self.assertEqual(p["second"], CANCELED, p)
+
+    def test_w_simple_commander_follows_waypoints(self):
+        r = s.run(["python3", jz.script("simple_commander_waypoints.py"), "2.0", "3.0", "1.5",
+                   "3.0"], self.jenv, timeout=400)
+        self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-3000:] +
+                         self.stack.output()[-3000:])
+        out = json.loads(r.stdout.strip().splitlines()[-1])
+        self.assertEqual(out["result"], "TaskResult.SUCCEEDED")
+        self.assertEqual(out["missed"], [])
+        self.assertEqual(out["waypoints"], [0, 1], out)
 
     def test_x_simple_commander_get_path(self):
         r = s.run(["python3", jz.script("simple_commander_path.py"), str(GOAL[0]), str(GOAL[1])],
