@@ -13,12 +13,15 @@ find_package(veer_sim REQUIRED)
 find_package(veer_localization REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG QUIET)
+find_package(Threads REQUIRED)
 
 file(GLOB VEER_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_executable(veer ${VEER_CLI_SOURCES})
 # zstd compresses the chunks of `veer bag` recordings, zlib checks them.
 target_link_libraries(veer PRIVATE veer_runtime::veer_runtime veer_sim::veer_sim_components
-  veer_localization::veer_localization nlohmann_json::nlohmann_json zstd z)
+  veer_localization::veer_localization nlohmann_json::nlohmann_json zstd z Threads::Threads)
+# veer bench bridge's WebSocket clients: websocketpp over standalone asio (headers only).
+target_compile_definitions(veer PRIVATE ASIO_STANDALONE)
 if(TARGET CLI11::CLI11)
   target_link_libraries(veer PRIVATE CLI11::CLI11)
 endif()

@@ -11,8 +11,11 @@
   <depend>veer_sim</depend>
   <depend>veer_localization</depend>
   <build_depend>nlohmann-json3-dev</build_depend>
-  <!-- Debian: libzstd-dev and zlib1g-dev for veer bag. -->
+  <!-- Debian: libzstd-dev and zlib1g-dev for veer bag; libwebsocketpp-dev and libasio-dev for
+       veer bench bridge's WebSocket clients. -->
   <build_depend>libzstd-dev</build_depend>
+  <build_depend>libwebsocketpp-dev</build_depend>
+  <build_depend>libasio-dev</build_depend>
   <export>
     <build_type>cmake</build_type>
   </export>
