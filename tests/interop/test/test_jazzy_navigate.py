@@ -4,8 +4,8 @@ case 1 world, real time).
 
 `ros2 action list -t` and `ros2 action info -t` (both RMWs), then with rmw_fastrtps_cpp: an rclpy
 ActionClient (jazzy/navigate_probe.py) sees feedback while the robot drives, cancels and sees the
-robot stop, preempts a goal with a second one; a goal with a NaN and one in an unknown frame end
-ABORTED with Nav2's error codes; nav2_simple_commander follows two waypoints (follow_waypoints); its getPath gets a path from the planner's compute_path_to_pose (and
+robot stop, preempts a goal with a second one; a goal with a NaN, one in an unknown frame and one
+in an obstacle end ABORTED with Nav2's error codes; nav2_simple_commander follows two waypoints (follow_waypoints); its getPath gets a path from the planner's compute_path_to_pose (and
 GOAL_OUTSIDE_MAP for a goal off the map); `ros2 action send_goal --feedback` drives the robot
 1 m ahead;
 and last Nav2's nav2_simple_commander (jazzy/simple_commander_goto.py: goToPose, getFeedback,
@@ -28,7 +28,7 @@ AHEAD = (2.0, 3.0)  # 1 m ahead of the world's start (1, 3)
 # the robot reaches the world's goal, before the navigator can see it (requests-24.md).
 SHORT = (GOAL[0] - 0.6, GOAL[1])
 CANCELED, SUCCEEDED, ABORTED = 5, 4, 6
-GOAL_OUTSIDE_MAP, TF_ERROR = 204, 202  # nav2_msgs/action/ComputePathToPose
+GOAL_OUTSIDE_MAP, TF_ERROR, GOAL_OCCUPIED = 204, 202, 206  # ComputePathToPose's codes
 
 
 class JazzyNavigateToPose(unittest.TestCase):
@@ -71,7 +71,8 @@ class JazzyNavigateToPose(unittest.TestCase):
     def test_b_bad_goals_end_aborted_with_nav2_codes(self):
         out = self.probe("bad_goals", "cancel_unknown")
         bad = out["bad_goals"]
-        for name, code in (("nan", GOAL_OUTSIDE_MAP), ("unknown_frame", TF_ERROR)):
+        for name, code in (("nan", GOAL_OUTSIDE_MAP), ("unknown_frame", TF_ERROR),
+                           ("obstacle", GOAL_OCCUPIED)):
             self.assertTrue(bad[name]["accepted"], bad)
             self.assertEqual(bad[name]["status"], ABORTED, bad)
             self.assertEqual(bad[name]["code"], code, bad)

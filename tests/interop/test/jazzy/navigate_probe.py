@@ -97,7 +97,8 @@ class Probe:
     def bad_goals(self):
         out = {}
         for name, (x, y, frame) in {"nan": (float("nan"), 0.0, "map"),
-                                    "unknown_frame": (1.0, 1.0, "no_such_frame")}.items():
+                                    "unknown_frame": (1.0, 1.0, "no_such_frame"),
+                                    "obstacle": (4.8, 2.4, "map")}.items():
             handle = self.send(x, y, frame)
             result = self.spin_until(handle.get_result_async())
             out[name] = {"accepted": handle.accepted, "status": result.status,
