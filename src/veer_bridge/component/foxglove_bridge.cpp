@@ -126,16 +126,17 @@ class FoxgloveBridge : public veer::Component, private Backend {
   explicit FoxgloveBridge(const veer::ComponentOptions& options) : veer::Component(options) {
     auto& p = node().parameters();
     WebServerOptions server_options;
-    server_options.address =
-        p.declare<std::string>("address", "127.0.0.1", "Address to listen on (127.0.0.1: this machine only).");
-    server_options.port = static_cast<uint16_t>(p.declare<int>(
-        "port", 8765, "WebSocket and HTTP port (0: any free port, logged).", IntegerRange{0, 65535}));
+    server_options.address = p.declare<std::string>(
+        "address", "127.0.0.1", "Address to listen on (127.0.0.1: this machine only).");
+    server_options.port = static_cast<uint16_t>(
+        p.declare<int>("port", 8765, "WebSocket and HTTP port (0: any free port, logged).",
+                       IntegerRange{0, 65535}));
     server_options.web_root = p.declare<std::string>(
         "web_root", "", "Folder served over HTTP (empty: the installed share/veer_bridge/web).");
     CoreOptions core_options;
-    core_options.max_message_size = static_cast<std::size_t>(p.declare<int>(
-        "max_message_size", 16 << 20, "Longest client message accepted (bytes).",
-        IntegerRange{1024, 1 << 28}));
+    core_options.max_message_size = static_cast<std::size_t>(
+        p.declare<int>("max_message_size", 16 << 20, "Longest client message accepted (bytes).",
+                       IntegerRange{1024, 1 << 28}));
     server_options.max_frame_size = 4 * core_options.max_message_size;
     server_options.send_buffer_limit = static_cast<std::size_t>(p.declare<int>(
         "send_buffer_limit", 8 << 20,
@@ -179,11 +180,11 @@ class FoxgloveBridge : public veer::Component, private Backend {
           });
     }
     server_->start();
-    node().logger().info("Foxglove WebSocket bridge on ws://" + server_options.address + ":" +
-                         std::to_string(server_->port()) + " (HTTP: " +
-                         (server_options.web_root.empty() ? std::string("no files")
-                                                          : server_options.web_root) +
-                         ")");
+    node().logger().info(
+        "Foxglove WebSocket bridge on ws://" + server_options.address + ":" +
+        std::to_string(server_->port()) + " (HTTP: " +
+        (server_options.web_root.empty() ? std::string("no files") : server_options.web_root) +
+        ")");
   }
 
   ~FoxgloveBridge() override {
@@ -419,9 +420,9 @@ class FoxgloveBridge : public veer::Component, private Backend {
           const veer::ParameterValue v = veer::from_msg(resp.values()[i]);
           if (v.type() == veer::ParameterType::NotSet) {
             if (!names.empty()) {
-              core_->send_status(client, StatusLevel::Error,
-                                 op + ": node '" + node_name + "' has no parameter '" +
-                                     params[i] + "'");
+              core_->send_status(
+                  client, StatusLevel::Error,
+                  op + ": node '" + node_name + "' has no parameter '" + params[i] + "'");
             }
             continue;
           }
@@ -493,7 +494,8 @@ class FoxgloveBridge : public veer::Component, private Backend {
   std::map<std::pair<ClientId, uint32_t>, ClientPublisher> client_publishers_;
   // Server thread (written) and executor thread (read).
   std::mutex client_types_mutex_;
-  std::map<std::pair<ClientId, uint32_t>, const veer::introspection::TypeDescription*> client_types_;
+  std::map<std::pair<ClientId, uint32_t>, const veer::introspection::TypeDescription*>
+      client_types_;
   // Worker thread.
   std::mutex clients_mutex_;
   std::map<std::string, std::shared_ptr<veer::ClientBase>> service_clients_;

@@ -42,7 +42,8 @@ void BridgeCore::on_close(ClientId client) {
     auto it = clients_.find(client);
     if (it == clients_.end()) return;
     std::vector<uint32_t> subscriptions;
-    for (const auto& [sub, channel] : it->second.channel_of_subscription) subscriptions.push_back(sub);
+    for (const auto& [sub, channel] : it->second.channel_of_subscription)
+      subscriptions.push_back(sub);
     for (uint32_t sub : subscriptions) {
       const uint32_t channel = it->second.channel_of_subscription[sub];
       if (drop_subscription_locked(client, it->second, sub)) unused_channels.push_back(channel);
@@ -174,10 +175,10 @@ void BridgeCore::handle(ClientId client, const AdvertiseRequest& r) {
       auto cit = clients_.find(client);
       if (cit == clients_.end()) return;
       if (cit->second.advertised.count(channel.id) != 0) {
-        transport_.send_text(client, status_json(StatusLevel::Error,
-                                                 "advertise: client channel id " +
-                                                     std::to_string(channel.id) +
-                                                     " is already advertised"));
+        transport_.send_text(client,
+                             status_json(StatusLevel::Error, "advertise: client channel id " +
+                                                                 std::to_string(channel.id) +
+                                                                 " is already advertised"));
         continue;
       }
     }
@@ -269,7 +270,8 @@ void BridgeCore::publish(uint32_t channel_id, uint64_t receive_time_ns, const ui
 void BridgeCore::broadcast_time(uint64_t time_ns) {
   const auto frame = time_frame(time_ns);
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& [client, state] : clients_) transport_.send_binary(client, frame.data(), frame.size());
+  for (const auto& [client, state] : clients_)
+    transport_.send_binary(client, frame.data(), frame.size());
 }
 
 void BridgeCore::send_text(ClientId client, const std::string& text) {

@@ -1,17 +1,18 @@
+#include "veer_bridge/definitions.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <set>
 #include <stdexcept>
 #include <veer_interfaces/type_registry.hpp>
 
-#include "veer_bridge/definitions.hpp"
-
 namespace veer_bridge {
 
 const std::string_view* find_definition(std::string_view name) {
   const auto& all = interface_definitions();
-  auto it = std::lower_bound(all.begin(), all.end(), name,
-                             [](const InterfaceDefinition& d, std::string_view n) { return d.name < n; });
+  auto it =
+      std::lower_bound(all.begin(), all.end(), name,
+                       [](const InterfaceDefinition& d, std::string_view n) { return d.name < n; });
   if (it == all.end() || it->name != name) return nullptr;
   return &it->text;
 }
@@ -41,7 +42,8 @@ std::string ros2msg_schema(const std::string& ros_type) {
   std::function<void(const in::TypeDescription&)> add_dependencies =
       [&](const in::TypeDescription& type) {
         for (const auto& field : type.fields) {
-          if (field.kind != in::FieldKind::Nested || !seen.insert(field.nested_type).second) continue;
+          if (field.kind != in::FieldKind::Nested || !seen.insert(field.nested_type).second)
+            continue;
           const in::TypeDescription* nested = in::find_type(field.nested_type);
           const std::string_view* text = find_definition(field.nested_type);
           if (nested == nullptr || text == nullptr) {

@@ -101,7 +101,8 @@ GetParametersRequest parse_get_parameters(const json& m) {
   const std::string where = "getParameters: parameterNames";
   const json& names = as_array(field(m, "getParameters:", "parameterNames"), where);
   GetParametersRequest r;
-  for (std::size_t i = 0; i < names.size(); ++i) r.names.push_back(as_string(names[i], item(where, i)));
+  for (std::size_t i = 0; i < names.size(); ++i)
+    r.names.push_back(as_string(names[i], item(where, i)));
   r.id = optional_string(m, "getParameters:", "id");
   return r;
 }
@@ -179,12 +180,9 @@ ClientMessageData parse_client_binary(const uint8_t* data, std::size_t size) {
 std::string server_info_json(const std::string& name, const std::vector<std::string>& capabilities,
                              const std::vector<std::string>& supported_encodings,
                              const std::string& session_id) {
-  return json{{"op", "serverInfo"},
-              {"name", name},
-              {"capabilities", capabilities},
-              {"supportedEncodings", supported_encodings},
-              {"metadata", json::object()},
-              {"sessionId", session_id}}
+  return json{{"op", "serverInfo"},           {"name", name},
+              {"capabilities", capabilities}, {"supportedEncodings", supported_encodings},
+              {"metadata", json::object()},   {"sessionId", session_id}}
       .dump();
 }
 

@@ -3,9 +3,6 @@
 #ifndef ASIO_STANDALONE
 #define ASIO_STANDALONE
 #endif
-#include <websocketpp/config/asio_no_tls.hpp>
-#include <websocketpp/server.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
@@ -16,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/server.hpp>
 
 namespace veer_bridge {
 
@@ -24,12 +23,15 @@ using Server = websocketpp::server<websocketpp::config::asio>;
 using Handle = websocketpp::connection_hdl;
 
 std::string content_type_of(const std::string& path) {
-  static const std::map<std::string, std::string> kTypes{
-      {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"},
-      {".css", "text/css; charset=utf-8"},   {".json", "application/json"},
-      {".png", "image/png"},                 {".svg", "image/svg+xml"},
-      {".map", "application/json"},          {".ico", "image/x-icon"},
-      {".txt", "text/plain; charset=utf-8"}};
+  static const std::map<std::string, std::string> kTypes{{".html", "text/html; charset=utf-8"},
+                                                         {".js", "text/javascript; charset=utf-8"},
+                                                         {".css", "text/css; charset=utf-8"},
+                                                         {".json", "application/json"},
+                                                         {".png", "image/png"},
+                                                         {".svg", "image/svg+xml"},
+                                                         {".map", "application/json"},
+                                                         {".ico", "image/x-icon"},
+                                                         {".txt", "text/plain; charset=utf-8"}};
   const auto it = kTypes.find(fs::path(path).extension().string());
   return it == kTypes.end() ? "application/octet-stream" : it->second;
 }
@@ -67,8 +69,8 @@ class WebServer::Impl {
     websocketpp::lib::error_code ec;
     asio::ip::address address = asio::ip::make_address(options_.address, ec);
     if (ec) {
-      throw std::runtime_error("address '" + options_.address + "' is not an IP address: " +
-                               ec.message());
+      throw std::runtime_error("address '" + options_.address +
+                               "' is not an IP address: " + ec.message());
     }
     server_.listen(asio::ip::tcp::endpoint(address, options_.port), ec);
     if (ec) {
@@ -100,7 +102,8 @@ class WebServer::Impl {
     });
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      closed_cv_.wait_for(lock, std::chrono::milliseconds(500), [this] { return handles_.empty(); });
+      closed_cv_.wait_for(lock, std::chrono::milliseconds(500),
+                          [this] { return handles_.empty(); });
     }
     server_.stop();
     if (thread_.joinable()) thread_.join();

@@ -1,13 +1,13 @@
 // BridgeCore against a recording transport and backend: channels advertised to every client,
 // subscriptions started and stopped once, message data framed per subscriber, and every bad
 // client input answered with a status error while the other client keeps being served.
+#include "veer_bridge/bridge_core.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <map>
 #include <vector>
-
-#include "veer_bridge/bridge_core.hpp"
 
 namespace veer_bridge {
 namespace {
@@ -128,8 +128,8 @@ TEST_F(CoreTest, BadInputGetsAnErrorAndTheOtherClientIsStillServed) {
   const uint32_t id = core.add_channel(scan_channel());
   core.on_open(1);
   core.on_open(2);
-  core.on_text(2, R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":)" +
-                      std::to_string(id) + "}]}");
+  core.on_text(
+      2, R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":)" + std::to_string(id) + "}]}");
   core.on_text(1, "{not json");
   core.on_text(1, R"({"op":"explode"})");
   core.on_text(1, R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":999}]})");

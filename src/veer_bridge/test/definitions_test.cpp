@@ -1,8 +1,8 @@
 // The ros2msg schemas: a type's .msg text, then each type it uses once, after a line of 80 '='
 // and "MSG: pkg/Name", as foxglove_bridge sends them.
-#include <gtest/gtest.h>
-
 #include "veer_bridge/definitions.hpp"
+
+#include <gtest/gtest.h>
 
 namespace veer_bridge {
 namespace {

@@ -1,7 +1,7 @@
 // Parameters between the protocol's JSON and ParameterValue, and the "/node.param" names.
-#include <gtest/gtest.h>
-
 #include "veer_bridge/parameter_json.hpp"
+
+#include <gtest/gtest.h>
 
 namespace veer_bridge {
 namespace {
@@ -61,7 +61,8 @@ TEST(ParameterJson, WritesValuesAsTheSpecShowsThem) {
   EXPECT_EQ(d.value, json(1.0));
   EXPECT_EQ(d.type.value_or(""), "float64");
   EXPECT_FALSE(to_parameter_json("/n.i", ParameterValue(int64_t{2})).type.has_value());
-  const auto b = to_parameter_json("/n.b", ParameterValue(std::vector<uint8_t>{'A', 'B', 'C', 'D'}));
+  const auto b =
+      to_parameter_json("/n.b", ParameterValue(std::vector<uint8_t>{'A', 'B', 'C', 'D'}));
   EXPECT_EQ(b.value, json("QUJDRA=="));
   EXPECT_EQ(b.type.value_or(""), "byte_array");
 }

@@ -1,8 +1,8 @@
 // The protocol layer alone: every client message parsed, every malformed one rejected with a
 // message naming the problem, and the server's messages in the spec's form.
-#include <gtest/gtest.h>
-
 #include "veer_bridge/protocol.hpp"
+
+#include <gtest/gtest.h>
 
 namespace veer_bridge {
 namespace {
@@ -38,10 +38,10 @@ TEST(Protocol, ParsesTheOtherOps) {
   ASSERT_EQ(a.channels.size(), 1u);
   EXPECT_EQ(a.channels[0].topic, "/goal_pose");
   EXPECT_FALSE(a.channels[0].schema.has_value());
-  EXPECT_EQ(std::get<UnadvertiseRequest>(
-                parse_client_text(R"({"op":"unadvertise","channelIds":[7]})"))
-                .channel_ids,
-            (std::vector<uint32_t>{7}));
+  EXPECT_EQ(
+      std::get<UnadvertiseRequest>(parse_client_text(R"({"op":"unadvertise","channelIds":[7]})"))
+          .channel_ids,
+      (std::vector<uint32_t>{7}));
   const auto g = std::get<GetParametersRequest>(parse_client_text(
       R"({"op":"getParameters","parameterNames":["/dwa_controller.alpha"],"id":"r1"})"));
   EXPECT_EQ(g.names, (std::vector<std::string>{"/dwa_controller.alpha"}));

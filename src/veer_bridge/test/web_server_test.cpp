@@ -6,14 +6,13 @@
 #ifndef ASIO_STANDALONE
 #define ASIO_STANDALONE
 #endif
-#include <websocketpp/client.hpp>
-#include <websocketpp/config/asio_no_tls_client.hpp>
-
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <thread>
+#include <websocketpp/client.hpp>
+#include <websocketpp/config/asio_no_tls_client.hpp>
 
 #include "veer_bridge/web_server.hpp"
 
@@ -49,9 +48,12 @@ class TestClient {
     client_.clear_access_channels(websocketpp::log::alevel::all);
     client_.clear_error_channels(websocketpp::log::elevel::all);
     client_.init_asio();
-    client_.set_open_handler([this](websocketpp::connection_hdl) { set([this] { open_ = true; }); });
-    client_.set_fail_handler([this](websocketpp::connection_hdl) { set([this] { failed_ = true; }); });
-    client_.set_close_handler([this](websocketpp::connection_hdl) { set([this] { closed_ = true; }); });
+    client_.set_open_handler(
+        [this](websocketpp::connection_hdl) { set([this] { open_ = true; }); });
+    client_.set_fail_handler(
+        [this](websocketpp::connection_hdl) { set([this] { failed_ = true; }); });
+    client_.set_close_handler(
+        [this](websocketpp::connection_hdl) { set([this] { closed_ = true; }); });
     client_.set_message_handler([this](websocketpp::connection_hdl, WsClient::message_ptr m) {
       set([&] {
         if (m->get_opcode() == websocketpp::frame::opcode::text) {
@@ -77,10 +79,18 @@ class TestClient {
     std::unique_lock<std::mutex> lock(mutex_);
     return cv_.wait_for(lock, std::chrono::seconds(20), pred);
   }
-  bool wait_open() { return wait([this] { return open_ || failed_; }) && open_; }
-  bool wait_failed() { return wait([this] { return failed_ || open_; }) && failed_; }
-  bool wait_closed() { return wait([this] { return closed_; }); }
-  bool wait_texts(std::size_t n) { return wait([&] { return texts_.size() >= n; }); }
+  bool wait_open() {
+    return wait([this] { return open_ || failed_; }) && open_;
+  }
+  bool wait_failed() {
+    return wait([this] { return failed_ || open_; }) && failed_;
+  }
+  bool wait_closed() {
+    return wait([this] { return closed_; });
+  }
+  bool wait_texts(std::size_t n) {
+    return wait([&] { return texts_.size() >= n; });
+  }
   void send_text(const std::string& text) {
     client_.send(handle_, text, websocketpp::frame::opcode::text);
   }
@@ -118,7 +128,8 @@ std::string http_get(uint16_t port, const std::string& path) {
   asio::io_context io;
   asio::ip::tcp::socket socket(io);
   socket.connect({asio::ip::make_address("127.0.0.1"), port});
-  const std::string request = "GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
+  const std::string request =
+      "GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
   asio::write(socket, asio::buffer(request));
   std::string response;
   asio::error_code ec;

@@ -15,8 +15,6 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <websocketpp/client.hpp>
-#include <websocketpp/config/asio_no_tls_client.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -34,6 +32,8 @@
 #include <sstream>
 #include <std_msgs/msg/header.hpp>
 #include <thread>
+#include <websocketpp/client.hpp>
+#include <websocketpp/config/asio_no_tls_client.hpp>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -136,9 +136,8 @@ class Viewer {
     client_.clear_error_channels(websocketpp::log::elevel::all);
     client_.init_asio();
     client_.set_open_handler([this](websocketpp::connection_hdl) { open_ = true; });
-    client_.set_message_handler([this](websocketpp::connection_hdl h, WsClient::message_ptr m) {
-      on_message(h, m);
-    });
+    client_.set_message_handler(
+        [this](websocketpp::connection_hdl h, WsClient::message_ptr m) { on_message(h, m); });
     websocketpp::lib::error_code ec;
     auto con = client_.get_connection("ws://127.0.0.1:" + std::to_string(port) + "/", ec);
     if (ec) throw Error("WebSocket client: " + ec.message());
@@ -219,7 +218,8 @@ bool port_open(uint16_t port) {
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
-  const auto k = static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)));
+  const auto k = static_cast<std::size_t>(
+      std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)));
   return v[k];
 }
 
@@ -231,13 +231,14 @@ struct BenchOptions {
 
 int run_bridge_bench(const BenchOptions& o) {
   if (o.world.empty() || !fs::is_regular_file(o.world)) {
-    throw Error("--world names no file ('" + o.world + "'); e.g. ../shared/data/scenarios/paper_case2.yaml");
+    throw Error("--world names no file ('" + o.world +
+                "'); e.g. ../shared/data/scenarios/paper_case2.yaml");
   }
   if (!(o.phase_s >= 1.0)) throw Error("--phase-seconds must be at least 1");
   const std::string share = veer_share_dir();
   const uint16_t port = free_port();
-  Child stack({"veer", "launch", share + "/launch-scripts/scenario_nav.launch.yaml", "world:=" + o.world,
-               "robot_params:=" + share + "/params/robot_paper.yaml",
+  Child stack({"veer", "launch", share + "/launch-scripts/scenario_nav.launch.yaml",
+               "world:=" + o.world, "robot_params:=" + share + "/params/robot_paper.yaml",
                "weights:=" + share + "/params/paper_case2.yaml"});
   Child bridge({"veer", "run", "veer_bridge", "veer_bridge::FoxgloveBridge", "-p",
                 "port:=" + std::to_string(port), "-p", "use_sim_time:=true"});
@@ -257,8 +258,10 @@ int run_bridge_bench(const BenchOptions& o) {
         std::lock_guard<std::mutex> lock(dds_mutex);
         dds_arrivals[static_cast<uint32_t>(std::stoul(h.frame_id()))] = Steady::now();
       });
-  auto probe_pub = a.node->create_publisher<std_msgs::msg::Header>(probe_topic, qos::default_profile());
-  auto goal_pub = a.node->create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose", qos::default_profile());
+  auto probe_pub =
+      a.node->create_publisher<std_msgs::msg::Header>(probe_topic, qos::default_profile());
+  auto goal_pub = a.node->create_publisher<geometry_msgs::msg::PoseStamped>("/goal_pose",
+                                                                            qos::default_profile());
   std::thread spin_a([&] { a.context->executor().spin(); });
   std::thread spin_b([&] { b_context->executor().spin(); });
   Executor::install_signal_handlers();
@@ -307,12 +310,15 @@ int run_bridge_bench(const BenchOptions& o) {
     };
     nlohmann::json results = nlohmann::json::array();
     std::cout << std::fixed << std::setprecision(2);
-    std::cout << "clients  bridge CPU %  stack CPU %  added latency median ms  p99 ms  probes  MB/s to clients\n";
+    std::cout << "clients  bridge CPU %  stack CPU %  added latency median ms  p99 ms  probes  "
+                 "MB/s to clients\n";
     for (int clients : {0, 1, 3}) {
       std::vector<std::unique_ptr<Viewer>> viewers;
-      for (int i = 0; i < clients; ++i) viewers.push_back(std::make_unique<Viewer>(port, probe_topic, i == 0));
+      for (int i = 0; i < clients; ++i)
+        viewers.push_back(std::make_unique<Viewer>(port, probe_topic, i == 0));
       const auto c0 = Steady::now();
-      while (!std::all_of(viewers.begin(), viewers.end(), [](const auto& v) { return v->open() && v->subscriptions() > 0; })) {
+      while (!std::all_of(viewers.begin(), viewers.end(),
+                          [](const auto& v) { return v->open() && v->subscriptions() > 0; })) {
         if (seconds_since(c0) > 30) throw Error("a WebSocket client got no channels within 30 s");
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
@@ -339,24 +345,33 @@ int run_bridge_bench(const BenchOptions& o) {
           const auto w = ws.find(s);
           const auto d = dds_arrivals.find(s);
           if (w != ws.end() && d != dds_arrivals.end()) {
-            added_ms.push_back(std::chrono::duration<double, std::milli>(w->second - d->second).count());
+            added_ms.push_back(
+                std::chrono::duration<double, std::milli>(w->second - d->second).count());
           }
         }
       }
       const double median = percentile(added_ms, 0.5), p99 = percentile(added_ms, 0.99);
       const double mbps = static_cast<double>(bytes1 - bytes0) / wall / 1e6;
-      std::cout << std::setw(7) << clients << std::setw(14) << bridge_cpu << std::setw(13) << stack_cpu
-                << std::setw(26) << median << std::setw(8) << p99 << std::setw(8) << added_ms.size()
-                << std::setw(17) << mbps << std::endl;
-      results.push_back({{"clients", clients}, {"bridge_cpu_percent", bridge_cpu}, {"stack_cpu_percent", stack_cpu},
-                         {"added_latency_median_ms", clients ? nlohmann::json(median) : nlohmann::json()},
-                         {"added_latency_p99_ms", clients ? nlohmann::json(p99) : nlohmann::json()},
-                         {"probes_timed", added_ms.size()}, {"mb_per_s_to_clients", mbps}, {"seconds", wall}});
+      std::cout << std::setw(7) << clients << std::setw(14) << bridge_cpu << std::setw(13)
+                << stack_cpu << std::setw(26) << median << std::setw(8) << p99 << std::setw(8)
+                << added_ms.size() << std::setw(17) << mbps << std::endl;
+      results.push_back(
+          {{"clients", clients},
+           {"bridge_cpu_percent", bridge_cpu},
+           {"stack_cpu_percent", stack_cpu},
+           {"added_latency_median_ms", clients ? nlohmann::json(median) : nlohmann::json()},
+           {"added_latency_p99_ms", clients ? nlohmann::json(p99) : nlohmann::json()},
+           {"probes_timed", added_ms.size()},
+           {"mb_per_s_to_clients", mbps},
+           {"seconds", wall}});
       if (Executor::interrupted()) break;
     }
     finish();
     if (!o.out.empty()) {
-      std::ofstream(o.out) << nlohmann::json{{"world", o.world}, {"phase_seconds", o.phase_s}, {"phases", results}}.dump(2)
+      std::ofstream(o.out) << nlohmann::json{{"world", o.world},
+                                             {"phase_seconds", o.phase_s},
+                                             {"phases", results}}
+                                  .dump(2)
                            << "\n";
     }
   } catch (...) {
@@ -371,8 +386,10 @@ int run_bridge_bench(const BenchOptions& o) {
 void add_bench_bridge_command(CLI::App& bench, int& rc) {
   static BenchOptions o;
   auto* b = bench.add_subcommand(
-      "bridge", "The Foxglove bridge's CPU and added latency on the live stack, with 0, 1 and 3 clients.");
-  b->add_option("--world", o.world, "World of the stack (e.g. ../shared/data/scenarios/paper_case2.yaml).")
+      "bridge",
+      "The Foxglove bridge's CPU and added latency on the live stack, with 0, 1 and 3 clients.");
+  b->add_option("--world", o.world,
+                "World of the stack (e.g. ../shared/data/scenarios/paper_case2.yaml).")
       ->required();
   b->add_option("--phase-seconds", o.phase_s, "Length of each phase.")->capture_default_str();
   b->add_option("--out", o.out, "Write the results as JSON to this file.");

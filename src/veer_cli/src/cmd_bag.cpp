@@ -49,18 +49,32 @@ namespace fs = std::filesystem;
 constexpr char kMagic[] = "\x89MCAP0\r\n";
 constexpr std::size_t kMagicSize = 8;
 enum Op : uint8_t {
-  kHeader = 0x01, kFooter = 0x02, kSchema = 0x03, kChannel = 0x04, kMessage = 0x05,
-  kChunk = 0x06, kMessageIndex = 0x07, kChunkIndex = 0x08, kStatistics = 0x0B,
-  kSummaryOffset = 0x0E, kDataEnd = 0x0F,
+  kHeader = 0x01,
+  kFooter = 0x02,
+  kSchema = 0x03,
+  kChannel = 0x04,
+  kMessage = 0x05,
+  kChunk = 0x06,
+  kMessageIndex = 0x07,
+  kChunkIndex = 0x08,
+  kStatistics = 0x0B,
+  kSummaryOffset = 0x0E,
+  kDataEnd = 0x0F,
 };
 
 // ------------------------------------------------------------------ bytes
 struct Bytes {
   std::string b;
   void u8(uint8_t v) { b.push_back(static_cast<char>(v)); }
-  void u16(uint16_t v) { for (int i = 0; i < 2; ++i) u8(static_cast<uint8_t>(v >> (8 * i))); }
-  void u32(uint32_t v) { for (int i = 0; i < 4; ++i) u8(static_cast<uint8_t>(v >> (8 * i))); }
-  void u64(uint64_t v) { for (int i = 0; i < 8; ++i) u8(static_cast<uint8_t>(v >> (8 * i))); }
+  void u16(uint16_t v) {
+    for (int i = 0; i < 2; ++i) u8(static_cast<uint8_t>(v >> (8 * i)));
+  }
+  void u32(uint32_t v) {
+    for (int i = 0; i < 4; ++i) u8(static_cast<uint8_t>(v >> (8 * i)));
+  }
+  void u64(uint64_t v) {
+    for (int i = 0; i < 8; ++i) u8(static_cast<uint8_t>(v >> (8 * i)));
+  }
   void str(const std::string& s) {
     u32(static_cast<uint32_t>(s.size()));
     b += s;
@@ -92,7 +106,8 @@ class Cursor {
   uint64_t uint(int bytes) {
     need(static_cast<std::size_t>(bytes));
     uint64_t v = 0;
-    for (int i = 0; i < bytes; ++i) v |= static_cast<uint64_t>(static_cast<uint8_t>(p_[i])) << (8 * i);
+    for (int i = 0; i < bytes; ++i)
+      v |= static_cast<uint64_t>(static_cast<uint8_t>(p_[i])) << (8 * i);
     p_ += bytes;
     return v;
   }
@@ -122,7 +137,8 @@ class Cursor {
 
  private:
   void need(std::size_t n) const {
-    if (static_cast<std::size_t>(end_ - p_) < n) throw Error(where_ + ": a field runs past the record's end");
+    if (static_cast<std::size_t>(end_ - p_) < n)
+      throw Error(where_ + ": a field runs past the record's end");
   }
   const char* p_;
   const char* end_;
@@ -130,13 +146,15 @@ class Cursor {
 };
 
 uint32_t crc_of(const std::string& s) {
-  return static_cast<uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(s.data()), static_cast<uInt>(s.size())));
+  return static_cast<uint32_t>(
+      crc32(0L, reinterpret_cast<const Bytef*>(s.data()), static_cast<uInt>(s.size())));
 }
 
 // ------------------------------------------------------------------ writer
 class McapWriter {
  public:
-  explicit McapWriter(const std::string& path) : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
+  explicit McapWriter(const std::string& path)
+      : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
     if (!out_) throw Error("cannot write '" + path + "'");
     Bytes h;
     h.str("ros2");
@@ -199,7 +217,8 @@ class McapWriter {
 
   // Writes the open chunk if it is this old or this big.
   void flush_if(std::chrono::milliseconds age, std::size_t bytes) {
-    if (!chunk_.empty() && (chunk_.size() >= bytes || std::chrono::steady_clock::now() - chunk_opened_ >= age)) {
+    if (!chunk_.empty() &&
+        (chunk_.size() >= bytes || std::chrono::steady_clock::now() - chunk_opened_ >= age)) {
       flush_chunk();
     }
   }
@@ -207,7 +226,8 @@ class McapWriter {
   void flush_chunk() {
     if (chunk_.empty()) return;
     std::string compressed(ZSTD_compressBound(chunk_.size()), '\0');
-    const std::size_t n = ZSTD_compress(compressed.data(), compressed.size(), chunk_.data(), chunk_.size(), 3);
+    const std::size_t n =
+        ZSTD_compress(compressed.data(), compressed.size(), chunk_.data(), chunk_.size(), 3);
     if (ZSTD_isError(n)) throw Error("zstd: " + std::string(ZSTD_getErrorName(n)));
     compressed.resize(n);
     Bytes c;
@@ -353,8 +373,8 @@ struct Bag {
 };
 
 void read_records(Bag& bag, const char* data, std::size_t size, uint64_t base, bool in_chunk,
-                  std::map<uint16_t, std::string>& schema_names, std::map<uint16_t, std::string>& schema_texts,
-                  bool& ended);
+                  std::map<uint16_t, std::string>& schema_names,
+                  std::map<uint16_t, std::string>& schema_texts, bool& ended);
 
 // Reads one MCAP file: every message of the data section, chunks decompressed and checked.
 Bag read_mcap(const std::string& path) {
@@ -369,30 +389,35 @@ Bag read_mcap(const std::string& path) {
   }
   std::map<uint16_t, std::string> schema_names, schema_texts;
   bool ended = false;
-  read_records(bag, file.data() + kMagicSize, file.size() - kMagicSize, kMagicSize, false, schema_names,
-               schema_texts, ended);
+  read_records(bag, file.data() + kMagicSize, file.size() - kMagicSize, kMagicSize, false,
+               schema_names, schema_texts, ended);
   return bag;
 }
 
 void read_records(Bag& bag, const char* data, std::size_t size, uint64_t base, bool in_chunk,
-                  std::map<uint16_t, std::string>& schema_names, std::map<uint16_t, std::string>& schema_texts,
-                  bool& ended) {
+                  std::map<uint16_t, std::string>& schema_names,
+                  std::map<uint16_t, std::string>& schema_texts, bool& ended) {
   std::size_t pos = 0;
   while (pos < size && !ended) {
     const uint64_t offset = base + pos;
-    const std::string where = bag.file + ": offset " + std::to_string(offset) + (in_chunk ? " (in a chunk)" : "");
+    const std::string where =
+        bag.file + ": offset " + std::to_string(offset) + (in_chunk ? " (in a chunk)" : "");
     if (size - pos < 9) {
       if (in_chunk) throw Error(where + ": a record header runs past the chunk's end");
-      bag.incomplete = "truncated at offset " + std::to_string(offset) + " (a record header cut short)";
+      bag.incomplete =
+          "truncated at offset " + std::to_string(offset) + " (a record header cut short)";
       return;
     }
     Cursor header(data + pos, 9, where);
     const auto op = static_cast<uint8_t>(header.uint(1));
     const uint64_t length = header.uint(8);
     if (length > size - pos - 9) {
-      if (in_chunk) throw Error(where + ": a record of " + std::to_string(length) + " bytes runs past the chunk's end");
-      bag.incomplete = "truncated at offset " + std::to_string(offset) + " (a record of " + std::to_string(length) +
-                       " bytes, " + std::to_string(size - pos - 9) + " left)";
+      if (in_chunk)
+        throw Error(where + ": a record of " + std::to_string(length) +
+                    " bytes runs past the chunk's end");
+      bag.incomplete = "truncated at offset " + std::to_string(offset) + " (a record of " +
+                       std::to_string(length) + " bytes, " + std::to_string(size - pos - 9) +
+                       " left)";
       return;
     }
     Cursor c(data + pos + 9, static_cast<std::size_t>(length), where);
@@ -410,9 +435,13 @@ void read_records(Bag& bag, const char* data, std::size_t size, uint64_t base, b
         BagChannel ch;
         ch.topic = c.str();
         const std::string encoding = c.str();
-        if (encoding != "cdr") throw Error(where + ": channel '" + ch.topic + "' has message encoding '" + encoding + "', not cdr");
+        if (encoding != "cdr")
+          throw Error(where + ": channel '" + ch.topic + "' has message encoding '" + encoding +
+                      "', not cdr");
         ch.metadata = c.string_map();
-        if (schema_names.count(schema) == 0) throw Error(where + ": channel '" + ch.topic + "' names an unknown schema " + std::to_string(schema));
+        if (schema_names.count(schema) == 0)
+          throw Error(where + ": channel '" + ch.topic + "' names an unknown schema " +
+                      std::to_string(schema));
         ch.type = schema_names[schema];
         ch.schema = schema_texts[schema];
         const uint64_t count = bag.channels.count(id) ? bag.channels[id].count : 0;
@@ -428,7 +457,8 @@ void read_records(Bag& bag, const char* data, std::size_t size, uint64_t base, b
         m.publish_time = c.uint(8);
         m.data = c.rest();
         auto ch = bag.channels.find(m.channel);
-        if (ch == bag.channels.end()) throw Error(where + ": a message on unknown channel " + std::to_string(m.channel));
+        if (ch == bag.channels.end())
+          throw Error(where + ": a message on unknown channel " + std::to_string(m.channel));
         ++ch->second.count;
         bag.messages.push_back(std::move(m));
         break;
@@ -441,22 +471,28 @@ void read_records(Bag& bag, const char* data, std::size_t size, uint64_t base, b
         const std::string compression = c.str();
         const uint64_t compressed_size = c.uint(8);
         const std::string compressed = c.rest();
-        if (compressed.size() != compressed_size) throw Error(where + ": a chunk's records do not fill it");
+        if (compressed.size() != compressed_size)
+          throw Error(where + ": a chunk's records do not fill it");
         std::string records;
         if (compression.empty()) {
           records = compressed;
         } else if (compression == "zstd") {
           records.resize(static_cast<std::size_t>(uncompressed_size));
-          const std::size_t n = ZSTD_decompress(records.data(), records.size(), compressed.data(), compressed.size());
+          const std::size_t n =
+              ZSTD_decompress(records.data(), records.size(), compressed.data(), compressed.size());
           if (ZSTD_isError(n) || n != uncompressed_size) {
-            throw Error(where + ": a zstd chunk does not decompress to its " + std::to_string(uncompressed_size) +
-                        " bytes" + (ZSTD_isError(n) ? std::string(" (") + ZSTD_getErrorName(n) + ")" : ""));
+            throw Error(where + ": a zstd chunk does not decompress to its " +
+                        std::to_string(uncompressed_size) + " bytes" +
+                        (ZSTD_isError(n) ? std::string(" (") + ZSTD_getErrorName(n) + ")" : ""));
           }
         } else {
-          throw Error(where + ": chunk compression '" + compression + "' is not supported (zstd or none)");
+          throw Error(where + ": chunk compression '" + compression +
+                      "' is not supported (zstd or none)");
         }
-        if (crc != 0 && crc_of(records) != crc) throw Error(where + ": a chunk's CRC does not match its records (corrupt)");
-        read_records(bag, records.data(), records.size(), offset, true, schema_names, schema_texts, ended);
+        if (crc != 0 && crc_of(records) != crc)
+          throw Error(where + ": a chunk's CRC does not match its records (corrupt)");
+        read_records(bag, records.data(), records.size(), offset, true, schema_names, schema_texts,
+                     ended);
         break;
       }
       case kDataEnd:
@@ -469,7 +505,8 @@ void read_records(Bag& bag, const char* data, std::size_t size, uint64_t base, b
     pos += 9 + static_cast<std::size_t>(length);
   }
   if (!in_chunk && !ended && bag.incomplete.empty()) {
-    bag.incomplete = "truncated at offset " + std::to_string(base + pos) + " (the file ends before its data end record)";
+    bag.incomplete = "truncated at offset " + std::to_string(base + pos) +
+                     " (the file ends before its data end record)";
   }
 }
 
@@ -492,8 +529,9 @@ Bag open_bag(const std::string& dir) {
     std::cerr << "veer: warning: " << bag.file << ": " << bag.incomplete
               << "; the messages up to its last complete chunk are read\n";
   }
-  std::stable_sort(bag.messages.begin(), bag.messages.end(),
-                   [](const BagMessage& a, const BagMessage& b) { return a.log_time < b.log_time; });
+  std::stable_sort(
+      bag.messages.begin(), bag.messages.end(),
+      [](const BagMessage& a, const BagMessage& b) { return a.log_time < b.log_time; });
   return bag;
 }
 
@@ -513,32 +551,40 @@ void write_metadata(const std::string& dir, const std::string& file, const McapW
                     const std::map<uint16_t, BagChannel>& channels) {
   YAML::Emitter e;
   const auto ns = [](uint64_t v) { return static_cast<unsigned long long>(v); };
-  e << YAML::BeginMap << YAML::Key << "rosbag2_bagfile_information" << YAML::Value << YAML::BeginMap;
+  e << YAML::BeginMap << YAML::Key << "rosbag2_bagfile_information" << YAML::Value
+    << YAML::BeginMap;
   e << YAML::Key << "version" << YAML::Value << 9;
   e << YAML::Key << "storage_identifier" << YAML::Value << "mcap";
   const uint64_t duration = w.end() > w.start() ? w.end() - w.start() : 0;
-  e << YAML::Key << "duration" << YAML::Value << YAML::BeginMap << YAML::Key << "nanoseconds" << YAML::Value << ns(duration) << YAML::EndMap;
-  e << YAML::Key << "starting_time" << YAML::Value << YAML::BeginMap << YAML::Key << "nanoseconds_since_epoch"
-    << YAML::Value << ns(w.start()) << YAML::EndMap;
+  e << YAML::Key << "duration" << YAML::Value << YAML::BeginMap << YAML::Key << "nanoseconds"
+    << YAML::Value << ns(duration) << YAML::EndMap;
+  e << YAML::Key << "starting_time" << YAML::Value << YAML::BeginMap << YAML::Key
+    << "nanoseconds_since_epoch" << YAML::Value << ns(w.start()) << YAML::EndMap;
   e << YAML::Key << "message_count" << YAML::Value << ns(w.message_count());
   e << YAML::Key << "topics_with_message_count" << YAML::Value << YAML::BeginSeq;
   for (const auto& [id, c] : channels) {
     e << YAML::BeginMap << YAML::Key << "topic_metadata" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "name" << YAML::Value << c.topic << YAML::Key << "type" << YAML::Value << c.type;
+    e << YAML::Key << "name" << YAML::Value << c.topic << YAML::Key << "type" << YAML::Value
+      << c.type;
     e << YAML::Key << "serialization_format" << YAML::Value << "cdr";
-    e << YAML::Key << "offered_qos_profiles" << YAML::Value << c.metadata.at("offered_qos_profiles");
+    e << YAML::Key << "offered_qos_profiles" << YAML::Value
+      << c.metadata.at("offered_qos_profiles");
     e << YAML::Key << "type_description_hash" << YAML::Value << c.metadata.at("topic_type_hash");
-    e << YAML::EndMap << YAML::Key << "message_count" << YAML::Value << ns(w.count(id)) << YAML::EndMap;
+    e << YAML::EndMap << YAML::Key << "message_count" << YAML::Value << ns(w.count(id))
+      << YAML::EndMap;
   }
   e << YAML::EndSeq;
-  e << YAML::Key << "compression_format" << YAML::Value << "" << YAML::Key << "compression_mode" << YAML::Value << "";
+  e << YAML::Key << "compression_format" << YAML::Value << "" << YAML::Key << "compression_mode"
+    << YAML::Value << "";
   e << YAML::Key << "relative_file_paths" << YAML::Value << YAML::BeginSeq << file << YAML::EndSeq;
   e << YAML::Key << "files" << YAML::Value << YAML::BeginSeq << YAML::BeginMap;
   e << YAML::Key << "path" << YAML::Value << file;
-  e << YAML::Key << "starting_time" << YAML::Value << YAML::BeginMap << YAML::Key << "nanoseconds_since_epoch"
-    << YAML::Value << ns(w.start()) << YAML::EndMap;
-  e << YAML::Key << "duration" << YAML::Value << YAML::BeginMap << YAML::Key << "nanoseconds" << YAML::Value << ns(duration) << YAML::EndMap;
-  e << YAML::Key << "message_count" << YAML::Value << ns(w.message_count()) << YAML::EndMap << YAML::EndSeq;
+  e << YAML::Key << "starting_time" << YAML::Value << YAML::BeginMap << YAML::Key
+    << "nanoseconds_since_epoch" << YAML::Value << ns(w.start()) << YAML::EndMap;
+  e << YAML::Key << "duration" << YAML::Value << YAML::BeginMap << YAML::Key << "nanoseconds"
+    << YAML::Value << ns(duration) << YAML::EndMap;
+  e << YAML::Key << "message_count" << YAML::Value << ns(w.message_count()) << YAML::EndMap
+    << YAML::EndSeq;
   e << YAML::Key << "custom_data" << YAML::Value << YAML::Null;
   e << YAML::Key << "ros_distro" << YAML::Value << "jazzy";
   e << YAML::EndMap << YAML::EndMap;
@@ -558,7 +604,8 @@ std::string ros2msg_schema(const std::string& ros_type) {
     const fs::path file = share / std::string(name.substr(0, first)) / "msg" /
                           (std::string(name.substr(last + 1)) + ".msg");
     std::ifstream in(file);
-    if (!in) throw Error("no .msg definition of '" + std::string(name) + "' (" + file.string() + ")");
+    if (!in)
+      throw Error("no .msg definition of '" + std::string(name) + "' (" + file.string() + ")");
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   };
   const auto* root = introspection::find_type(ros_type);
@@ -567,9 +614,11 @@ std::string ros2msg_schema(const std::string& ros_type) {
   std::set<std::string_view> seen{root->ros_name};
   std::function<void(const introspection::TypeDescription&)> add = [&](const auto& type) {
     for (const auto& f : type.fields) {
-      if (f.kind != introspection::FieldKind::Nested || !seen.insert(f.nested_type).second) continue;
+      if (f.kind != introspection::FieldKind::Nested || !seen.insert(f.nested_type).second)
+        continue;
       const auto* nested = introspection::find_type(f.nested_type);
-      if (nested == nullptr) throw Error("unknown message type '" + std::string(f.nested_type) + "'");
+      if (nested == nullptr)
+        throw Error("unknown message type '" + std::string(f.nested_type) + "'");
       const std::string_view n = nested->ros_name;
       if (!schema.empty() && schema.back() != '\n') schema += '\n';
       schema += std::string(80, '=') + "\nMSG: " + std::string(n.substr(0, n.find('/'))) +
@@ -622,7 +671,8 @@ int bag_record(const RecordOptions& o) {
       }
       if (type == nullptr) {
         subs[key] = nullptr;
-        std::cerr << "veer: warning: topic '" << key.first << "' of unknown type '" << key.second << "' is not recorded\n";
+        std::cerr << "veer: warning: topic '" << key.first << "' of unknown type '" << key.second
+                  << "' is not recorded\n";
         continue;
       }
       QoS q = qos::default_profile();
@@ -638,20 +688,26 @@ int bag_record(const RecordOptions& o) {
       {
         std::lock_guard<std::mutex> lock(mutex);
         auto sid = schema_ids.find(key.second);
-        if (sid == schema_ids.end()) sid = schema_ids.emplace(key.second, writer.add_schema(key.second, schema)).first;
+        if (sid == schema_ids.end())
+          sid = schema_ids.emplace(key.second, writer.add_schema(key.second, schema)).first;
         BagChannel c;
         c.topic = key.first;
         c.type = key.second;
-        c.metadata = {{"offered_qos_profiles", qos_yaml(qos.front())}, {"topic_type_hash", std::string(type->type_hash)}};
+        c.metadata = {{"offered_qos_profiles", qos_yaml(qos.front())},
+                      {"topic_type_hash", std::string(type->type_hash)}};
         channel = writer.add_channel(key.first, sid->second, c.metadata);
         channels[channel] = c;
       }
       subs[key] = s.node->create_generic_subscription(
-          key.first, key.second, q, [&, channel](const std::vector<uint8_t>& cdr, const MessageInfo& info) {
+          key.first, key.second, q,
+          [&, channel](const std::vector<uint8_t>& cdr, const MessageInfo& info) {
             std::lock_guard<std::mutex> lock(mutex);
             const auto now = static_cast<uint64_t>(Clock::system_now().ns);
-            writer.write(channel, now, static_cast<uint64_t>(info.source_timestamp.ns ? info.source_timestamp.ns : static_cast<int64_t>(now)),
-                         cdr.data(), cdr.size());
+            writer.write(
+                channel, now,
+                static_cast<uint64_t>(info.source_timestamp.ns ? info.source_timestamp.ns
+                                                               : static_cast<int64_t>(now)),
+                cdr.data(), cdr.size());
             writer.flush_if(std::chrono::milliseconds(500), 1u << 20);
           });
       std::cout << "Subscribed to '" << key.first << "' (" << key.second << ")" << std::endl;
@@ -664,14 +720,16 @@ int bag_record(const RecordOptions& o) {
   });
   Executor::install_signal_handlers();
   std::cout << "Recording to '" << o.out << "' (Ctrl-C stops)" << std::endl;
-  s.context->executor().spin_until([] { return Executor::interrupted(); }, std::chrono::hours(24 * 365));
+  s.context->executor().spin_until([] { return Executor::interrupted(); },
+                                   std::chrono::hours(24 * 365));
   graph_timer.reset();
   flush_timer.reset();
   subs.clear();
   std::lock_guard<std::mutex> lock(mutex);
   writer.close();
   write_metadata(o.out, file, writer, channels);
-  std::cout << "Recorded " << writer.message_count() << " messages to '" << o.out << "'" << std::endl;
+  std::cout << "Recorded " << writer.message_count() << " messages to '" << o.out << "'"
+            << std::endl;
   return 0;
 }
 
@@ -683,16 +741,17 @@ int bag_info(const std::string& dir) {
   std::cout << "Files:             " << bag.file << "\n"
             << "Bag size:          " << bag.size << " B\n"
             << "Storage id:        mcap\n"
-            << "Duration:          " << (end - start) / 1000000000 << "." << std::setfill('0') << std::setw(9)
-            << (end - start) % 1000000000 << "s\n"
+            << "Duration:          " << (end - start) / 1000000000 << "." << std::setfill('0')
+            << std::setw(9) << (end - start) % 1000000000 << "s\n"
             << std::setfill(' ') << "Start:             " << start << " (ns since epoch)\n"
             << "End:               " << end << " (ns since epoch)\n"
             << "Messages:          " << bag.messages.size() << "\n"
             << "Topic information:";
   bool first = true;
   for (const auto& [id, c] : bag.channels) {
-    std::cout << (first ? " " : "                   ") << "Topic: " << c.topic << " | Type: " << c.type
-              << " | Count: " << c.count << " | Serialization Format: cdr\n";
+    std::cout << (first ? " " : "                   ") << "Topic: " << c.topic
+              << " | Type: " << c.type << " | Count: " << c.count
+              << " | Serialization Format: cdr\n";
     first = false;
   }
   if (first) std::cout << "\n";
@@ -708,7 +767,8 @@ int bag_play(const std::string& dir, double rate, bool loop, double delay_s) {
   std::map<uint16_t, std::shared_ptr<GenericPublisher>> pubs;
   for (const auto& [id, c] : bag.channels) {
     if (introspection::find_type(c.type) == nullptr) {
-      std::cerr << "veer: warning: topic '" << c.topic << "' of unknown type '" << c.type << "' is not played\n";
+      std::cerr << "veer: warning: topic '" << c.topic << "' of unknown type '" << c.type
+                << "' is not played\n";
       continue;
     }
     QoS q = qos::default_profile();
@@ -731,9 +791,11 @@ int bag_play(const std::string& dir, double rate, bool loop, double delay_s) {
     const uint64_t t0 = bag.messages.front().log_time;
     for (const auto& m : bag.messages) {
       if (Executor::interrupted()) break;
-      const auto due = wall0 + std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(m.log_time - t0) / rate));
+      const auto due = wall0 + std::chrono::nanoseconds(static_cast<int64_t>(
+                                   static_cast<double>(m.log_time - t0) / rate));
       while (std::chrono::steady_clock::now() < due && !Executor::interrupted()) {
-        std::this_thread::sleep_until(std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
+        std::this_thread::sleep_until(
+            std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
       }
       auto p = pubs.find(m.channel);
       if (p == pubs.end()) continue;
@@ -749,10 +811,12 @@ int bag_play(const std::string& dir, double rate, bool loop, double delay_s) {
 }  // namespace
 
 void add_bag_commands(CLI::App& root, int& rc) {
-  auto* bag = root.add_subcommand("bag", "Record, inspect and play recordings (rosbag2's MCAP layout).");
+  auto* bag =
+      root.add_subcommand("bag", "Record, inspect and play recordings (rosbag2's MCAP layout).");
   bag->require_subcommand(1);
   static RecordOptions ro;
-  auto* record_cmd = bag->add_subcommand("record", "Record topics into a new bag folder until Ctrl-C.");
+  auto* record_cmd =
+      bag->add_subcommand("record", "Record topics into a new bag folder until Ctrl-C.");
   record_cmd->add_option("-o,--output", ro.out, "The bag folder to create.")->required();
   record_cmd->add_option("topics", ro.topics, "Topics to record.");
   record_cmd->add_flag("-a,--all", ro.all, "Record every topic, also those that appear later.");
@@ -767,7 +831,8 @@ void add_bag_commands(CLI::App& root, int& rc) {
   play->add_option("bag", dir, "The bag folder (or its .mcap file).")->required();
   play->add_option("--rate,-r", rate, "Speed factor.")->capture_default_str();
   play->add_flag("--loop,-l", loop, "Start again at the end.");
-  play->add_option("--delay,-d", delay, "Seconds to wait for subscribers before playing.")->capture_default_str();
+  play->add_option("--delay,-d", delay, "Seconds to wait for subscribers before playing.")
+      ->capture_default_str();
   play->callback([&] { rc = bag_play(dir, rate, loop, delay); });
 }
 

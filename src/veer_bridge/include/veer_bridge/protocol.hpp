@@ -3,10 +3,9 @@
 // Pure functions: no sockets, no DDS. The spec is docs/spec.md of foxglove/ws-protocol.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -81,9 +80,9 @@ struct SetParametersRequest {
   std::optional<std::string> id;
 };
 
-using ClientTextMessage = std::variant<SubscribeRequest, UnsubscribeRequest, AdvertiseRequest,
-                                       UnadvertiseRequest, GetParametersRequest,
-                                       SetParametersRequest>;
+using ClientTextMessage =
+    std::variant<SubscribeRequest, UnsubscribeRequest, AdvertiseRequest, UnadvertiseRequest,
+                 GetParametersRequest, SetParametersRequest>;
 
 // Binary opcodes.
 enum class ServerBinaryOp : uint8_t { MessageData = 1, Time = 2, ServiceCallResponse = 3 };
