@@ -34,8 +34,8 @@ def env_sh():
 
 def veer_env(domain):
     """The environment of a Veer process meeting Jazzy: `domain`, SUBNET discovery (the default of
-    both). Jazzy in LOCALHOST mode does not find Veer's participants here, whichever mode
-    Veer is in (docs/ros2.md), so these tests use SUBNET on both sides."""
+    both). Jazzy does not find Veer's participants in LOCALHOST mode here (docs/ros2.md), so these
+    tests use SUBNET on both sides."""
     e = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="SUBNET")
     for key in ("ROS_DISCOVERY_SERVER", "ROS_STATIC_PEERS", "ROS_LOCALHOST_ONLY",
                 "CYCLONEDDS_URI", "FASTRTPS_DEFAULT_PROFILES_FILE"):
