@@ -15,7 +15,12 @@
 // NO_VALID_PATH, INVALID_PLANNER for a planner_id other than `planner`). Such a path goes to the
 // caller only, not on plan, and does not change the goal the planner follows.
 //
+// The planner is a managed node (veer_runtime/lifecycle.hpp; autostart: configured and
+// activated at start): it plans only while active; deactivated it drops its goal, publishes no
+// more plans and rejects compute_path_to_pose goals.
+//
 // Actions: serves compute_path_to_pose (nav2_msgs/action/ComputePathToPose)
+// Services: the lifecycle services of the node (~/get_state, ~/change_state, ...)
 // Topics:
 //   subscribes goal_pose (geometry_msgs/PoseStamped; without use_navigator),
 //              navigation/status (veer_msgs/NavigationStatus; with use_navigator), tf
@@ -38,6 +43,7 @@
 #include "veer_runtime/action_server.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
+#include "veer_runtime/lifecycle.hpp"
 #include "veer_runtime/tf.hpp"
 
 namespace veer_planner {
@@ -111,7 +117,11 @@ class Planner : public veer::Component {
     }
     path_server_ = veer::create_action_server<ComputePathToPose>(
         n, "compute_path_to_pose",
-        [](const veer::GoalId&, const ComputePathToPose::Goal&) { return veer::GoalResponse::Accept; },
+        [this](const veer::GoalId&, const ComputePathToPose::Goal&) {
+          if (lifecycle_ && lifecycle_->is_active()) return veer::GoalResponse::Accept;
+          VEER_WARN(node().logger(), "compute_path_to_pose goal rejected: the planner is not active");
+          return veer::GoalResponse::Reject;
+        },
         nullptr,
         [this](const std::shared_ptr<veer::ServerGoalHandle<ComputePathToPose>>& h) {
           h->execute();
@@ -120,6 +130,20 @@ class Planner : public veer::Component {
     // Blocked checks at 5 Hz; full replans at replan_frequency.
     check_timer_ = n.create_timer(veer::Duration::from_seconds(0.2), [this] { check(); });
     replan_period_s_ = rate > 0.0 ? 1.0 / rate : 0.0;
+    const bool autostart =
+        p.declare<bool>("autostart", true, "Configure and activate the planner at start.");
+    veer::LifecycleCallbacks callbacks;
+    callbacks.on_deactivate = [this] {
+      VEER_INFO(node().logger(), "deactivated: dropping the goal");
+      goal_msg_.reset();
+      path_.clear();
+      return veer::CallbackReturn::Success;
+    };
+    lifecycle_ = std::make_unique<veer::Lifecycle>(n, callbacks);
+    if (autostart) {
+      lifecycle_->configure();
+      lifecycle_->activate();
+    }
   }
 
  private:
@@ -127,6 +151,7 @@ class Planner : public veer::Component {
   // it recovers, forget the goal when it is done. A REJECTED status concerns a refused new
   // goal only and changes nothing.
   void on_navigation_status(const S::NavigationStatus& m) {
+    if (!lifecycle_->is_active()) return;
     const uint8_t state = m.state();
     if (state == Status::REJECTED) return;
     const bool was_planning = nav_state_ == Status::PLANNING;
@@ -153,6 +178,10 @@ class Planner : public veer::Component {
   }
 
   void on_goal(const geometry_msgs::msg::PoseStamped& m) {
+    if (!lifecycle_->is_active()) {
+      VEER_WARN(node().logger(), "goal_pose ignored: the planner is not active");
+      return;
+    }
     const auto& q = m.pose().position();
     if (!std::isfinite(q.x()) || !std::isfinite(q.y())) {
       fail("goal_pose: the goal has a non-finite position");
@@ -369,7 +398,7 @@ class Planner : public veer::Component {
   }
 
   void check() {
-    if (!goal_msg_ || failed_ || done_ || paused_) return;
+    if (!lifecycle_->is_active() || !goal_msg_ || failed_ || done_ || paused_) return;
     if (path_.empty() || retry_) return plan_now("retry");
     const veer::Time now = node().now();
     if (replan_period_s_ > 0.0 && (now - last_plan_).seconds() >= replan_period_s_) {
@@ -451,6 +480,7 @@ class Planner : public veer::Component {
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::shared_ptr<veer::Timer> check_timer_;
   std::shared_ptr<veer::ActionServer<ComputePathToPose>> path_server_;
+  std::unique_ptr<veer::Lifecycle> lifecycle_;
 };
 
 }  // namespace veer_planner

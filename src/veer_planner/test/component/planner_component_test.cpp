@@ -7,6 +7,7 @@
 #include <nav2_msgs/action/compute_path_to_pose.hpp>
 #include <optional>
 
+#include "lifecycle_msgs/srv/change_state.hpp"
 #include "veer_core/cost_values.hpp"
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_costmap/costmap_snapshot.hpp"
@@ -23,9 +24,9 @@ using Client = veer::ActionClient<ComputePathToPose>;
 namespace Code = nav2_msgs::action::ComputePathToPose_Result_Constants;
 
 struct Rig {
-  Rig() {
-    veer::ContextOptions o;
-    o.dds_enabled = false;
+  explicit Rig(bool dds = false) {
+    veer::ContextOptions o = dds ? veer::ContextOptions::from_environment() : veer::ContextOptions{};
+    o.dds_enabled = dds;
     context = veer::Context::create(o);
     context->time_source()->set_active(true);
     context->time_source()->set_sim_time(veer::Time::from_seconds(1.0));
@@ -144,6 +145,36 @@ TEST(PlannerComputePathToPose, RefusalsCarryNav2sCodes) {
                                               << r->result.error_msg();
     EXPECT_FALSE(r->result.error_msg().empty());
   }
+}
+
+TEST(PlannerLifecycle, DeactivatedItRejectsPathRequests) {
+  veer::testing::DomainLease domain;
+  Rig rig(true);  // the lifecycle services need DDS
+  rig.settle();
+  auto other = veer::Context::create();
+  veer::Node cli(other, veer::testing::node_options("cli"));
+  auto change = cli.create_client<lifecycle_msgs::srv::ChangeState>("/planner/change_state");
+  ASSERT_TRUE(change->wait_for_service(std::chrono::seconds(20)));
+  lifecycle_msgs::srv::ChangeState_Request deactivate;
+  deactivate.transition().id(4);
+  auto answer = change->async_send_request(deactivate);
+  for (int i = 0; i < 2000 && answer.wait_for(std::chrono::milliseconds(0)) !=
+                                  std::future_status::ready;
+       ++i) {
+    rig.settle();
+  }
+  ASSERT_EQ(answer.wait_for(std::chrono::seconds(5)), std::future_status::ready);
+  EXPECT_TRUE(answer.get().success());
+  std::optional<Client::GoalAnswer> refused;
+  ComputePathToPose::Goal goal;
+  goal.goal().header().frame_id("map");
+  goal.goal().pose().position().x(1.0);
+  Client::SendGoalOptions o;
+  o.goal_response = [&refused](const Client::GoalAnswer& a) { refused = a; };
+  rig.client->async_send_goal(goal, o);
+  rig.settle();
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_FALSE(refused->accepted);
 }
 
 }  // namespace
