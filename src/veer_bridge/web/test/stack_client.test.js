@@ -3,7 +3,8 @@
 // each with @foxglove/rosmsg2-serialization from the schema the bridge advertised; the values
 // are Veer's (the map as `veer topic echo` prints it, the robot at the world's start); a
 // clientPublish of /goal_pose is accepted by the navigator; getParameters returns
-// /dwa_controller's alpha; bad input gets its error status while a second client is served; a
+// /dwa_controller's alpha and setParameters changes it (or reports the node's refusal); bad input
+// gets its error status while a second client is served; a
 // topic of another process is advertised while it has a publisher and unadvertised after.
 //
 // Needs: `veer` on PATH (colcon test), VEER_REPO_ROOT, the shared world beside the repository
@@ -105,6 +106,22 @@ test("a Foxglove client sees the stack, drives it and reads its parameters", { s
   assert.ok(near(plan.poses[plan.poses.length - 1].pose.position, GOAL, 1.0));
   const rejected = (viewer.messages.get("/navigation/status") || []).filter((s) => s.state === 7);
   assert.deepEqual(rejected, [], "no goal rejected");
+
+  // setParameters through the node's service: a value it takes, and one it refuses (its reason
+  // comes back as an error status); every parameter of every node with no names.
+  viewer.client.setParameters([{ name: "/dwa_controller.alpha", value: 0.9, type: "float64" }], "set");
+  const set = await waitFor("the set's parameterValues", () => viewer.parameterValues.find((p) => p.id === "set"));
+  assert.deepEqual(set.parameters.map((p) => [p.name, p.value]), [["/dwa_controller.alpha", 0.9]]);
+  const errorsBefore = viewer.statuses.filter((s) => s.level === 2).length;
+  viewer.client.setParameters([{ name: "/dwa_controller.alpha", value: "fast" }], "refused");
+  await waitFor("the refusal", () => viewer.parameterValues.find((p) => p.id === "refused"));
+  const refusal = viewer.statuses.filter((s) => s.level === 2).slice(errorsBefore);
+  assert.equal(refusal.length, 1, JSON.stringify(refusal));
+  assert.match(refusal[0].message, /^setParameters: \/dwa_controller\.alpha: /);
+  viewer.client.getParameters([], "all");
+  const all = await waitFor("every parameter", () => viewer.parameterValues.find((p) => p.id === "all"), 90000);
+  const names = all.parameters.map((p) => p.name);
+  assert.ok(names.includes("/dwa_controller.alpha") && names.includes("/navigator.xy_goal_tolerance"), names.join(" "));
   viewer.close();
 });
 
