@@ -448,7 +448,7 @@ class SecurityTest(unittest.TestCase):
         self.make(["create-enclave", self.keystore, "/veer/robot"])
         self.spawn("paper_case1", ["launch", os.path.join(REPO, "launch-scripts",
                                                           "paper_case1.launch.yaml"),
-                                   "world:=" + world], self.env("/veer/robot"))
+                                   "world:=" + world, "bridge_port:=0"], self.env("/veer/robot"))
         operator = self.env("/veer/listener")
         _, status = self.spawn("status", ["topic", "echo", "/sim/status",
                                           "veer_msgs/msg/SimulationStatus", "--no-arr",

@@ -72,8 +72,9 @@ GOAL = (9.0, 3.0)  # the world's goal, as in the issue's acceptance command
 class CycloneAgainstTheStack(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
+        # The stack's Foxglove bridge on a free port: other tests may be serving 8765.
         s.launch_stack(cls, os.path.join(s.REPO, "launch-scripts", "paper_case1.launch.yaml"),
-                       "veer-interop-")
+                       "veer-interop-", args=["bridge_port:=0"])
         # /rosout is transient local with a lifespan of 10 s (rcl's profile): listen from the
         # start to see the start-up lines.
         cls.rosout = s.probe_stream(["echo", "/rosout", "rcl_interfaces/msg/Log", "--qos",
