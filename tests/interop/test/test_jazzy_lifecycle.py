@@ -6,6 +6,7 @@ services, which do not work between rmw_cyclonedds_cpp and a Fast DDS peer).
 a transition the state does not have is refused; deactivated, it rejects goals (`ros2 action
 send_goal`), active again, it takes them.
 """
+import time
 import unittest
 
 import interop_support as s
@@ -26,7 +27,13 @@ class JazzyLifecycleAgainstVeer(unittest.TestCase):
         cls.addClassCleanup(jz.stop_daemon, cls.jenv)
 
     def lifecycle(self, *args):
-        return jz.ros2(["lifecycle"] + list(args), self.jenv)
+        """`ros2 lifecycle ARGS`, again while its daemon's graph does not have the node yet (it
+        then answers "Node not found" and does nothing)."""
+        deadline = time.monotonic() + 60
+        while True:
+            r = jz.ros2(["lifecycle"] + list(args), self.jenv)
+            if "Node not found" not in r.stdout + r.stderr or time.monotonic() > deadline:
+                return r
 
     def test_nodes_get_list_set(self):
         nodes = jz.ros2_until(["lifecycle", "nodes"], self.jenv, lambda out: "/waiter" in out)
