@@ -3,14 +3,13 @@ lockstep to exit 0 and a report; the live demo prints the view's URL, the bridge
 there and the WebSocket handshake with foxglove.websocket.v1, the run is recorded, and SIGINT
 stops every process the script started within 2 s, leaving none behind and a bag that opens. Needs the shared world beside the repository (skipped,
 saying so, when absent)."""
-import fcntl
 import json
 import os
-import random
 import re
 import signal
 import socket
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
@@ -20,34 +19,8 @@ REPO = os.environ.get("VEER_REPO_ROOT", os.path.join(os.path.dirname(__file__), 
 DEMO = os.path.join(REPO, "scripts", "demo.sh")
 WORLD = os.path.join(REPO, "..", "shared", "data", "scenarios", "paper_case2.yaml")
 
-
-class DomainLease:
-    """One DDS domain id in 100..199, locked as veer_runtime/testing.hpp locks them."""
-
-    def __init__(self):
-        first = random.randrange(100)
-        self.fd = None
-        for i in range(100):
-            domain = 100 + (first + i) % 100
-            path = os.path.join(tempfile.gettempdir(), "veer-test-domain-%d.lock" % domain)
-            fd = os.open(path, os.O_CREAT | os.O_RDWR, 0o666)
-            try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except OSError:
-                os.close(fd)
-                continue
-            self.fd, self.id = fd, domain
-            break
-        if self.fd is None:
-            raise RuntimeError("no free DDS domain id")
-        self.env = dict(os.environ, ROS_DOMAIN_ID=str(self.id),
-                        ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-
-    def release(self):
-        if self.fd is not None:
-            fcntl.flock(self.fd, fcntl.LOCK_UN)
-            os.close(self.fd)
-            self.fd = None
+sys.path.insert(0, os.path.join(REPO, "tests", "cli"))
+from veer_test_support import DomainLease  # noqa: E402
 
 
 def free_port():
