@@ -1,5 +1,7 @@
 #include "veer_runtime/delivery_stats.hpp"
 
+#include <algorithm>
+
 namespace veer {
 
 DeliveryStats& DeliveryStats::instance() {
@@ -89,6 +91,21 @@ void DeliveryStats::taken(const Gid& reader, const Gid& writer, uint64_t sequenc
   // Sequence numbers start at 1: the first sample after the match is `sent at match + 1`.
   if (m == w->second.matched.end() || sequence_number <= m->second) return;
   ++r->second.taken[writer];
+  uint64_t& newest = r->second.newest[writer];
+  newest = std::max(newest, sequence_number);
+}
+
+uint64_t DeliveryStats::pending(const Writer& w, uint64_t matched_at, const Reader& r,
+                                const Gid& writer) {
+  const auto t = r.taken.find(writer);
+  const uint64_t got = t == r.taken.end() ? 0 : t->second;
+  if (r.qos.history == History::KeepLast && r.qos.depth == 1) {
+    const auto n = r.newest.find(writer);
+    const uint64_t newest = n == r.newest.end() ? matched_at : std::max(matched_at, n->second);
+    return w.sent > newest ? 1 : 0;
+  }
+  const uint64_t expected = w.sent - matched_at;
+  return expected > got ? expected - got : 0;
 }
 
 void DeliveryStats::arrived() {
@@ -123,10 +140,7 @@ uint64_t DeliveryStats::in_flight() const {
     for (const auto& [rg, at] : w.matched) {
       auto r = readers_.find(rg);
       if (r == readers_.end()) continue;
-      const auto t = r->second.taken.find(wg);
-      const uint64_t got = t == r->second.taken.end() ? 0 : t->second;
-      const uint64_t expected = w.sent - at;
-      if (expected > got) n += expected - got;
+      n += pending(w, at, r->second, wg);
     }
   }
   return n;
@@ -150,8 +164,10 @@ std::vector<DeliveryStats::TopicCount> DeliveryStats::per_topic() const {
       auto r = readers_.find(rg);
       if (r == readers_.end()) continue;
       const auto t = r->second.taken.find(wg);
-      c.written += w.sent - at;
-      c.taken += t == r->second.taken.end() ? 0 : t->second;
+      const uint64_t got = t == r->second.taken.end() ? 0 : t->second;
+      // Written to this reader: what it took and what it is still to take.
+      c.written += got + pending(w, at, r->second, wg);
+      c.taken += got;
     }
   }
   std::vector<TopicCount> out;

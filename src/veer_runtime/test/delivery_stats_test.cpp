@@ -87,6 +87,31 @@ TEST(DeliveryStats, CountsWrittenAgainstTakenPerTopic) {
   EXPECT_EQ(l->written, 2u);
   EXPECT_EQ(l->taken, 2u);
 
+  // A reader of depth 1 (an action's status, rcl's profile) keeps only the latest sample:
+  // three written before the take leave one to take, and the two it overwrote are neither in
+  // flight nor lost.
+  const QoS latest = QoS{}.transient_local().keep_last(1);
+  auto status = a.create_publisher<String>("/status", latest);
+  std::string last;
+  auto sub_status = b.create_subscription<String>("/status", latest,
+                                                  [&](const String& s) { last = s.data(); });
+  ASSERT_TRUE(testing::wait_until([&] {
+    spin();
+    return stats.discovery_complete();
+  }));
+  for (const char* text : {"accepted", "executing", "succeeded"}) {
+    m.data(text);
+    status->publish(m);
+  }
+  ASSERT_TRUE(settle());
+  EXPECT_EQ(last, "succeeded");
+  EXPECT_EQ(stats.in_flight(), 0u);
+  counts = stats.per_topic();
+  const auto* st = find(counts, "/status");
+  ASSERT_NE(st, nullptr);
+  EXPECT_EQ(st->written, st->taken);
+  EXPECT_GE(st->taken, 1u);
+
   // A burst beyond a keep-last writer's depth: the writer drops the oldest samples before
   // the reader acknowledged them (reliable is "reliable for the last N"). The counts show the
   // loss: written is all of them, taken what the callback got.

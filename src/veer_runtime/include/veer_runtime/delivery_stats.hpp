@@ -77,8 +77,13 @@ class DeliveryStats {
     std::string topic, type;
     QoS qos;
     std::set<Gid> matched;          // writers
-    std::map<Gid, uint64_t> taken;  // writer -> its samples newer than the match
+    std::map<Gid, uint64_t> taken;   // writer -> its samples newer than the match
+    std::map<Gid, uint64_t> newest;  // writer -> the newest sequence number taken
   };
+  // A reader of depth 1 (KEEP_LAST) keeps only the latest sample: what a newer one overwrote
+  // before the take is neither in flight nor lost. Of the samples `w` wrote since the match,
+  // those the reader `r` is still to take.
+  static uint64_t pending(const Writer& w, uint64_t matched_at, const Reader& r, const Gid& writer);
 
   bool enabled_{false};
   mutable std::mutex mutex_;
