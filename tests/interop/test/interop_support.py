@@ -195,14 +195,15 @@ def world_copy(directory, name="paper_case1", time_s=600):
     return path
 
 
-def launch_stack(cls, launch_file, tmp_prefix, args=()):
+def launch_stack(cls, launch_file, tmp_prefix, args=(), env_of=None):
     """For a test class: a domain of its own (cls.lease, cls.env), a copy of the shared world
     in a scratch directory (cls.tmp) and `veer launch LAUNCH_FILE world:=COPY ARGS...` in that
-    domain (cls.stack). Class cleanups stop the stack, remove the directory and release the
-    domain, also when the set-up fails half way."""
+    domain (cls.stack), with the environment `env_of(domain)` (localhost_env by default).
+    Class cleanups stop the stack, remove the directory and release the domain, also when the
+    set-up fails half way."""
     cls.lease = DomainLease()
     cls.addClassCleanup(cls.lease.release)
-    cls.env = localhost_env(cls.lease.id)
+    cls.env = (env_of or localhost_env)(cls.lease.id)
     cls.tmp = tempfile.mkdtemp(prefix=tmp_prefix)
     cls.addClassCleanup(shutil.rmtree, cls.tmp, ignore_errors=True)
     world = world_copy(cls.tmp)

@@ -1,9 +1,7 @@
 """The real ROS 2 Jazzy of ../shared/tools/ros2-jazzy for the interop tests: unpacked once into
 build/ros2-jazzy (its README's way), and the environment its `ros2` and rclpy need."""
 import os
-import shutil
 import subprocess
-import tempfile
 import time
 import unittest
 
@@ -83,12 +81,4 @@ def script(name):
 
 def launch_stack(cls, launch_file, tmp_prefix):
     """interop_support.launch_stack with the environment of veer_env."""
-    cls.lease = s.DomainLease()
-    cls.addClassCleanup(cls.lease.release)
-    cls.env = veer_env(cls.lease.id)
-    cls.tmp = tempfile.mkdtemp(prefix=tmp_prefix)
-    cls.addClassCleanup(shutil.rmtree, cls.tmp, ignore_errors=True)
-    world = s.world_copy(cls.tmp)
-    cls.stack = s.Proc(["veer", "launch", launch_file, "world:=" + world], cls.env,
-                       name="veer launch")
-    cls.addClassCleanup(cls.stack.stop)
+    s.launch_stack(cls, launch_file, tmp_prefix, env_of=veer_env)
