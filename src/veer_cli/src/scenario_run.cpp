@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
+#include <nav_msgs/msg/occupancy_grid.hpp>
 #include <nlohmann/json.hpp>
 #include <veer_msgs/msg/dwa_diagnostics.hpp>
 #include <veer_msgs/msg/navigation_status.hpp>
@@ -23,6 +24,8 @@
 #include "cli_common.hpp"
 #include "scenario.hpp"
 #include "scenario_stack.hpp"
+#include "veer_localization/map_io.hpp"
+#include "veer_localization/ros_conversions.hpp"
 #include "veer_runtime/error.hpp"
 #include "veer_runtime/tf.hpp"
 #include "veer_sim/motion.hpp"
@@ -54,6 +57,27 @@ void render_report(const fs::path& out_dir, bool quiet) {
   } else if (!quiet) {
     std::cerr << "veer scenario: report " << (out_dir / "report.png").string() << std::endl;
   }
+}
+
+// Writes SLAM's last map as DIR/map.pgm + map.yaml (map_server format, as `veer map save`)
+// and DIR/map_params.yaml that points scenario_amcl_slam_map.launch.yaml at it; the keys of
+// result.json's "saved_map".
+json save_slam_map(const nav_msgs::msg::OccupancyGrid& grid, const fs::path& out_dir) {
+  const fs::path base = fs::absolute(out_dir / "map").lexically_normal();
+  try {
+    localization::save_map(localization::ros::from_grid_msg(grid), base.string());
+  } catch (const std::exception& e) {
+    throw Error("cannot save SLAM's map to " + base.string() + ".pgm: " + e.what());
+  }
+  const std::string yaml = base.string() + ".yaml";
+  const std::string params = (out_dir / "map_params.yaml").string();
+  write_text(params, map_server_params(yaml));
+  return {{"yaml", yaml},
+          {"params", params},
+          {"width", grid.info().width()},
+          {"height", grid.info().height()},
+          {"resolution", grid.info().resolution()},
+          {"stamp_s", grid.header().stamp().sec() + 1e-9 * grid.header().stamp().nanosec()}};
 }
 
 }  // namespace
@@ -134,6 +158,14 @@ int run_scenario(const ScenarioOptions& o) {
         counts.safety_stopped += m.safety_action() == D::SAFETY_STOPPED;
         counts.movers_rejected += m.movers_rejected();
       });
+  // SLAM's map, kept to be saved at the end (a run of a SLAM stack maps the world for a later
+  // run of AMCL on that map).
+  std::optional<nav_msgs::msg::OccupancyGrid> slam_map;
+  std::shared_ptr<Subscription<nav_msgs::msg::OccupancyGrid>> map_sub;
+  if (stack_has(files, kSlamClass)) {
+    map_sub = node.create_subscription<nav_msgs::msg::OccupancyGrid>(
+        "/map", qos::map(), [&slam_map](const nav_msgs::msg::OccupancyGrid& m) { slam_map = m; });
+  }
   Executor& executor = context->executor();
   executor.spin_until_idle();
   goal_pub->publish(goal_message(world.goal, simulator->map_frame()));
@@ -238,6 +270,7 @@ int run_scenario(const ScenarioOptions& o) {
   } else {
     result["kidnap"] = nullptr;
   }
+  result["saved_map"] = slam_map ? save_slam_map(*slam_map, out_dir) : json(nullptr);
   write_text((out_dir / "result.json").string(), result.dump(2) + "\n");
   write_text((out_dir / "trajectory.csv").string(), trajectory_csv(recorder.rows()));
   write_text((out_dir / "world.json").string(), world_json(s, s.time()).dump() + "\n");

@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -30,7 +31,6 @@ using sim::Outcome;
 constexpr const char* kDefaultStack = "scenario_nav.launch.yaml";
 // Localization components that the runner starts at the world's start pose.
 constexpr const char* kAmclClass = "veer_localization::Amcl";
-constexpr const char* kSlamClass = "veer_slam::Slam";
 constexpr const char* kControllerClass = "veer_dwa::DwaController";
 
 // A robot's topics that the single-robot stack names absolutely; in a fleet each goes into
@@ -109,6 +109,19 @@ std::vector<ComponentDescription> stack_components(const StackFiles& files) {
     out.insert(out.end(), process.components.begin(), process.components.end());
   }
   return out;
+}
+
+bool stack_has(const StackFiles& files, const std::string& plugin) {
+  const auto components = stack_components(files);
+  return std::any_of(components.begin(), components.end(),
+                     [&plugin](const ComponentDescription& c) { return c.plugin == plugin; });
+}
+
+std::string map_server_params(const std::string& map_yaml) {
+  json quoted = map_yaml;  // a JSON string is a YAML flow scalar
+  return "# The saved map for scenario_amcl_slam_map.launch.yaml (veer scenario run --params).\n"
+         "map_server:\n  ros__parameters:\n    yaml_filename: " +
+         quoted.dump() + "\n";
 }
 
 ComponentSpec scenario_spec(const ComponentDescription& c, const StackFiles& files,

@@ -35,6 +35,14 @@ StackFiles stack_files(const std::string& world, const std::vector<std::string>&
 std::vector<ComponentDescription> stack_components(const StackFiles& files);
 
 constexpr const char* kSimulatorClass = "veer_sim::Simulator";
+constexpr const char* kSlamClass = "veer_slam::Slam";
+
+/// Whether the stack has a component of this class.
+bool stack_has(const StackFiles& files, const std::string& plugin);
+
+/// A parameter file (YAML) that sets the stack's `map_server` component's yaml_filename to
+/// `map_yaml` (scenario_amcl_slam_map.launch.yaml takes its map from it).
+std::string map_server_params(const std::string& map_yaml);
 
 /// How the runner loads one component. For a robot of a fleet (`robot` set) the component
 /// goes into the robot's namespace, its parameter-file sections are those of its plain name
