@@ -29,7 +29,6 @@ AmclReplayResult replay_amcl(const CarmenLog& log, const OccupancyMap& map,
                     Eigen::Vector3d(0.1 * 0.1, 0.1 * 0.1, 0.05 * 0.05).asDiagonal());
   }
   AmclReplayResult r;
-  double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const CarmenScan& s = log.scans[i];
     const AmclStep step = amcl.update(s.odometry, carmen_range_scan(s, options.max_range));
@@ -46,7 +45,6 @@ AmclReplayResult replay_amcl(const CarmenLog& log, const OccupancyMap& map,
     r.odometry.push_back(s.odometry);
     r.timestamps.push_back(s.timestamp);
     const double e2 = std::pow(e.x - s.reference.x, 2) + std::pow(e.y - s.reference.y, 2);
-    sum += e2;
     if (e2 >= options.localized_within_m * options.localized_within_m) {
       r.localized_from_scan = -1;
     } else if (r.localized_from_scan < 0) {
@@ -62,7 +60,7 @@ AmclReplayResult replay_amcl(const CarmenLog& log, const OccupancyMap& map,
     }
     r.localized_rmse_m = std::sqrt(tail / static_cast<double>(n - r.localized_from_scan));
   }
-  r.unaligned_rmse_m = std::sqrt(sum / static_cast<double>(n));
+  r.unaligned_rmse_m = unaligned_rmse(r.estimate, r.reference);
   r.error = trajectory_error(r.estimate, r.reference);
   return r;
 }

@@ -60,4 +60,13 @@ TrajectoryError trajectory_error(const std::vector<Pose2D>& estimate,
   return e;
 }
 
+double unaligned_rmse(const std::vector<Pose2D>& estimate, const std::vector<Pose2D>& reference) {
+  if (estimate.empty()) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < estimate.size(); ++i) {
+    sum += std::pow(estimate[i].x - reference.at(i).x, 2) + std::pow(estimate[i].y - reference.at(i).y, 2);
+  }
+  return std::sqrt(sum / static_cast<double>(estimate.size()));
+}
+
 }  // namespace veer::localization

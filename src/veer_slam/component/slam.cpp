@@ -77,6 +77,7 @@ class Slam : public veer::Component {
     const double iy = p.declare<double>("initial_pose.y", 0.0, "... its y (m).", FloatingPointRange{-1e6, 1e6});
     const double iyaw = p.declare<double>("initial_pose.yaw", 0.0, "... its heading (rad).", FloatingPointRange{-10.0, 10.0});
     if (set_initial) initial_pose_ = Pose2D{ix, iy, iyaw};
+    const std::string load_graph = p.declare<std::string>("load_graph", "", "A pose graph file (veer slam replay --save-graph) to resume mapping on: its submaps frozen, new scans closing loops against them; the map frame is the graph's (set initial_pose.* to where the robot is in it).");
     try {
       g.graph.loop_closure_loss = veer::slam::parse_robust_loss(loss);
     } catch (const std::invalid_argument& e) {
@@ -86,7 +87,24 @@ class Slam : public veer::Component {
     if (bad.empty()) bad = g.validate();
     if (!bad.empty()) throw veer::ConfigError(node().fqn() + ": " + bad);
     local_ = std::make_unique<veer::slam::LocalSlam>(local_config_);
-    global_ = std::make_unique<veer::slam::GlobalSlam>(global_config_);
+    if (load_graph.empty()) {
+      global_ = std::make_unique<veer::slam::GlobalSlam>(global_config_);
+    } else {
+      try {
+        global_ = veer::slam::GlobalSlam::load(load_graph, global_config_);
+      } catch (const std::runtime_error& e) {
+        throw veer::ConfigError(node().fqn() + ": load_graph: " + e.what());
+      }
+      global_->resume(Pose2D{});
+      local_->set_next_submap_id(static_cast<int>(global_->num_submaps()));
+      for (const auto& [submap, pose] : global_->submaps()) {
+        submaps_.push_back(submap);
+        submap_poses_.push_back(pose);
+      }
+      map_dirty_ = true;
+      VEER_INFO(node().logger(), "resuming on " + load_graph + ": " + std::to_string(global_->num_submaps()) +
+                                     " submaps, " + std::to_string(global_->num_nodes()) + " nodes");
+    }
 
     auto& n = node();
     listener_ = std::make_unique<veer::TransformListener>(n, tf_);

@@ -12,6 +12,9 @@ namespace veer::slam {
 
 namespace {
 
+// The travel put between two sessions' nodes: more than any window grows over.
+constexpr double kUntiedTravel = 1e6;  // m
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -50,7 +53,7 @@ GlobalSlam::GlobalSlam(const GlobalSlamConfig& config) : config_(config), graph_
 }
 
 Pose2D GlobalSlam::global_from_local() const {
-  if (nodes_.empty()) return {};
+  if (nodes_.size() <= session_first_node_) return session_global_from_local_;
   const int last = static_cast<int>(nodes_.size()) - 1;
   return graph_.node_pose(last) * nodes_[last].local_pose.inverse();
 }
@@ -76,9 +79,15 @@ int GlobalSlam::add_node(const Pose2D& local_pose, std::vector<Eigen::Vector2d> 
   n.local_pose = local_pose;
   n.points = std::move(points);
   n.submaps = submaps;
-  if (!nodes_.empty()) n.travel = nodes_.back().travel + nodes_.back().local_pose.between(local_pose).norm();
+  const bool session_start = nodes_.size() == session_first_node_;
+  if (!nodes_.empty()) {
+    // Travel is along one session's local trajectory; a new session starts far from every
+    // old node, so that its windows against the old submaps are the largest.
+    n.travel = nodes_.back().travel +
+               (session_start ? kUntiedTravel : nodes_.back().local_pose.between(local_pose).norm());
+  }
   const int id = graph_.add_node(global);
-  if (id > 0) {
+  if (id > 0 && !session_start) {
     PoseConstraint c;
     c.kind = PoseConstraint::Kind::kOdometry;
     c.from = id - 1;
@@ -113,6 +122,12 @@ int GlobalSlam::add_node(const Pose2D& local_pose, std::vector<Eigen::Vector2d> 
     optimize();
   }
   return id;
+}
+
+void GlobalSlam::resume(const Pose2D& global_from_local) {
+  graph_.freeze(submaps_.size(), nodes_.size());
+  session_first_node_ = nodes_.size();
+  session_global_from_local_ = global_from_local;
 }
 
 void GlobalSlam::finish_submap(int id) {

@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -121,6 +122,20 @@ PoseGraphSummary PoseGraph::optimize() {
   return out;
 }
 
+void PoseGraph::freeze(std::size_t submaps, std::size_t nodes) {
+  frozen_submaps_ = std::min(submaps, submaps_.size());
+  frozen_nodes_ = std::min(nodes, nodes_.size());
+}
+
+std::size_t PoseGraph::loop_closures_to_frozen() const {
+  std::size_t n = 0;
+  for (const auto& c : constraints_) {
+    n += c.kind == PoseConstraint::Kind::kLoopClosure && c.active &&
+         static_cast<std::size_t>(c.from) < frozen_submaps_ && static_cast<std::size_t>(c.to) >= frozen_nodes_;
+  }
+  return n;
+}
+
 PoseGraphSummary PoseGraph::solve(RobustLoss loss_kind) {
   PoseGraphSummary out;
   if (submaps_.empty() || nodes_.empty()) return out;
@@ -130,8 +145,13 @@ PoseGraphSummary PoseGraph::solve(RobustLoss loss_kind) {
     submaps[i] = {submaps_[i].x, submaps_[i].y, submaps_[i].theta};
   }
   ceres::Problem problem;
+  auto frozen_from = [this](const PoseConstraint& c) {
+    return c.kind == PoseConstraint::Kind::kOdometry ? static_cast<std::size_t>(c.from) < frozen_nodes_
+                                                      : static_cast<std::size_t>(c.from) < frozen_submaps_;
+  };
   for (const auto& c : constraints_) {
     if (!c.active) continue;
+    if (frozen_from(c) && static_cast<std::size_t>(c.to) < frozen_nodes_) continue;
     double* from = c.kind == PoseConstraint::Kind::kOdometry ? nodes[c.from].data()
                                                               : submaps[c.from].data();
     ceres::LossFunction* loss = c.kind == PoseConstraint::Kind::kLoopClosure
@@ -141,6 +161,13 @@ PoseGraphSummary PoseGraph::solve(RobustLoss loss_kind) {
   }
   // Fix the first submap: the map frame. (A graph without constraints has no blocks.)
   if (problem.HasParameterBlock(submaps[0].data())) problem.SetParameterBlockConstant(submaps[0].data());
+  for (std::size_t i = 0; i < frozen_submaps_; ++i) {
+    if (problem.HasParameterBlock(submaps[i].data())) problem.SetParameterBlockConstant(submaps[i].data());
+  }
+  for (std::size_t i = 0; i < frozen_nodes_; ++i) {
+    if (problem.HasParameterBlock(nodes[i].data())) problem.SetParameterBlockConstant(nodes[i].data());
+  }
+  if (problem.NumResidualBlocks() == 0) return out;
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
@@ -160,8 +187,8 @@ PoseGraphSummary PoseGraph::solve(RobustLoss loss_kind) {
   auto back = [](const std::array<double, 3>& p) {
     return Pose2D{p[0], p[1], veer::localization::normalize_angle(p[2])};
   };
-  for (std::size_t i = 0; i < nodes_.size(); ++i) nodes_[i] = back(nodes[i]);
-  for (std::size_t i = 0; i < submaps_.size(); ++i) submaps_[i] = back(submaps[i]);
+  for (std::size_t i = frozen_nodes_; i < nodes_.size(); ++i) nodes_[i] = back(nodes[i]);
+  for (std::size_t i = frozen_submaps_; i < submaps_.size(); ++i) submaps_[i] = back(submaps[i]);
   return out;
 }
 

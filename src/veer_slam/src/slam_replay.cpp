@@ -1,6 +1,8 @@
 #include "veer_slam/slam_replay.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,17 +59,22 @@ SlamReplayResult replay_slam(const veer::localization::CarmenLog& log, HectorSla
 SlamReplayResult replay_graph_slam(const veer::localization::CarmenLog& log, GraphSlam& slam,
                                    const SlamReplayOptions& options) {
   SlamReplayResult r;
-  const std::size_t n = options.max_scans > 0 ? std::min(options.max_scans, log.scans.size())
-                                              : log.scans.size();
-  if (n < 2) throw std::invalid_argument("the log has fewer than 2 scans");
+  const std::size_t first = options.first_scan;
+  if (first >= log.scans.size()) {
+    throw std::invalid_argument("the first scan " + std::to_string(first) + " is past the log's " +
+                                std::to_string(log.scans.size()) + " scans");
+  }
+  const std::size_t left = log.scans.size() - first;
+  const std::size_t n = first + (options.max_scans > 0 ? std::min(options.max_scans, left) : left);
+  if (n - first < 2) throw std::invalid_argument("the log has fewer than 2 scans from scan " + std::to_string(first));
   auto warn = [&](std::size_t line, const std::string& w) {
     ++r.warnings;
     if (options.on_warning) options.on_warning(line, w);
   };
-  slam.set_initial_pose(log.scans.front().reference);
+  slam.set_initial_pose(log.scans[first].reference);
   const std::size_t beams = log.scans.front().ranges.size();
   std::optional<double> last_time;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = first; i < n; ++i) {
     const auto& s = log.scans[i];
     if (s.ranges.size() != beams) {
       std::ostringstream m;

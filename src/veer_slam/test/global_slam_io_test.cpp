@@ -18,21 +18,8 @@ namespace fs = std::filesystem;
 // SLAM over a walk round the room twice, with small submaps so that some finish and the
 // second round closes loops against the first.
 std::unique_ptr<GraphSlam> walked_room() {
-  const test::Room room;
-  GraphSlamConfig c;
-  c.local.scans_per_submap = 4;
-  c.local.submap.size = 20.0;
-  c.local.insert_distance = 0.0;
-  c.global.optimize_every_n_nodes = 5;
-  c.global.search_every_n_nodes = 1;
-  auto slam = std::make_unique<GraphSlam>(c);
-  for (int i = 0; i < 48; ++i) {
-    const double phi = 2.0 * M_PI * i / 24.0;
-    const Pose2D truth{1.5 * std::cos(phi) - 0.5, 1.2 * std::sin(phi), phi + M_PI / 2};
-    if (i == 0) slam->set_initial_pose(truth);
-    slam->process(room.scan(truth), truth);
-  }
-  slam->finish();
+  auto slam = std::make_unique<GraphSlam>(test::small_submap_config());
+  test::walk_room(*slam, 0, 48);
   return slam;
 }
 

@@ -1,11 +1,17 @@
 // The Slam component over real DDS on loopback: scans and tf in, /map (latched) and
 // map -> odom out; a drift of odometry is taken up by map -> odom. Small submaps, so that
 // submaps finish and global SLAM searches and optimises in its thread while scans arrive.
+// Resumed on a saved pose graph (load_graph), it publishes the loaded map at once and its
+// closures against the loaded submaps correct a start pose given wrong; a bad graph file is
+// a ConfigError naming the file and the reason.
 #include <gtest/gtest.h>
 
 #include <mutex>
 #include <nav_msgs/msg/occupancy_grid.hpp>
 #include <sensor_msgs/msg/laser_scan.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "test_world.hpp"
@@ -101,6 +107,106 @@ TEST(SlamComponent, PublishesMapAndMapToOdom) {
   EXPECT_NEAR(mfo.x, -0.1, 0.04);
   EXPECT_NEAR(mfo.y, 0.0, 0.04);
   EXPECT_NEAR(mfo.theta, 0.0, 0.02);
+}
+
+std::unique_ptr<veer::Component> make_slam(const std::shared_ptr<veer::Context>& ctx,
+                                           const std::vector<std::string>& overrides) {
+  const veer::ComponentFactory* factory = veer::ComponentRegistry::instance().find("veer_slam::Slam");
+  if (factory == nullptr) throw std::runtime_error("veer_slam::Slam is not registered");
+  veer::ComponentOptions o;
+  o.context = ctx;
+  o.node = veer::testing::node_options("slam");
+  o.node.parameter_overrides = veer::parse_command_line_overrides(overrides);
+  return (*factory)(o);
+}
+
+std::string temp_graph(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          ("veer_slam_component_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+TEST(SlamComponent, ResumesOnALoadedGraph) {
+  veer::testing::DomainLease domain;
+  // The room mapped over two laps, saved.
+  const std::string path = temp_graph("room.vpg");
+  {
+    GraphSlam mapped(test::small_submap_config());
+    test::walk_room(mapped, 0, 48);
+    mapped.global().save(path);
+  }
+  auto ctx = veer::Context::create();
+  auto io_ctx = veer::Context::create();
+  // The robot starts at the walk's first pose, told 0.15 m and 0.05 rad off it.
+  const Pose2D start = test::room_walk(0) * Pose2D{0.15, -0.1, 0.05};
+  auto slam = make_slam(ctx, {"load_graph:=" + path, "map_publish_period:=0.2", "map_update_distance_thresh:=0.0",
+                              "scans_per_submap:=4", "optimize_every_n_nodes:=4", "set_initial_pose:=true",
+                              "initial_pose.x:=" + std::to_string(start.x), "initial_pose.y:=" + std::to_string(start.y),
+                              "initial_pose.yaw:=" + std::to_string(start.theta)});
+  std::filesystem::remove(path);
+  veer::testing::Spinner spin(*ctx);
+  veer::Node io(io_ctx, veer::testing::node_options("io"));
+  std::mutex mutex;
+  std::shared_ptr<const OccupancyGrid> map;
+  auto sub = io.create_subscription<OccupancyGrid>(
+      "/map", veer::qos::map(), [&](const std::shared_ptr<const OccupancyGrid>& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        map = m;
+      });
+  veer::TransformBuffer seen;
+  veer::TransformListener listener(io, seen);
+  auto scans = io.create_publisher<sensor_msgs::msg::LaserScan>("/scan", veer::qos::sensor_data());
+  veer::TransformBroadcaster tf(io);
+  veer::StaticTransformBroadcaster tf_static(io);
+  veer::testing::Spinner io_spin(*io_ctx);
+  tf_static.send(conv::to_transform("base_link", "laser", Pose2D{}, veer::Time{}));
+  // The loaded map comes before any scan.
+  ASSERT_TRUE(veer::testing::wait_until([&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    return map != nullptr;
+  }));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    int occupied = 0;
+    for (int8_t v : map->data()) occupied += v >= 65;
+    EXPECT_GT(occupied, 300);  // the room's walls
+  }
+  // Odometry is the truth (odom is the map frame): map -> odom starts at the start's error
+  // and the closures against the loaded submaps take it out.
+  const test::Room room;
+  for (int i = 0; i < 24; ++i) {
+    const veer::Time t = veer::Time::from_seconds(5.0 + 0.1 * i);
+    tf.send(conv::to_transform("odom", "base_link", test::room_walk(i), t));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    scans->publish(to_msg(room.scan(test::room_walk(i)), t));
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }
+  Pose2D mfo{1.0, 1.0, 1.0};
+  EXPECT_TRUE(veer::testing::wait_until([&] {
+    if (!seen.can_transform("map", "odom", veer::Time{0})) return false;
+    mfo = conv::pose_of(seen.lookup("map", "odom", veer::Time{0}).transform);
+    return std::hypot(mfo.x, mfo.y) < 0.04 && std::abs(mfo.theta) < 0.02;
+  })) << "map -> odom stayed at " << mfo.x << ", " << mfo.y << ", " << mfo.theta;
+}
+
+TEST(SlamComponent, ABadGraphFileIsAConfigErrorNamingIt) {
+  auto ctx = veer::Context::create();
+  const std::string path = temp_graph("bad.vpg");
+  {
+    std::ofstream out(path);
+    out << "veer_pose_graph 7\n";
+  }
+  for (const auto& [file, reason] : {std::pair<std::string, std::string>{path, "pose graph version 7, this build reads version 1"},
+                                     {"/nonexistent/g.vpg", "cannot open"}}) {
+    try {
+      make_slam(ctx, {"load_graph:=" + file});
+      ADD_FAILURE() << "expected a ConfigError for " << file;
+    } catch (const veer::ConfigError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("load_graph: " + file + ": " + reason), std::string::npos) << m;
+    }
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "veer_slam/graph_slam.hpp"
 #include "veer_slam/hector_slam.hpp"
 
 namespace veer::slam::test {
@@ -57,5 +58,32 @@ struct Room {
     return s;
   }
 };
+
+/// Laser pose of step `i` of a walk round the room's middle on an ellipse, 24 steps a lap.
+inline Pose2D room_walk(int i) {
+  const double phi = 2.0 * M_PI * i / 24.0;
+  return {1.5 * std::cos(phi) - 0.5, 1.2 * std::sin(phi), phi + M_PI / 2};
+}
+
+/// Graph SLAM with small submaps (4 scans before the next), every scan a node, so that
+/// submaps finish within a lap of the walk and a second lap closes loops against the first.
+inline GraphSlamConfig small_submap_config() {
+  GraphSlamConfig c;
+  c.local.scans_per_submap = 4;
+  c.local.submap.size = 20.0;
+  c.local.insert_distance = 0.0;
+  c.global.optimize_every_n_nodes = 5;
+  c.global.search_every_n_nodes = 1;
+  return c;
+}
+
+/// Steps [first, last) of the room walk into `slam`, odometry the truth; the first step's
+/// pose, moved by `start_error`, is the initial pose. Ends with a last optimisation.
+inline void walk_room(GraphSlam& slam, int first, int last, const Pose2D& start_error = {}) {
+  const Room room;
+  slam.set_initial_pose(room_walk(first) * start_error);
+  for (int i = first; i < last; ++i) slam.process(room.scan(room_walk(i)), room_walk(i));
+  slam.finish();
+}
 
 }  // namespace veer::slam::test

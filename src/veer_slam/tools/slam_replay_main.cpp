@@ -83,7 +83,9 @@ int main(int argc, char** argv) {
   app.add_flag("--stop-on-error", stop_on_error, "Stop at the first line that does not parse");
   app.add_flag("--no-odometry", no_odometry, "Ignore odometry (scan matching alone)");
   app.add_flag("--no-loop-closure", no_loop_closure, "Local SLAM into submaps, no closure search");
-  app.add_option("--max-scans", max_scans, "Use only the first N scans (0: all)");
+  app.add_option("--max-scans", max_scans, "Use only N scans (0: all)");
+  std::size_t first_scan = 0;
+  app.add_option("--first-scan", first_scan, "Start at this scan of the log (0: the first)");
   app.add_option("--resolution", c.local.submap.resolution, "Finest map cell (m)");
   app.add_option("--levels", c.local.submap.levels, "Map levels");
   app.add_option("--submap-size", c.local.submap.size, "Edge of an active submap (m)");
@@ -123,6 +125,10 @@ int main(int argc, char** argv) {
                  "Relations file of the SLAM benchmark (t1 t2 x y z roll pitch yaw) for the "
                  "relation metric; without it the relations are consecutive scans' corrected poses");
   app.add_option("--save-graph", save_graph, "Also write the pose graph to this file");
+  std::string load_graph;
+  app.add_option("--load-graph", load_graph,
+                 "Resume mapping on this pose graph (--save-graph's file, in the log's frame): its "
+                 "submaps and nodes frozen, new nodes closing loops against them");
   app.add_flag("--quiet", quiet, "No per-line warnings");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -144,9 +150,16 @@ int main(int argc, char** argv) {
       std::cerr << log_path << ": the FLASER odom fields equal the corrected poses; odometry is "
                 << "taken from the ODOM records instead\n";
     }
-    veer::slam::GraphSlam slam(c);
+    const std::unique_ptr<veer::slam::GraphSlam> slam_ptr =
+        load_graph.empty()
+            ? std::make_unique<veer::slam::GraphSlam>(c)
+            : std::make_unique<veer::slam::GraphSlam>(c, veer::slam::GlobalSlam::load(load_graph, c.global));
+    veer::slam::GraphSlam& slam = *slam_ptr;
+    const std::size_t loaded_nodes = slam.global().graph().frozen_nodes();
+    const std::size_t loaded_submaps = slam.global().graph().frozen_submaps();
     ro.use_odometry = !no_odometry;
     ro.max_scans = max_scans;
+    ro.first_scan = first_scan;
     ro.on_warning = [&](std::size_t line, const std::string& w) {
       if (!quiet) std::cerr << log_path << ":" << line << ": " << w << "\n";
     };
@@ -206,6 +219,14 @@ int main(int argc, char** argv) {
                           {"rotation_mean_rad", re.rotation_mean_rad},
                           {"rotation_std_rad", re.rotation_std_rad}};
     extra["log"] = std::filesystem::path(log_path).filename().string();
+    extra["first_scan"] = first_scan;
+    if (!load_graph.empty()) {
+      extra["loaded_graph"] = {{"file", load_graph},
+                               {"nodes", loaded_nodes},
+                               {"submaps", loaded_submaps},
+                               {"closures_to_loaded_submaps", slam.global().graph().loop_closures_to_frozen()}};
+    }
+    extra["unaligned_rmse_m"] = loc::unaligned_rmse(r.estimate, r.reference);
     extra["matched"] = r.matched;
     extra["nodes"] = r.nodes;
     extra["submaps"] = r.submaps;

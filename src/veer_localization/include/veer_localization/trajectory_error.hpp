@@ -28,4 +28,8 @@ TrajectoryError trajectory_error(const std::vector<Pose2D>& estimate,
                                  double rpe_distance_m = 1.0,
                                  double rpe_angle_rad = 10.0 * 3.14159265358979323846 / 180.0);
 
+/// The RMS position error of `estimate` against `reference` pose by pose without alignment
+/// (both in one frame); 0 for empty trajectories. Precondition: the same length.
+double unaligned_rmse(const std::vector<Pose2D>& estimate, const std::vector<Pose2D>& reference);
+
 }  // namespace veer::localization

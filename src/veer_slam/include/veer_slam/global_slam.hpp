@@ -84,6 +84,14 @@ class GlobalSlam {
   void finish_submap(int id);
   /// Solves the graph now.
   void optimize();
+  /// Starts a new session on this graph (a loaded one): every submap and node so far is
+  /// frozen (their grids are finished, their poses held in later solves), and the nodes and
+  /// submaps that follow come from a new local SLAM whose frame lies at `global_from_local`
+  /// in the graph's frame. The new session's first node is tied to the old ones by loop
+  /// closures only, searched in the largest window (its travel since any old node is
+  /// unknown); its submaps continue the ids (num_submaps()).
+  void resume(const Pose2D& global_from_local);
+  std::size_t num_submaps() const { return submaps_.size(); }
 
   /// The global pose of the local frame, from the newest node (identity before any).
   Pose2D global_from_local() const;
@@ -137,6 +145,8 @@ class GlobalSlam {
   std::vector<Node> nodes_;
   std::vector<SubmapEntry> submaps_;
   int nodes_since_optimization_{0};
+  std::size_t session_first_node_{0};  // the first node of the current session
+  Pose2D session_global_from_local_{};  // until that node exists
   std::vector<int> matcher_cache_;  // submaps with a matcher, least recently used first
   GlobalSlamStats stats_;
 };

@@ -3,6 +3,7 @@
 // repeats exactly. The live component splits the two across threads instead.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ struct GraphSlamConfig {
 class GraphSlam {
  public:
   explicit GraphSlam(const GraphSlamConfig& config);
+  /// Resumes mapping on `loaded` (GlobalSlam::load): its submaps and nodes are frozen, local
+  /// SLAM starts a new session whose frame is the graph's (set_initial_pose puts the first
+  /// scan in it), and new nodes close loops against the loaded submaps.
+  GraphSlam(const GraphSlamConfig& config, std::unique_ptr<GlobalSlam> loaded);
   GraphSlam(const GraphSlam&) = delete;
   GraphSlam& operator=(const GraphSlam&) = delete;
 
@@ -32,7 +37,7 @@ class GraphSlam {
   /// Sets the pose of the next scan; the map frame is the local frame of the first scan.
   void set_initial_pose(const Pose2D& pose) { local_.set_initial_pose(pose); }
   /// A last optimisation (call at the end of a log).
-  void finish() { global_.optimize(); }
+  void finish() { global_->optimize(); }
 
   /// The optimised global pose of every scan processed so far, in order.
   std::vector<Pose2D> trajectory() const;
@@ -42,7 +47,7 @@ class GraphSlam {
   veer::localization::OccupancyMap occupancy_map(int margin = 5) const;
 
   const LocalSlam& local() const { return local_; }
-  const GlobalSlam& global() const { return global_; }
+  const GlobalSlam& global() const { return *global_; }
   const GraphSlamConfig& config() const { return config_; }
 
  private:
@@ -52,7 +57,7 @@ class GraphSlam {
   };
   GraphSlamConfig config_;
   LocalSlam local_;
-  GlobalSlam global_;
+  std::unique_ptr<GlobalSlam> global_;
   std::vector<ScanRecord> scans_;
 };
 

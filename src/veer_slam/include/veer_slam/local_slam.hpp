@@ -62,6 +62,9 @@ class LocalSlam {
 
   /// Sets the pose of the next scan (the local frame's origin is where the caller says).
   void set_initial_pose(const Pose2D& pose) { pose_ = pose; }
+  /// The id of the next submap (0 at the start; a session resumed on a loaded graph
+  /// continues its ids).
+  void set_next_submap_id(int id) { next_submap_id_ = id; }
   const Pose2D& pose() const { return pose_; }
   /// The submaps being built (one or two), oldest first.
   const std::deque<std::shared_ptr<Submap>>& active_submaps() const { return active_; }

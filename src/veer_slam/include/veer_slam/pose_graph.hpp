@@ -61,8 +61,18 @@ class PoseGraph {
   /// Precondition: the indices exist.
   void add_constraint(const PoseConstraint& constraint);
 
-  /// Optimises every pose but the first submap's. Deterministic (one thread).
+  /// Optimises every pose but the first submap's and the frozen ones. Deterministic (one
+  /// thread).
   PoseGraphSummary optimize();
+  /// Holds the first `submaps` submaps and `nodes` nodes where they are in later solves (a
+  /// loaded graph that a new session maps on); constraints between two frozen poses are
+  /// left out.
+  void freeze(std::size_t submaps, std::size_t nodes);
+  std::size_t frozen_submaps() const { return frozen_submaps_; }
+  std::size_t frozen_nodes() const { return frozen_nodes_; }
+  /// Active loop closures from a frozen submap to a node that is not frozen (a resumed
+  /// session's ties to the loaded graph).
+  std::size_t loop_closures_to_frozen() const;
 
   std::size_t num_nodes() const { return nodes_.size(); }
   std::size_t num_submaps() const { return submaps_.size(); }
@@ -85,6 +95,7 @@ class PoseGraph {
   PoseGraphConfig config_;
   std::vector<Pose2D> nodes_, submaps_;
   std::vector<PoseConstraint> constraints_;
+  std::size_t frozen_submaps_{0}, frozen_nodes_{0};
 };
 
 }  // namespace veer::slam

@@ -19,7 +19,8 @@ LaserScan2D carmen_scan(const veer::localization::CarmenScan& scan, double max_r
 
 struct SlamReplayOptions {
   bool use_odometry{true};
-  std::size_t max_scans{0};  ///< 0: all.
+  std::size_t first_scan{0};  ///< Start at this scan of the log (replay_graph_slam).
+  std::size_t max_scans{0};   ///< 0: all (from first_scan on).
   /// Map with the log's reference poses (relative to the first), no matching: a check of the
   /// log and of the scan conventions, not SLAM.
   bool reference_poses{false};
@@ -45,8 +46,9 @@ struct SlamReplayResult {
 SlamReplayResult replay_slam(const veer::localization::CarmenLog& log, HectorSlam& slam,
                              const SlamReplayOptions& options = {});
 
-/// Runs `slam` (fresh) over `log`'s scans, starting at the first scan's reference pose, and
-/// optimises once more at the end; the estimate is the optimised trajectory. Each record is
+/// Runs `slam` (fresh, or resumed on a loaded graph in the log's frame) over `log`'s scans
+/// from `options.first_scan`, starting at that scan's reference pose, and optimises once
+/// more at the end; the estimate is the optimised trajectory. Each record is
 /// checked first: one whose beam count differs from the first scan's is skipped; NaN,
 /// infinite or negative ranges are reported and those beams ignored; a gap in time is
 /// reported. Every report goes to `options.on_warning` with the record's line.
