@@ -1,6 +1,6 @@
 // The action, lifecycle and goal-status types against ROS 2 Jazzy: their RIHS01 hashes
 // (the type_hashes of the .json files rosidl_generator_type_description installs with Jazzy's
-// nav2_msgs, action_msgs, unique_identifier_msgs and lifecycle_msgs, in
+// nav2_msgs, action_msgs, unique_identifier_msgs, lifecycle_msgs and std_srvs, in
 // ../shared/tools/ros2-jazzy) and the DDS names rmw_fastrtps gives them.
 #include <gtest/gtest.h>
 
@@ -67,6 +67,10 @@ const std::vector<std::pair<std::string, std::string>>& jazzy_hashes() {
        "RIHS01_927841759575a5565b3d879a58fd035a5a69e9fdf3365c02b33cc9ad03a7a227"},
       {"nav2_msgs/srv/ManageLifecycleNodes_Response",
        "RIHS01_3ab0ddcbe7307ad89c089d1a8749030929efc63c22ec506faf11440ec2f5c159"},
+      {"std_srvs/srv/Trigger_Request",
+       "RIHS01_d010825374ce8918e72bfd826c82603e60f45419e932ea976f807b74a863a199"},
+      {"std_srvs/srv/Trigger_Response",
+       "RIHS01_2d946c21e2fc3f1e9ca6986a8191d85fcc70097a8bb7771a053564bc47009cdf"},
   };
   return table;
 }

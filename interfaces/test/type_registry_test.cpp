@@ -32,10 +32,10 @@ TEST(TypeRegistry, FindsTypesByEveryName) {
 
 TEST(TypeRegistry, ListsEveryTypeSorted) {
   const auto& types = veer::introspection::all_types();
-  // 62 messages, the request and response of 13 services, and the eight types of each of 8
+  // 62 messages, the request and response of 14 services, and the eight types of each of 8
   // actions (goal, result, feedback, the send_goal and get_result requests and responses, the
   // feedback message).
-  EXPECT_EQ(types.size(), 62u + 2u * 13u + 8u * 8u);
+  EXPECT_EQ(types.size(), 62u + 2u * 14u + 8u * 8u);
   for (size_t i = 1; i < types.size(); ++i) {
     EXPECT_LT(types[i - 1]->ros_name, types[i]->ros_name);
   }
