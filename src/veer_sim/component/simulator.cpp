@@ -383,10 +383,15 @@ bool Simulator::recover(size_t i, const Pose2D& pose, std::string* why) {
   return true;
 }
 
+bool Simulator::running() const {
+  for (const auto& r : robots_) {
+    if (!r.sim->finished()) return true;
+  }
+  return false;
+}
+
 bool Simulator::step() {
-  bool running = false;
-  for (const auto& r : robots_) running = running || !r.sim->finished();
-  if (!running) return false;
+  if (!running()) return false;
   ++steps_;
   time_ns_ = steps_ * robots_.front().sim->step_ns();
   // Every robot moves first, then each is checked against the others where they are now.
@@ -398,27 +403,41 @@ bool Simulator::step() {
   }
   node().context().time_source()->set_sim_time(veer::Time{time_ns_});
   publish_clock();
-  running = false;
   for (auto& r : robots_) {
     const bool was_running = r.last_outcome == Outcome::Running;
     if (!was_running && r.sim->finished()) continue;  // A finished robot stands and is quiet.
-    publish_due(r, r.sim->poll_due());
-    const double t = r.sim->time();
-    if (t + 1e-9 >= r.next_obstacles_t) publish_obstacles(r);
-    if (r.sim->outcome() != r.last_outcome || t + 1e-9 >= r.next_status_t) publish_status(r);
-    running = running || !r.sim->finished();
+    publish_step(r, r.sim->poll_due());
   }
-  return running;
+  return running();
+}
+
+void Simulator::stand() {
+  ++steps_;
+  time_ns_ = steps_ * robots_.front().sim->step_ns();
+  node().context().time_source()->set_sim_time(veer::Time{time_ns_});
+  publish_clock();
+  for (auto& r : robots_) publish_step(r, r.sim->stand(time_ns_));
+}
+
+void Simulator::publish_step(Robot& r, const veer::sim::StepEvents& events) {
+  publish_due(r, events);
+  const double t = r.sim->time();
+  if (t + 1e-9 >= r.next_obstacles_t) publish_obstacles(r);
+  if (r.sim->outcome() != r.last_outcome || t + 1e-9 >= r.next_status_t) publish_status(r);
 }
 
 void Simulator::on_wall_tick() {
   // Catch up with the wall clock, a few steps at most, so that a stall does not turn into a
-  // burst of steps.
+  // burst of steps. Once every run has its outcome, time goes on with the robots standing, so
+  // that the stack on sim time sees the end too; from the next tick on, so that whatever runs
+  // on this executor sees the world as the run ended first (a realtime `veer scenario run`).
   const double elapsed = (veer::Clock::steady_now() - wall_start_).seconds() * real_time_factor_;
   const auto target = static_cast<int64_t>(elapsed * config_.physics_rate_hz);
   for (int i = 0; i < 10 && wall_steps_ < target; ++i, ++wall_steps_) {
-    if (!step()) {
-      wall_timer_->cancel();
+    if (!running()) {
+      stand();
+    } else if (!step()) {
+      ++wall_steps_;
       return;
     }
   }

@@ -28,8 +28,11 @@
 //
 // Time: the simulator is the source of sim time. It sets the process's time source and
 // publishes /clock; the other components run with use_sim_time. With lockstep: false a wall
-// timer steps the world at physics_rate_hz * real_time_factor; with lockstep: true nothing
-// moves until the scenario runner calls step().
+// timer steps the world at physics_rate_hz * real_time_factor, and once the run has its
+// outcome (reported once, on sim/status and in the log) time goes on with the robot standing
+// where it ended: /clock, tf, odom, scan and sim/status go on, cmd_vel is ignored. With
+// lockstep: true nothing moves until the scenario runner calls step(), which does nothing
+// after the outcome.
 #pragma once
 
 #include <memory>
@@ -61,7 +64,6 @@ class Simulator : public veer::Component {
   explicit Simulator(const veer::ComponentOptions& options);
 
   /// One physics step and everything it makes due (the lockstep runner's call). Returns
-  /// false once the run has ended.
   /// false once the run has ended (every robot's, in a fleet).
   bool step();
 
@@ -124,6 +126,8 @@ class Simulator : public veer::Component {
   void on_teleport(Robot& r, const geometry_msgs::msg::PoseStamped& m);
   bool teleport(Robot& r, const veer::sim::Pose2D& pose, std::string* why);
   void publish_due(Robot& r, const veer::sim::StepEvents& events);
+  // What is due after a step of robot r: its data, obstacles and status.
+  void publish_step(Robot& r, const veer::sim::StepEvents& events);
   void publish_clock();
   void publish_odometry(Robot& r);
   void publish_scan(Robot& r);
@@ -133,6 +137,10 @@ class Simulator : public veer::Component {
   void publish_status(Robot& r);
   void publish_map(Robot& r);
   void on_wall_tick();
+  // Whether some robot's run has no outcome yet.
+  bool running() const;
+  // A live step after every outcome: time goes on, the robots stand (Simulation::stand).
+  void stand();
 
   // Parameters.
   std::string world_file_;

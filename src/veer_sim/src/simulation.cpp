@@ -131,19 +131,34 @@ void Simulation::advance() {
   odometry_.update(robot_.v(), robot_.w(), dt, odometry_rng_);
   ++steps_;
   t_ns_ = steps_ * step_ns_;
+  run_ns_ += step_ns_;
   path_length_ += std::hypot(robot_.pose().x - before.x, robot_.pose().y - before.y);
   abs_v_integral_ += std::abs(robot_.v()) * dt;
   max_speed_ = std::max(max_speed_, std::abs(robot_.v()));
 }
 
-void Simulation::refresh() {
-  if (finished()) return;
+StepEvents Simulation::stand(int64_t t_ns) {
+  if (!finished()) return {};
+  robot_.reset(robot_.pose(), 0.0, 0.0, time());
+  odometry_.update(0.0, 0.0, 0.0, odometry_rng_);  // at rest, nothing integrated, no draw
+  steps_ = std::max(steps_, t_ns / step_ns_);
+  t_ns_ = steps_ * step_ns_;
+  place_moving_shapes();
+  return poll_due();
+}
+
+void Simulation::place_moving_shapes() {
   index_.set_moving(world_, time());
   if (!others_.empty()) {
     std::vector<Shape> moving = index_.moving_shapes();
     moving.insert(moving.end(), others_.begin(), others_.end());
     index_.set_moving_shapes(std::move(moving));
   }
+}
+
+void Simulation::refresh() {
+  if (finished()) return;
+  place_moving_shapes();
   clearance_ = index_.clearance(robot_.footprint());
   min_clearance_ = std::min(min_clearance_, clearance_);
   check_outcome();

@@ -86,6 +86,40 @@ TEST(Simulation, TheWorldStandsStillOnceTheRunEnds) {
   EXPECT_EQ(sim.ground_truth().x, p.x);
 }
 
+TEST(Simulation, StandingAfterTheOutcomeTimeGoesOnAndTheRobotRests) {
+  Simulation sim(room(), quiet_config());
+  EXPECT_FALSE(sim.stand(1'000'000'000).odometry) << "nothing while the run is running";
+  EXPECT_EQ(sim.time_ns(), 0);
+  drive(sim, 0.6, 0.0, 100000);
+  ASSERT_EQ(sim.outcome(), Outcome::Succeeded);
+  ASSERT_GT(sim.robot().v(), 0.5) << "it reached the goal driving";
+  const int64_t end_ns = sim.time_ns();
+  const Pose2D p = sim.ground_truth();
+  const Pose2D odom = sim.odometry().pose();
+  const double mean_speed = sim.mean_speed();
+  const double path = sim.path_length();
+  int scans = 0, odoms = 0;
+  for (int64_t k = 1; k <= 100; ++k) {  // One second standing.
+    const StepEvents e = sim.stand(end_ns + k * sim.step_ns());
+    scans += e.scan;
+    odoms += e.odometry;
+  }
+  EXPECT_EQ(sim.time_ns(), end_ns + 1'000'000'000);
+  EXPECT_EQ(scans, 25);
+  EXPECT_EQ(odoms, 50);
+  EXPECT_EQ(sim.robot().v(), 0.0);
+  EXPECT_EQ(sim.robot().w(), 0.0);
+  EXPECT_EQ(sim.odometry().v(), 0.0);
+  EXPECT_EQ(sim.ground_truth().x, p.x);
+  EXPECT_EQ(sim.odometry().pose().x, odom.x);
+  EXPECT_EQ(sim.outcome(), Outcome::Succeeded);
+  EXPECT_NEAR(sim.outcome_time(), static_cast<double>(end_ns) * 1e-9, 1e-12);
+  EXPECT_EQ(sim.mean_speed(), mean_speed) << "standing is not part of the run";
+  EXPECT_EQ(sim.path_length(), path);
+  sim.stand(end_ns);
+  EXPECT_EQ(sim.time_ns(), end_ns + 1'000'000'000) << "time never goes back";
+}
+
 TEST(Simulation, DrivingIntoTheWallIsACollision) {
   World w = room();
   w.goal = Goal{1.0, 5.5, std::nullopt, 0.1, std::nullopt};  // Off to the side; we drive at -x.

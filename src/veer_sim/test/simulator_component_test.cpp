@@ -42,14 +42,20 @@ struct Probe {
           last_scan = m;
         });
     odom = node.create_subscription<nav_msgs::msg::Odometry>(
-        "/odom", veer::qos::default_profile(), [this](const nav_msgs::msg::Odometry&) { ++odoms; });
+        "/odom", veer::qos::default_profile(), [this](const nav_msgs::msg::Odometry& m) {
+          last_odom_v = m.twist().twist().linear().x();
+          ++odoms;
+        });
     clock = node.create_subscription<rosgraph_msgs::msg::Clock>(
         "/clock", veer::qos::clock(), [this](const rosgraph_msgs::msg::Clock& m) {
           last_clock_ns = veer::Time::from_msg(m.clock().sec(), m.clock().nanosec()).ns;
         });
     status = node.create_subscription<veer_msgs::msg::SimulationStatus>(
         "/sim/status", veer::QoS{}.transient_local().keep_last(1),
-        [this](const veer_msgs::msg::SimulationStatus& m) { last_outcome = m.outcome(); });
+        [this](const veer_msgs::msg::SimulationStatus& m) {
+          last_outcome = m.outcome();
+          ++statuses;
+        });
     markers = node.create_subscription<visualization_msgs::msg::MarkerArray>(
         "/sim/obstacles", veer::qos::default_profile(),
         [this](const visualization_msgs::msg::MarkerArray& m) { marker_count = m.markers().size(); });
@@ -67,7 +73,8 @@ struct Probe {
 
   veer::Node node;
   std::mutex mutex;
-  std::atomic<int> scans{0}, odoms{0};
+  std::atomic<int> scans{0}, odoms{0}, statuses{0};
+  std::atomic<double> last_odom_v{-1.0};
   std::atomic<int64_t> last_clock_ns{-1};
   std::atomic<int> last_outcome{-1};
   std::atomic<size_t> marker_count{0};
@@ -181,6 +188,41 @@ TEST(SimulatorComponent, RealTimeStepsOnItsOwnOverDds) {
   // Another process-like participant sees sim time move and scans arrive.
   EXPECT_TRUE(veer::testing::wait_until([&] { return probe.last_clock_ns > 500'000'000; }));
   EXPECT_TRUE(veer::testing::wait_until([&] { return probe.scans >= 5; }));
+}
+
+TEST(SimulatorComponent, RealTimeGoesOnWithTheRobotStandingAfterTheOutcome) {
+  auto context = local_context();
+  Probe probe(context);
+  Simulator sim(options(context, {"world_file:=" + kRoom, "real_time_factor:=4.0"}));
+  veer::testing::Spinner spinner(*context);
+  // Drive, then the navigator gives up while the robot moves.
+  ASSERT_TRUE(veer::testing::wait_until([&] {
+    probe.send(0.3, 0.0);
+    return probe.last_odom_v > 0.2;
+  }));
+  veer_msgs::msg::NavigationStatus m;
+  m.state(veer_msgs::msg::NavigationStatus_Constants::ABORTED);
+  m.reason("no path to the goal");
+  probe.nav->publish(m);
+  ASSERT_TRUE(veer::testing::wait_until([&] {
+    return probe.last_outcome == veer_msgs::msg::SimulationStatus_Constants::ABORTED;
+  }));
+  const int64_t end_ns = probe.last_clock_ns;
+  const int statuses = probe.statuses;
+  const int odoms = probe.odoms;
+  const int scans = probe.scans;
+  // Sim time, odometry, scans and the status go on; the robot stands, commands or not.
+  EXPECT_TRUE(veer::testing::wait_until([&] {
+    probe.send(0.3, 0.0);
+    return probe.last_clock_ns > end_ns + 2'500'000'000;
+  }));
+  EXPECT_GE(probe.statuses, statuses + 2) << "sim/status at 1 Hz";
+  EXPECT_GE(probe.odoms, odoms + 50);
+  EXPECT_GE(probe.scans, scans + 25);
+  EXPECT_EQ(probe.last_odom_v, 0.0);
+  EXPECT_EQ(probe.last_outcome, veer_msgs::msg::SimulationStatus_Constants::ABORTED);
+  EXPECT_TRUE(probe.buffer.can_transform("odom", "base_link", veer::Time{end_ns + 2'000'000'000}))
+      << "tf goes on";
 }
 
 void expect_config_error(std::vector<std::string> params, const std::string& fragment) {

@@ -80,6 +80,12 @@ class Simulation {
   /// robot's new footprint checks the outcome, and poll_due() says what is due.
   void advance();
 
+  /// After the outcome (a live run's way on): time goes on to `t_ns` (never back) with the
+  /// robot standing where the run ended, at rest (odometry at rest too), and the moving
+  /// obstacles moving; the outcome, its time and the run's figures stay as they were.
+  /// Returns what is due at the new time. Does nothing while the run is running.
+  StepEvents stand(int64_t t_ns);
+
   /// The other robots of a fleet world, as moving shapes: the laser sees them, the footprint
   /// collides with them ("the footprint touched robot NAME"). Replaces the previous ones and
   /// checks clearance and the outcome at once. `names` names each footprint.
@@ -133,9 +139,11 @@ class Simulation {
   double min_clearance() const { return min_clearance_; }
   /// The ground-truth path length so far.
   double path_length() const { return path_length_; }
-  /// The mean of |v| over the run so far (the time integral over the elapsed time), and the
-  /// largest |v| so far (ground truth, m/s).
-  double mean_speed() const { return t_ns_ > 0 ? abs_v_integral_ / time() : 0.0; }
+  /// The mean of |v| over the run so far (the time integral over the time stepped while
+  /// running, which stand() does not add to), and the largest |v| so far (ground truth, m/s).
+  double mean_speed() const {
+    return run_ns_ > 0 ? abs_v_integral_ / (static_cast<double>(run_ns_) * 1e-9) : 0.0;
+  }
   double max_speed() const { return max_speed_; }
   /// Distance from the robot's centre to the goal.
   double distance_to_goal() const;
@@ -146,8 +154,9 @@ class Simulation {
 
  private:
   void check_outcome();
-  // The moving shapes of now (the world's moving obstacles, then the other robots),
-  // clearance and outcome.
+  // The moving shapes of now: the world's moving obstacles, then the other robots.
+  void place_moving_shapes();
+  // The moving shapes, clearance and outcome of now.
   void refresh();
   std::string describe_contact(const ObstacleIndex::Contact& c) const;
   void finish(Outcome outcome, const std::string& reason);
@@ -164,6 +173,7 @@ class Simulation {
   int64_t t_ns_{0};
   int64_t step_ns_{0};
   int64_t steps_{0};
+  int64_t run_ns_{0};  // time stepped by advance()
   int64_t next_odom_ns_{0}, odom_count_{0};
   int64_t next_scan_ns_{0}, scan_count_{0};
   Outcome outcome_{Outcome::Running};
