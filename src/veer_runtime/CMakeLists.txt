@@ -35,9 +35,14 @@ veer_register_component(veer_demo_components "veer_demo::Talker")
 veer_register_component(veer_demo_components "veer_demo::Listener")
 veer_register_component(veer_demo_components "veer_demo::Waiter")
 
+# Nav2's lifecycle manager, for any managed nodes (veer_runtime/lifecycle_manager.hpp).
+add_library(veer_lifecycle_manager SHARED component/lifecycle_manager.cpp)
+target_link_libraries(veer_lifecycle_manager PRIVATE veer_runtime)
+veer_register_component(veer_lifecycle_manager "veer_lifecycle::LifecycleManager")
+
 install(DIRECTORY include/ DESTINATION include)
 install(FILES cmake/veer_component.cmake DESTINATION share/veer_runtime/cmake)
-install(TARGETS veer_runtime veer_demo_components EXPORT veer_runtimeTargets
+install(TARGETS veer_runtime veer_demo_components veer_lifecycle_manager EXPORT veer_runtimeTargets
   LIBRARY DESTINATION lib ARCHIVE DESTINATION lib RUNTIME DESTINATION bin)
 install(EXPORT veer_runtimeTargets NAMESPACE veer_runtime:: DESTINATION share/veer_runtime/cmake)
 configure_file(cmake/veer_runtimeConfig.cmake.in

@@ -247,18 +247,13 @@ class Navigator : public veer::Component {
               now_s());
         });
     timer_ = n.create_timer(veer::Duration::from_seconds(1.0 / rate), [this] { tick(); });
-    const bool autostart = p.declare<bool>("autostart", true,
-                                           "Configure and activate the navigator at start.");
     veer::LifecycleCallbacks callbacks;
     callbacks.on_deactivate = [this] {
       deactivate();
       return veer::CallbackReturn::Success;
     };
     lifecycle_ = std::make_unique<veer::Lifecycle>(n, callbacks);
-    if (autostart) {
-      lifecycle_->configure();
-      lifecycle_->activate();
-    }
+    lifecycle_->start_if_autostart();
   }
 
  private:

@@ -130,8 +130,6 @@ class Planner : public veer::Component {
     // Blocked checks at 5 Hz; full replans at replan_frequency.
     check_timer_ = n.create_timer(veer::Duration::from_seconds(0.2), [this] { check(); });
     replan_period_s_ = rate > 0.0 ? 1.0 / rate : 0.0;
-    const bool autostart =
-        p.declare<bool>("autostart", true, "Configure and activate the planner at start.");
     veer::LifecycleCallbacks callbacks;
     callbacks.on_deactivate = [this] {
       VEER_INFO(node().logger(), "deactivated: dropping the goal");
@@ -140,10 +138,7 @@ class Planner : public veer::Component {
       return veer::CallbackReturn::Success;
     };
     lifecycle_ = std::make_unique<veer::Lifecycle>(n, callbacks);
-    if (autostart) {
-      lifecycle_->configure();
-      lifecycle_->activate();
-    }
+    lifecycle_->start_if_autostart();
   }
 
  private:

@@ -39,8 +39,6 @@ class Waiter : public veer::Component {
         [](const std::shared_ptr<Handle>&) { return veer::CancelResponse::Accept; },
         [this](const std::shared_ptr<Handle>& h) { on_accepted(h); }, server_options);
     timer_ = node().create_timer(veer::Duration::from_seconds(period), [this] { tick(); });
-    const bool autostart =
-        p.declare<bool>("autostart", true, "Configure and activate the node at start.");
     veer::LifecycleCallbacks callbacks;
     callbacks.on_deactivate = [this] {
       if (current_ && current_->is_active()) {
@@ -51,10 +49,7 @@ class Waiter : public veer::Component {
       return veer::CallbackReturn::Success;
     };
     lifecycle_ = std::make_unique<veer::Lifecycle>(node(), callbacks);
-    if (autostart) {
-      lifecycle_->configure();
-      lifecycle_->activate();
-    }
+    lifecycle_->start_if_autostart();
   }
 
  private:

@@ -1,5 +1,7 @@
 #include "veer_runtime/lifecycle.hpp"
 
+#include "veer_runtime/parameters.hpp"
+
 namespace veer {
 
 namespace {
@@ -225,6 +227,16 @@ bool Lifecycle::shutdown() {
       return trigger(7);
     default:
       return trigger(0);
+  }
+}
+
+void Lifecycle::start_if_autostart() {
+  const bool autostart = node_.parameters().declare<bool>(
+      "autostart", true,
+      "Configure and activate the node at start (false: a lifecycle manager brings it up).");
+  if (autostart) {
+    configure();
+    activate();
   }
 }
 

@@ -80,6 +80,11 @@ class Lifecycle {
   /// The shutdown transition of the current primary state.
   bool shutdown();
 
+  /// Declares the node's parameter `autostart` (bool, true by default) and, when it is true,
+  /// configures and activates the node now; false leaves it unconfigured for a lifecycle
+  /// manager (veer_runtime/lifecycle_manager.hpp) or `ros2 lifecycle set` to bring up.
+  void start_if_autostart();
+
  private:
   void publish_event(uint8_t transition, const std::string& label, LifecycleState from,
                      LifecycleState to);

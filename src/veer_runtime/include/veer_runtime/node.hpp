@@ -107,6 +107,14 @@ class Node {
     s->start();
     return s;
   }
+  /// A service whose callback answers later (DeferredService).
+  template <class S, class F>
+  std::shared_ptr<DeferredService<S>> create_deferred_service(const std::string& name,
+                                                              F&& callback) {
+    auto s = std::make_shared<DeferredService<S>>(*this, name, std::forward<F>(callback));
+    s->start();
+    return s;
+  }
   template <class S>
   std::shared_ptr<Client<S>> create_client(const std::string& name) {
     return std::make_shared<Client<S>>(*this, name);

@@ -67,6 +67,11 @@ class ServiceBase : public std::enable_shared_from_this<ServiceBase> {
   const std::string& name() const { return name_; }
 
  protected:
+  /// Sends the reply to request `id` now, from any thread: a deferred service's answer.
+  void reply_later(const RequestId& id, const void* typed,
+                   eprosima::fastdds::dds::TopicDataType* support) {
+    send_reply(id, typed, support);
+  }
   /// Deserializes, calls the user callback and returns the serialized reply (empty: no reply).
   virtual bool handle(const std::vector<uint8_t>& request, const RequestId& id,
                       const std::function<void(const void* typed,
@@ -97,6 +102,9 @@ class ServiceBase : public std::enable_shared_from_this<ServiceBase> {
 };
 
 template <class S>
+class DeferredService;
+
+template <class S>
 class Service : public ServiceBase {
  public:
   using Request = typename S::Request;
@@ -116,6 +124,41 @@ class Service : public ServiceBase {
     Response resp;
     callback_(req, resp);
     reply(&resp, &detail::type_support<Response>());
+    return true;
+  }
+
+ private:
+  Callback callback_;
+};
+
+/// A service that answers later: its callback gets the request and a `respond` function to
+/// call once, from any thread, with the response (a request whose respond is never called
+/// gets no reply, and its client's call times out). Nav2's lifecycle manager answers so, once
+/// the transitions it asked other nodes for are done.
+template <class S>
+class DeferredService : public ServiceBase {
+ public:
+  using Request = typename S::Request;
+  using Response = typename S::Response;
+  using Respond = std::function<void(const Response&)>;
+  using Callback = std::function<void(const Request&, Respond)>;
+
+  DeferredService(Node& node, const std::string& service, Callback callback)
+      : ServiceBase(node, service, service_types<S>()), callback_(std::move(callback)) {}
+
+ protected:
+  bool handle(const std::vector<uint8_t>& bytes, const RequestId& id,
+              const std::function<void(const void*, eprosima::fastdds::dds::TopicDataType*)>&)
+      override {
+    Request req;
+    if (!detail::deserialize(bytes, req)) return false;
+    std::weak_ptr<ServiceBase> weak = shared_from_this();
+    callback_(req, [weak, id](const Response& resp) {
+      if (auto self = weak.lock()) {
+        static_cast<DeferredService<S>*>(self.get())
+            ->reply_later(id, &resp, &detail::type_support<Response>());
+      }
+    });
     return true;
   }
 
