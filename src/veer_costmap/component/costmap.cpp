@@ -97,6 +97,13 @@ Costmap::Costmap(const veer::ComponentOptions& options) : veer::Component(option
                 << costmap_->geometry().size_x << " x " << costmap_->geometry().size_y
                 << " cells of " << costmap_->geometry().resolution << " m in '"
                 << config.global_frame << "', publishing on " << costmap_pub_->topic());
+  veer::LifecycleCallbacks callbacks;
+  callbacks.on_activate = [this] {
+    published_once_ = false;  // publish at the next tick
+    return veer::CallbackReturn::Success;
+  };
+  lifecycle_ = std::make_unique<veer::Lifecycle>(node(), callbacks);
+  lifecycle_->start_if_autostart();
 }
 
 Costmap::~Costmap() { cm::CostmapRegistry::instance().remove(node().fqn()); }
@@ -248,7 +255,7 @@ std::optional<veer::StampedTransform> Costmap::lookup(const std::string& frame, 
 }
 
 void Costmap::on_scan(const sensor_msgs::msg::LaserScan& msg) {
-  if (!costmap_->config().obstacle.enabled) return;
+  if (!costmap_->config().obstacle.enabled || !lifecycle_->is_active()) return;
   const std::string& topic = scan_sub_->topic();
   cm::LaserScan scan;
   scan.angle_min = msg.angle_min();
@@ -322,6 +329,7 @@ void Costmap::recentre(veer::Time stamp) {
 }
 
 void Costmap::on_update_timer() {
+  if (!lifecycle_->is_active()) return;
   recentre(veer::Time{});
   apply_update();
 }
@@ -335,6 +343,7 @@ void Costmap::apply_update() {
 }
 
 void Costmap::on_publish_timer() {
+  if (!lifecycle_->is_active()) return;
   if (published_once_ && published_version_ == costmap_->version()) return;
   publish_grid();
 }
@@ -364,7 +373,7 @@ void Costmap::clear_entirely() {
   VEER_INFO(node().logger(), "clearing every obstacle");
   costmap_->clear_obstacles();
   apply_update();
-  publish_grid();
+  if (lifecycle_->is_active()) publish_grid();
 }
 
 void Costmap::clear_for_recovery() {
@@ -379,7 +388,7 @@ void Costmap::clear_for_recovery() {
                                  << " m of the laser (its range_min: it cannot see them again)");
   costmap_->clear_obstacles_except_within(blind_zone_->sensor, radius);
   apply_update();
-  publish_grid();
+  if (lifecycle_->is_active()) publish_grid();
 }
 
 void Costmap::warn_throttled(const std::string& kind, const std::string& text) {

@@ -14,6 +14,11 @@
 // In-process:  veer::costmap::CostmapRegistry under the node's fully qualified name: an
 //              immutable snapshot (read-only view) after each update, and the footprint.
 //
+// Lifecycle: a managed node (veer_runtime/lifecycle.hpp; autostart). Only while active does
+// it take scans, update and publish the costmap (the in-process snapshot included, so a
+// controller reading it sees it go stale); the map it takes in any state, and activating it
+// publishes the costmap at the next publish tick.
+//
 // Parameters: all declared in declare_parameters() in costmap.cpp, one line each, with ranges,
 // from the defaults of veer::costmap::CostmapConfig; read-only (set from files or the command
 // line at start). docs/costmap.md has the table. Out-of-range values and
@@ -42,6 +47,7 @@
 #include "veer_costmap/costmap_config.hpp"
 #include "veer_costmap/layered_costmap.hpp"
 #include "veer_runtime/component.hpp"
+#include "veer_runtime/lifecycle.hpp"
 #include "veer_runtime/tf.hpp"
 
 namespace veer_costmap {
@@ -101,6 +107,7 @@ class Costmap : public veer::Component {
   std::shared_ptr<veer::Subscription<std_msgs::msg::Empty>> clear_sub_;
   std::shared_ptr<veer::Timer> update_timer_;
   std::shared_ptr<veer::Timer> publish_timer_;
+  std::unique_ptr<veer::Lifecycle> lifecycle_;
 
   uint64_t published_version_{0};
   bool published_once_{false};

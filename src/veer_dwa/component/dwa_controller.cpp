@@ -22,6 +22,9 @@
 //              map, are not tracked)
 // Parameters: declared in declare_parameters(), one line each.
 //
+// Lifecycle: a managed node (veer_runtime/lifecycle.hpp; autostart). Only while active does
+// it run its control cycle; deactivating it sends a zero command at once.
+//
 // Safety: no odometry, scan, pose or costmap newer than input_timeout_s means a zero command
 // and a stop_reason that says which; a non-finite odometry value is ignored with a warning.
 // Odometry is judged by its header stamp as well as by its arrival: odometry that keeps
@@ -60,6 +63,7 @@
 #include "veer_runtime/cmd_vel.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
+#include "veer_runtime/lifecycle.hpp"
 #include "veer_runtime/tf.hpp"
 
 namespace veer_dwa {
@@ -124,6 +128,13 @@ class DwaController : public veer::Component {
           [this](const geometry_msgs::msg::PoseStamped& m) { on_goal(m); });
     }
     timer_ = n.create_timer(veer::Duration::from_seconds(config_.control_period), [this] { cycle(); });
+    veer::LifecycleCallbacks callbacks;
+    callbacks.on_deactivate = [this] {
+      if (commanded_) send(0.0, 0.0);
+      return veer::CallbackReturn::Success;
+    };
+    lifecycle_ = std::make_unique<veer::Lifecycle>(n, callbacks);
+    lifecycle_->start_if_autostart();
   }
 
   // Shutdown (SIGINT, SIGTERM, unload): a controller that commanded the base leaves it a zero
@@ -732,6 +743,7 @@ class DwaController : public veer::Component {
   }
 
   void cycle() {
+    if (!lifecycle_->is_active()) return;
     if (use_navigator_ && !driving_) return;
     if (!goal_ || reached_) return;
     const veer::Time now = node().now();
@@ -1240,6 +1252,7 @@ class DwaController : public veer::Component {
   std::shared_ptr<veer::Subscription<nav_msgs::msg::Path>> plan_sub_;
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::shared_ptr<veer::Timer> timer_;
+  std::unique_ptr<veer::Lifecycle> lifecycle_;
 };
 
 }  // namespace veer_dwa

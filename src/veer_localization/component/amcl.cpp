@@ -9,6 +9,9 @@
 //              particle_cloud (geometry_msgs/PoseArray), tf (global_frame_id -> odom_frame_id)
 // Parameters: declared in the constructor, one line each, defaults as nav2_amcl's (but for
 // the recovery alphas, there 0).
+// Lifecycle: a managed node (veer_runtime/lifecycle.hpp; autostart). It takes the map in any
+// state; scans (so the estimate, amcl_pose and tf) and initial poses only while active, as
+// nav2_amcl.
 #include <cmath>
 #include <geometry_msgs/msg/pose_array.hpp>
 #include <geometry_msgs/msg/pose_with_covariance_stamped.hpp>
@@ -22,6 +25,7 @@
 #include "veer_localization/ros_conversions.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
+#include "veer_runtime/lifecycle.hpp"
 #include "veer_runtime/tf.hpp"
 
 namespace veer_localization {
@@ -102,6 +106,8 @@ class Amcl : public veer::Component {
           filter_->global_localization();
           VEER_INFO(node().logger(), "global localization: particles over the whole map");
         });
+    lifecycle_ = std::make_unique<veer::Lifecycle>(n, veer::LifecycleCallbacks{});
+    lifecycle_->start_if_autostart();
   }
 
  private:
@@ -132,6 +138,10 @@ class Amcl : public veer::Component {
   }
 
   void on_initial_pose(const geometry_msgs::msg::PoseWithCovarianceStamped& m) {
+    if (!lifecycle_->is_active()) {
+      return warn(std::string("initialpose while ") + veer::to_string(lifecycle_->state()) +
+                  ", not active: ignored");
+    }
     const std::string frame = m.header().frame_id();
     if (!frame.empty() && frame != global_frame_) {
       return warn("initialpose in frame '" + frame + "', expected '" + global_frame_ + "': ignored");
@@ -155,6 +165,7 @@ class Amcl : public veer::Component {
   }
 
   void on_scan(const sensor_msgs::msg::LaserScan& m) {
+    if (!lifecycle_->is_active()) return;
     if (!filter_) return warn("scan before a map: waiting for the map");
     const veer::Time stamp = loc::ros::stamp_of(m);
     loc::RangeScan scan;
@@ -244,6 +255,7 @@ class Amcl : public veer::Component {
   std::shared_ptr<veer::Subscription<sensor_msgs::msg::LaserScan>> scan_sub_;
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseWithCovarianceStamped>> initial_sub_;
   std::shared_ptr<veer::Subscription<std_msgs::msg::Empty>> global_sub_;
+  std::unique_ptr<veer::Lifecycle> lifecycle_;
 };
 
 }  // namespace veer_localization

@@ -4,12 +4,15 @@
 //   publishes  map (nav_msgs/OccupancyGrid, reliable, transient local, depth 1)
 // Parameters: declared in the constructor, one line each. A missing or bad map file stops
 // the component at start with a message naming the file and the reason.
+// Lifecycle: a managed node (veer_runtime/lifecycle.hpp; autostart); it publishes the map it
+// loaded at start when activated.
 #include <nav_msgs/msg/occupancy_grid.hpp>
 
 #include "veer_localization/map_io.hpp"
 #include "veer_localization/ros_conversions.hpp"
 #include "veer_runtime/component.hpp"
 #include "veer_runtime/error.hpp"
+#include "veer_runtime/lifecycle.hpp"
 
 namespace veer_localization {
 
@@ -30,15 +33,22 @@ class MapServer : public veer::Component {
       throw veer::ConfigError("", 0, "yaml_filename", node().fqn() + ": " + e.what());
     }
     pub_ = node().create_publisher<nav_msgs::msg::OccupancyGrid>(topic, veer::qos::map());
-    pub_->publish(veer::localization::ros::to_grid_msg(map_, node().now(), frame_id_));
     VEER_INFO(node().logger(), "map " << yaml << ": " << map_.width << " x " << map_.height
                                       << " at " << map_.resolution << " m");
+    veer::LifecycleCallbacks callbacks;
+    callbacks.on_activate = [this] {
+      pub_->publish(veer::localization::ros::to_grid_msg(map_, node().now(), frame_id_));
+      return veer::CallbackReturn::Success;
+    };
+    lifecycle_ = std::make_unique<veer::Lifecycle>(node(), callbacks);
+    lifecycle_->start_if_autostart();
   }
 
  private:
   veer::localization::OccupancyMap map_;
   std::string frame_id_;
   std::shared_ptr<veer::Publisher<nav_msgs::msg::OccupancyGrid>> pub_;
+  std::unique_ptr<veer::Lifecycle> lifecycle_;
 };
 
 }  // namespace veer_localization
