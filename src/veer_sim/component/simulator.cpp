@@ -411,12 +411,12 @@ bool Simulator::step() {
   return running();
 }
 
-void Simulator::stand() {
+void Simulator::go_on() {
   ++steps_;
   time_ns_ = steps_ * robots_.front().sim->step_ns();
   node().context().time_source()->set_sim_time(veer::Time{time_ns_});
   publish_clock();
-  for (auto& r : robots_) publish_step(r, r.sim->stand(time_ns_));
+  for (auto& r : robots_) publish_step(r, r.sim->go_on(time_ns_));
 }
 
 void Simulator::publish_step(Robot& r, const veer::sim::StepEvents& events) {
@@ -428,14 +428,14 @@ void Simulator::publish_step(Robot& r, const veer::sim::StepEvents& events) {
 
 void Simulator::on_wall_tick() {
   // Catch up with the wall clock, a few steps at most, so that a stall does not turn into a
-  // burst of steps. Once every run has its outcome, time goes on with the robots standing, so
-  // that the stack on sim time sees the end too; from the next tick on, so that whatever runs
+  // burst of steps. Once every run has its outcome, time and the world go on (go_on), so that
+  // the stack on sim time sees the end too and ends its goal; from the next tick on, so that whatever runs
   // on this executor sees the world as the run ended first (a realtime `veer scenario run`).
   const double elapsed = (veer::Clock::steady_now() - wall_start_).seconds() * real_time_factor_;
   const auto target = static_cast<int64_t>(elapsed * config_.physics_rate_hz);
   for (int i = 0; i < 10 && wall_steps_ < target; ++i, ++wall_steps_) {
     if (!running()) {
-      stand();
+      go_on();
     } else if (!step()) {
       ++wall_steps_;
       return;

@@ -29,8 +29,9 @@
 // Time: the simulator is the source of sim time. It sets the process's time source and
 // publishes /clock; the other components run with use_sim_time. With lockstep: false a wall
 // timer steps the world at physics_rate_hz * real_time_factor, and once the run has its
-// outcome (reported once, on sim/status and in the log) time goes on with the robot standing
-// where it ended: /clock, tf, odom, scan and sim/status go on, cmd_vel is ignored. With
+// outcome (reported once, on sim/status and in the log) the world goes on
+// (Simulation::go_on): /clock, tf, odom, scan and sim/status go on and the robot follows
+// cmd_vel, so the stack can end its goal (a collided robot stands). With
 // lockstep: true nothing moves until the scenario runner calls step(), which does nothing
 // after the outcome.
 #pragma once
@@ -139,8 +140,8 @@ class Simulator : public veer::Component {
   void on_wall_tick();
   // Whether some robot's run has no outcome yet.
   bool running() const;
-  // A live step after every outcome: time goes on, the robots stand (Simulation::stand).
-  void stand();
+  // A live step after every outcome: time and the world go on (Simulation::go_on).
+  void go_on();
 
   // Parameters.
   std::string world_file_;

@@ -94,7 +94,7 @@ Simulation::Simulation(World world, SimulationConfig config)
 }
 
 bool Simulation::set_command(double v, double w) {
-  if (finished()) return false;
+  if (finished() && (!going_on_ || outcome_ == Outcome::Collided)) return false;
   return robot_.set_command(v, w, time());
 }
 
@@ -137,12 +137,21 @@ void Simulation::advance() {
   max_speed_ = std::max(max_speed_, std::abs(robot_.v()));
 }
 
-StepEvents Simulation::stand(int64_t t_ns) {
+StepEvents Simulation::go_on(int64_t t_ns) {
   if (!finished()) return {};
-  robot_.reset(robot_.pose(), 0.0, 0.0, time());
-  odometry_.update(0.0, 0.0, 0.0, odometry_rng_);  // at rest, nothing integrated, no draw
-  steps_ = std::max(steps_, t_ns / step_ns_);
-  t_ns_ = steps_ * step_ns_;
+  going_on_ = true;
+  const double dt = static_cast<double>(step_ns_) * 1e-9;
+  while (steps_ < t_ns / step_ns_) {
+    if (outcome_ == Outcome::Collided) {
+      robot_.reset(robot_.pose(), 0.0, 0.0, time());
+      odometry_.update(0.0, 0.0, 0.0, odometry_rng_);  // at rest, nothing integrated, no draw
+    } else {
+      robot_.step(dt, time());
+      odometry_.update(robot_.v(), robot_.w(), dt, odometry_rng_);
+    }
+    ++steps_;
+    t_ns_ = steps_ * step_ns_;
+  }
   place_moving_shapes();
   return poll_due();
 }

@@ -86,38 +86,54 @@ TEST(Simulation, TheWorldStandsStillOnceTheRunEnds) {
   EXPECT_EQ(sim.ground_truth().x, p.x);
 }
 
-TEST(Simulation, StandingAfterTheOutcomeTimeGoesOnAndTheRobotRests) {
+TEST(Simulation, AfterTheOutcomeTheWorldGoesOnAndTheRunsFiguresStay) {
   Simulation sim(room(), quiet_config());
-  EXPECT_FALSE(sim.stand(1'000'000'000).odometry) << "nothing while the run is running";
+  EXPECT_FALSE(sim.go_on(1'000'000'000).odometry) << "nothing while the run is running";
   EXPECT_EQ(sim.time_ns(), 0);
   drive(sim, 0.6, 0.0, 100000);
   ASSERT_EQ(sim.outcome(), Outcome::Succeeded);
-  ASSERT_GT(sim.robot().v(), 0.5) << "it reached the goal driving";
   const int64_t end_ns = sim.time_ns();
-  const Pose2D p = sim.ground_truth();
-  const Pose2D odom = sim.odometry().pose();
+  const double end_x = sim.ground_truth().x;
   const double mean_speed = sim.mean_speed();
   const double path = sim.path_length();
+  const double min_clearance = sim.min_clearance();
+  EXPECT_FALSE(sim.set_command(0.0, 0.5)) << "ignored until the world goes on";
   int scans = 0, odoms = 0;
-  for (int64_t k = 1; k <= 100; ++k) {  // One second standing.
-    const StepEvents e = sim.stand(end_ns + k * sim.step_ns());
+  for (int64_t k = 1; k <= 100; ++k) {  // One second, turning on the spot.
+    sim.set_command(0.0, 0.5);
+    const StepEvents e = sim.go_on(end_ns + k * sim.step_ns());
     scans += e.scan;
     odoms += e.odometry;
   }
   EXPECT_EQ(sim.time_ns(), end_ns + 1'000'000'000);
   EXPECT_EQ(scans, 25);
   EXPECT_EQ(odoms, 50);
-  EXPECT_EQ(sim.robot().v(), 0.0);
-  EXPECT_EQ(sim.robot().w(), 0.0);
-  EXPECT_EQ(sim.odometry().v(), 0.0);
-  EXPECT_EQ(sim.ground_truth().x, p.x);
-  EXPECT_EQ(sim.odometry().pose().x, odom.x);
+  EXPECT_GT(sim.ground_truth().yaw, 0.2) << "it turned";
+  EXPECT_GT(sim.ground_truth().x, end_x) << "braking from 0.6 m/s";
+  EXPECT_GT(sim.odometry().w(), 0.4);
   EXPECT_EQ(sim.outcome(), Outcome::Succeeded);
   EXPECT_NEAR(sim.outcome_time(), static_cast<double>(end_ns) * 1e-9, 1e-12);
-  EXPECT_EQ(sim.mean_speed(), mean_speed) << "standing is not part of the run";
+  EXPECT_EQ(sim.mean_speed(), mean_speed) << "what follows is not part of the run";
   EXPECT_EQ(sim.path_length(), path);
-  sim.stand(end_ns);
+  EXPECT_EQ(sim.min_clearance(), min_clearance);
+  sim.go_on(end_ns);
   EXPECT_EQ(sim.time_ns(), end_ns + 1'000'000'000) << "time never goes back";
+}
+
+TEST(Simulation, AfterACollisionTheRobotStands) {
+  Simulation sim(room(), quiet_config());
+  sim.teleport({9.0, 3.0, 0.0});  // the goal lies behind; the wall 0.65 m ahead
+  drive(sim, 0.6, 0.0, 100000);
+  ASSERT_EQ(sim.outcome(), Outcome::Collided) << sim.outcome_reason();
+  const Pose2D p = sim.ground_truth();
+  for (int64_t k = 1; k <= 50; ++k) {
+    EXPECT_FALSE(sim.set_command(0.3, 0.0));
+    sim.go_on(sim.time_ns() + sim.step_ns());
+  }
+  EXPECT_EQ(sim.robot().v(), 0.0);
+  EXPECT_EQ(sim.odometry().v(), 0.0);
+  EXPECT_EQ(sim.ground_truth().x, p.x);
+  EXPECT_EQ(sim.outcome(), Outcome::Collided);
 }
 
 TEST(Simulation, DrivingIntoTheWallIsACollision) {

@@ -190,16 +190,12 @@ TEST(SimulatorComponent, RealTimeStepsOnItsOwnOverDds) {
   EXPECT_TRUE(veer::testing::wait_until([&] { return probe.scans >= 5; }));
 }
 
-TEST(SimulatorComponent, RealTimeGoesOnWithTheRobotStandingAfterTheOutcome) {
+TEST(SimulatorComponent, RealTimeGoesOnAfterTheOutcome) {
   auto context = local_context();
   Probe probe(context);
   Simulator sim(options(context, {"world_file:=" + kRoom, "real_time_factor:=4.0"}));
   veer::testing::Spinner spinner(*context);
-  // Drive, then the navigator gives up while the robot moves.
-  ASSERT_TRUE(veer::testing::wait_until([&] {
-    probe.send(0.3, 0.0);
-    return probe.last_odom_v > 0.2;
-  }));
+  // The navigator gives up before the robot moves.
   veer_msgs::msg::NavigationStatus m;
   m.state(veer_msgs::msg::NavigationStatus_Constants::ABORTED);
   m.reason("no path to the goal");
@@ -211,15 +207,15 @@ TEST(SimulatorComponent, RealTimeGoesOnWithTheRobotStandingAfterTheOutcome) {
   const int statuses = probe.statuses;
   const int odoms = probe.odoms;
   const int scans = probe.scans;
-  // Sim time, odometry, scans and the status go on; the robot stands, commands or not.
+  // Sim time, odometry, scans and the status go on, and the robot follows commands, so a
+  // stack can end its own goal.
   EXPECT_TRUE(veer::testing::wait_until([&] {
     probe.send(0.3, 0.0);
-    return probe.last_clock_ns > end_ns + 2'500'000'000;
+    return probe.last_odom_v > 0.2 && probe.last_clock_ns > end_ns + 2'500'000'000;
   }));
   EXPECT_GE(probe.statuses, statuses + 2) << "sim/status at 1 Hz";
   EXPECT_GE(probe.odoms, odoms + 50);
   EXPECT_GE(probe.scans, scans + 25);
-  EXPECT_EQ(probe.last_odom_v, 0.0);
   EXPECT_EQ(probe.last_outcome, veer_msgs::msg::SimulationStatus_Constants::ABORTED);
   EXPECT_TRUE(probe.buffer.can_transform("odom", "base_link", veer::Time{end_ns + 2'000'000'000}))
       << "tf goes on";

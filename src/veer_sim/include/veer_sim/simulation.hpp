@@ -62,7 +62,8 @@ class Simulation {
   int64_t step_ns() const { return step_ns_; }
 
   /// A velocity command at the current time, clipped to the robot's limits. A non-finite
-  /// value is ignored and returns false. Ignored once the run is over.
+  /// value is ignored and returns false. Ignored once the run is over (but after go_on(),
+  /// unless the robot collided).
   bool set_command(double v, double w);
 
   /// What is due now without stepping: call once before the first step for the data of
@@ -80,11 +81,14 @@ class Simulation {
   /// robot's new footprint checks the outcome, and poll_due() says what is due.
   void advance();
 
-  /// After the outcome (a live run's way on): time goes on to `t_ns` (never back) with the
-  /// robot standing where the run ended, at rest (odometry at rest too), and the moving
-  /// obstacles moving; the outcome, its time and the run's figures stay as they were.
-  /// Returns what is due at the new time. Does nothing while the run is running.
-  StepEvents stand(int64_t t_ns);
+  /// After the outcome (a live run's way on): time goes on to `t_ns` (never back) and the
+  /// world with it: the moving obstacles move, and the robot follows its commands within its
+  /// limits (set_command takes them again) with odometry integrating, so that a live stack
+  /// can end its own goal (turn to its heading, stop); after a collision the robot stands,
+  /// at rest. The outcome, its time and the run's figures (path length, clearances, speeds)
+  /// stay as they were; nothing is checked. Returns what is due at the new time. Does nothing
+  /// while the run is running.
+  StepEvents go_on(int64_t t_ns);
 
   /// The other robots of a fleet world, as moving shapes: the laser sees them, the footprint
   /// collides with them ("the footprint touched robot NAME"). Replaces the previous ones and
@@ -140,7 +144,7 @@ class Simulation {
   /// The ground-truth path length so far.
   double path_length() const { return path_length_; }
   /// The mean of |v| over the run so far (the time integral over the time stepped while
-  /// running, which stand() does not add to), and the largest |v| so far (ground truth, m/s).
+  /// running, which go_on() does not add to), and the largest |v| so far (ground truth, m/s).
   double mean_speed() const {
     return run_ns_ > 0 ? abs_v_integral_ / (static_cast<double>(run_ns_) * 1e-9) : 0.0;
   }
@@ -174,6 +178,7 @@ class Simulation {
   int64_t step_ns_{0};
   int64_t steps_{0};
   int64_t run_ns_{0};  // time stepped by advance()
+  bool going_on_{false};  // go_on() has run
   int64_t next_odom_ns_{0}, odom_count_{0};
   int64_t next_scan_ns_{0}, scan_count_{0};
   Outcome outcome_{Outcome::Running};
