@@ -25,6 +25,7 @@ std::string GlobalSlamConfig::validate() const {
   if (optimize_every_n_nodes < 0) return "optimize_every_n_nodes must be >= 0";
   if (branch_and_bound_depth < 1 || branch_and_bound_depth > 12) return "branch_and_bound_depth must be 1..12";
   if (max_cached_matchers < 1) return "max_cached_matchers must be positive";
+  if (!(max_cached_matcher_mb >= 0.0)) return "max_cached_matcher_mb must be >= 0";
   if (!(min_score > 0.0 && min_score <= 1.0)) return "min_score must be in (0, 1]";
   if (!(blur_sigma >= 0.0)) return "blur_sigma must be >= 0";
   if (!(window_linear_min >= 0.0 && window_linear_max >= window_linear_min && window_linear_per_metre >= 0.0)) {
@@ -145,10 +146,20 @@ const CorrelativeMatcher& GlobalSlam::matcher(int submap) {
   } else {
     e.matcher = std::make_shared<const CorrelativeMatcher>(e.submap->finest(), config_.branch_and_bound_depth,
                                                            config_.blur_sigma);
-    if (static_cast<int>(matcher_cache_.size()) >= config_.max_cached_matchers) {
-      submaps_[matcher_cache_.front()].matcher.reset();
+    ++stats_.matcher_builds;
+    const std::size_t bytes = e.matcher->grids().memory_bytes();
+    const double limit = config_.max_cached_matcher_mb * 1024.0 * 1024.0;
+    // Drop the least recently used until the new one fits under both bounds.
+    while (!matcher_cache_.empty() &&
+           (static_cast<int>(matcher_cache_.size()) >= config_.max_cached_matchers ||
+            (limit > 0.0 && static_cast<double>(matcher_bytes_ + bytes) > limit))) {
+      SubmapEntry& old = submaps_[matcher_cache_.front()];
+      matcher_bytes_ -= old.matcher->grids().memory_bytes();
+      old.matcher.reset();
       matcher_cache_.erase(matcher_cache_.begin());
     }
+    matcher_bytes_ += bytes;
+    stats_.peak_matcher_bytes = std::max(stats_.peak_matcher_bytes, matcher_bytes_);
   }
   matcher_cache_.push_back(submap);
   return *e.matcher;
@@ -248,14 +259,15 @@ std::vector<Pose2D> GlobalSlam::submap_poses() const {
   return out;
 }
 
-std::size_t GlobalSlam::memory_bytes() const {
-  std::size_t bytes = 0;
+GlobalSlamMemory GlobalSlam::memory() const {
+  GlobalSlamMemory m;
   for (const auto& e : submaps_) {
-    if (e.submap->finished()) bytes += e.submap->memory_bytes();
-    if (e.matcher) bytes += e.matcher->grids().memory_bytes();
+    if (e.submap->finished()) m.finished_submaps += e.submap->memory_bytes();
   }
-  for (const auto& n : nodes_) bytes += n.points.capacity() * sizeof(Eigen::Vector2d);
-  return bytes;
+  m.matchers = matcher_bytes_;
+  m.cached_matchers = matcher_cache_.size();
+  for (const auto& n : nodes_) m.node_points += n.points.capacity() * sizeof(Eigen::Vector2d);
+  return m;
 }
 
 veer::localization::OccupancyMap assemble_map(

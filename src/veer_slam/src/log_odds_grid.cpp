@@ -48,9 +48,9 @@ LogOddsGrid LogOddsGrid::cropped(Eigen::Vector2i lo, Eigen::Vector2i hi) const {
                   origin_ + resolution_ * lo.cast<double>());
   for (int y = 0; y < out.height_; ++y) {
     for (int x = 0; x < out.width_; ++x) {
-      const std::size_t from = index(lo.x() + x, lo.y() + y), to = out.index(x, y);
-      out.cells_[to] = cells_[from];
-      out.touched_[to] = touched_[from];
+      const std::size_t to = out.index(x, y);
+      out.cells_[to] = log_odds(lo.x() + x, lo.y() + y);
+      out.touched_[to] = known(lo.x() + x, lo.y() + y) ? 1 : 0;
     }
   }
   if (known_min_.x() <= known_max_.x()) {
@@ -65,8 +65,41 @@ LogOddsGrid LogOddsGrid::cropped(Eigen::Vector2i lo, Eigen::Vector2i hi) const {
 
 double LogOddsGrid::probability(int x, int y) const { return cell_probability(x, y); }
 
+std::vector<float> LogOddsGrid::cells() const {
+  if (packed_.empty()) return cells_;
+  std::vector<float> out(packed_.size());
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) out[index(x, y)] = log_odds(x, y);
+  }
+  return out;
+}
+
+std::vector<uint8_t> LogOddsGrid::touched() const {
+  if (packed_.empty()) return touched_;
+  std::vector<uint8_t> out(packed_.size());
+  for (std::size_t i = 0; i < packed_.size(); ++i) out[i] = packed_[i] != kUnknown;
+  return out;
+}
+
+void LogOddsGrid::pack() {
+  if (!packed_.empty()) return;
+  float largest = 0.0f;
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    if (touched_[i]) largest = std::max(largest, std::abs(cells_[i]));
+  }
+  packed_step_ = largest > 0.0f ? largest / 127.0f : 1.0f;
+  packed_.resize(cells_.size());
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    packed_[i] = touched_[i] ? static_cast<int8_t>(std::clamp(std::lround(cells_[i] / packed_step_), -127L, 127L))
+                             : kUnknown;
+  }
+  std::vector<float>().swap(cells_);
+  std::vector<uint8_t>().swap(touched_);
+  std::vector<uint32_t>().swap(stamp_);
+}
+
 double LogOddsGrid::cell_probability(int x, int y) const {
-  const float l = cells_[index(x, y)];
+  const float l = log_odds(x, y);
   return 1.0 - 1.0 / (1.0 + std::exp(static_cast<double>(l)));
 }
 
@@ -95,6 +128,7 @@ double LogOddsGrid::interpolate(const Eigen::Vector2d& p, Eigen::Vector2d* gradi
 
 void LogOddsGrid::update(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& hits,
                          const GridUpdateConfig& config) {
+  if (!packed_.empty()) throw std::logic_error("LogOddsGrid::update: the grid is packed (read-only)");
   if (stamp_.size() != cells_.size()) stamp_.assign(cells_.size(), 0);
   // Stamps 2u (occupied this scan) and 2u + 1 (cleared this scan); wrap before overflow.
   if (++update_ >= 0x7fffffffu) {

@@ -18,7 +18,7 @@ std::string SubmapConfig::validate() const {
 }
 
 Submap::Submap(int id, const Pose2D& local_pose, const SubmapConfig& config)
-    : id_(id), local_pose_(local_pose), update_(config.update) {
+    : id_(id), local_pose_(local_pose), update_(config.update), pack_finished_(config.pack_finished) {
   if (const std::string bad = config.validate(); !bad.empty()) {
     throw std::invalid_argument("SubmapConfig: " + bad);
   }
@@ -37,6 +37,7 @@ Submap::Submap(int id, const Pose2D& local_pose, const SubmapConfig& config)
 Submap::Submap(int id, const Pose2D& local_pose, std::vector<LogOddsGrid> levels, int num_scans)
     : id_(id), local_pose_(local_pose), levels_(std::move(levels)), num_scans_(num_scans), finished_(true) {
   if (levels_.empty()) throw std::invalid_argument("Submap: no levels");
+  for (auto& level : levels_) level.pack();
 }
 
 void Submap::insert(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& hits) {
@@ -49,7 +50,10 @@ void Submap::finish() {
   if (finished_) return;
   // Global SLAM refines closures on the two finest levels; the coarser ones served matching.
   if (levels_.size() > 2) levels_.erase(levels_.begin() + 2, levels_.end());
-  for (auto& level : levels_) level = level.cropped(level.known_min(), level.known_max());
+  for (auto& level : levels_) {
+    level = level.cropped(level.known_min(), level.known_max());
+    if (pack_finished_) level.pack();
+  }
   finished_ = true;
 }
 

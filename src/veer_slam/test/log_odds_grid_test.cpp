@@ -1,4 +1,5 @@
-// The log-odds grid: one scan's update, clamping, and the interpolation the matcher follows.
+// The log-odds grid: one scan's update, clamping, the interpolation the matcher follows, and
+// packing to a byte a cell.
 #include <gtest/gtest.h>
 
 #include "veer_slam/log_odds_grid.hpp"
@@ -60,6 +61,37 @@ TEST(LogOddsGrid, InterpolationAndGradient) {
                   (2 * h),
               1e-6);
   EXPECT_DOUBLE_EQ(g.interpolate({-3.0, 2.0}), 0.0);  // outside
+}
+
+TEST(LogOddsGrid, PackingKeepsTheCellsToAStepInAFifthOfTheBytes) {
+  LogOddsGrid g(0.1, 100, 100, {-5.0, -5.0});
+  const GridUpdateConfig c;
+  for (int i = 0; i < 7; ++i) g.update({0.05, 0.05}, {{2.05, 0.05 + 0.1 * i}, {-1.0, 3.0 - 0.3 * i}}, c);
+  LogOddsGrid p = g;
+  const std::size_t before = p.memory_bytes();
+  p.pack();
+  EXPECT_TRUE(p.packed());
+  EXPECT_LT(p.memory_bytes(), before / 5 + 1);
+  const float step = c.max_log_odds / 127.0f;
+  int known = 0;
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      ASSERT_EQ(p.known(x, y), g.known(x, y)) << x << ", " << y;
+      known += g.known(x, y);
+      EXPECT_NEAR(p.log_odds(x, y), g.log_odds(x, y), 0.5f * step + 1e-6f) << x << ", " << y;
+      EXPECT_NEAR(p.probability(x, y), g.probability(x, y), 0.008) << x << ", " << y;
+    }
+  }
+  EXPECT_GT(known, 100);
+  EXPECT_EQ(p.known_min(), g.known_min());
+  EXPECT_EQ(p.known_max(), g.known_max());
+  // Read as before: a crop and the cells' copies unpack.
+  const LogOddsGrid crop = p.cropped(p.known_min(), p.known_max());
+  EXPECT_FALSE(crop.packed());
+  EXPECT_EQ(crop.log_odds(0, 0), p.log_odds(p.known_min().x(), p.known_min().y()));
+  EXPECT_EQ(p.cells().size(), g.cells().size());
+  EXPECT_EQ(p.touched(), g.touched());
+  EXPECT_THROW(p.update({0.05, 0.05}, {{1.0, 1.0}}, c), std::logic_error);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // Submaps: a scan goes into the active submaps in the local frame; a finished submap is
-// cropped to what its scans saw and frozen; local SLAM's submaps overlap by half.
+// cropped to what its scans saw, packed and frozen; local SLAM's submaps overlap by half.
 #include <gtest/gtest.h>
 
 #include "test_world.hpp"
@@ -46,7 +46,9 @@ TEST(Submap, FinishCropsToTheKnownCellsAndFreezes) {
   EXPECT_LT(submap.finest().height(), 6.5 / 0.05);
   EXPECT_LT(submap.memory_bytes(), bytes_before / 10);
   const Eigen::Vector2i moved = submap.finest().cell_of({4.0 - 0.01, 0.0});
-  EXPECT_DOUBLE_EQ(submap.finest().probability(moved.x(), moved.y()), before);
+  // Packed to a byte a cell: the same occupancy to within 0.008.
+  EXPECT_TRUE(submap.finest().packed());
+  EXPECT_NEAR(submap.finest().probability(moved.x(), moved.y()), before, 0.008);
   EXPECT_THROW(submap.insert({0.0, 0.0}, {}), std::logic_error);
 }
 

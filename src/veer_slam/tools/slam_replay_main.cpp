@@ -115,6 +115,10 @@ int main(int argc, char** argv) {
   app.add_option("--window-linear-max", c.global.window_linear_max, "Largest closure search half-window (m)");
   app.add_option("--window-angular-max", c.global.window_angular_max, "Largest closure search half-window (rad)");
   app.add_option("--angular-step-range", c.global.angular_step_range, "Range (m) a heading step moves by a cell");
+  bool no_pack = false;
+  app.add_flag("--no-pack-submaps", no_pack, "Keep finished submaps at five bytes a cell (float log-odds, known flag)");
+  app.add_option("--max-cached-matchers", c.global.max_cached_matchers, "Submaps whose search grids are kept");
+  app.add_option("--max-cached-matcher-mb", c.global.max_cached_matcher_mb, "... while they take at most this (MiB; 0: no such bound)");
   app.add_option("--max-time-gap", ro.max_time_gap, "Report a step in time longer than this (s)");
   bool reference_poses = false;
   app.add_flag("--reference-poses", reference_poses,
@@ -134,6 +138,7 @@ int main(int argc, char** argv) {
   try {
     c.global.graph.loop_closure_loss = veer::slam::parse_robust_loss(loss);
     c.global.loop_closure = !no_loop_closure;
+    c.local.submap.pack_finished = !no_pack;
     if (const std::string bad = c.validate(); !bad.empty()) throw std::invalid_argument(bad);
     loc::CarmenOptions co;
     co.stop_on_error = stop_on_error;
@@ -245,6 +250,14 @@ int main(int argc, char** argv) {
     extra["recorded_seconds"] = recorded;
     extra["real_time_factor"] = recorded > 0.0 && cpu > 0.0 ? nlohmann::json(recorded / cpu) : nlohmann::json();
     extra["scans_per_second"] = static_cast<double>(r.scans) / std::max(cpu, 1e-9);
+    const veer::slam::GlobalSlamMemory mem = slam.global().memory();
+    constexpr double kMiB = 1024.0 * 1024.0;
+    extra["memory_mb"] = {{"finished_submaps", static_cast<double>(mem.finished_submaps) / kMiB},
+                          {"search_grids", static_cast<double>(mem.matchers) / kMiB},
+                          {"search_grids_peak", static_cast<double>(st.peak_matcher_bytes) / kMiB},
+                          {"search_grids_cached", mem.cached_matchers},
+                          {"search_grid_builds", st.matcher_builds},
+                          {"node_points", static_cast<double>(mem.node_points) / kMiB}};
     extra["peak_rss_mb"] = peak_rss_mb();
     extra["peak_rss_mb_slam"] = slam_rss_mb;
     loc::write_error_json(dir + "error.json", r.error, r.scans, extra);

@@ -26,7 +26,9 @@ struct GlobalSlamConfig {
   bool loop_closure{true};            ///< False: no closure search (local SLAM's constraints only).
   int optimize_every_n_nodes{10};     ///< Solve after this many new nodes (0: only when asked).
   int branch_and_bound_depth{7};      ///< Precomputed levels: candidate sets up to 2^(d-1) cells.
-  int max_cached_matchers{64};        ///< Submaps whose search grids are kept (rebuilt when needed).
+  int max_cached_matchers{64};        ///< Submaps whose search grids are kept (rebuilt when needed) ...
+  double max_cached_matcher_mb{0.0};  ///< ... while their grids take at most this (MiB; the
+                                      ///< one in use is always kept); 0: no such bound.
   double min_score{0.60};             ///< A closure needs this mean probability of its points.
   double blur_sigma{0.05};            ///< Blur of the search's base grid (m), 0: none.
   double window_linear_min{1.0};      ///< Search half-window (m) right after a tie ...
@@ -65,6 +67,16 @@ struct GlobalSlamStats {
   std::size_t optimizations{0};
   double search_seconds{0.0};     ///< CPU time in searches (steady clock), for reports only.
   double optimize_seconds{0.0};
+  std::size_t matcher_builds{0};  ///< Search grids built (a cache miss).
+  std::size_t peak_matcher_bytes{0};  ///< Most bytes the cached search grids held at once.
+};
+
+/// What global SLAM holds, in bytes.
+struct GlobalSlamMemory {
+  std::size_t finished_submaps{0};  ///< The finished submaps' grids.
+  std::size_t matchers{0};          ///< The cached search grids.
+  std::size_t cached_matchers{0};   ///< How many submaps have them.
+  std::size_t node_points{0};       ///< The nodes' scan end points.
 };
 
 class GlobalSlam {
@@ -118,7 +130,7 @@ class GlobalSlam {
   static std::unique_ptr<GlobalSlam> load(const std::string& path, const GlobalSlamConfig& config);
   static constexpr int kFileVersion = 1;
   const GlobalSlamConfig& config() const { return config_; }
-  std::size_t memory_bytes() const;
+  GlobalSlamMemory memory() const;
 
  private:
   struct Node {
@@ -148,6 +160,7 @@ class GlobalSlam {
   std::size_t session_first_node_{0};  // the first node of the current session
   Pose2D session_global_from_local_{};  // until that node exists
   std::vector<int> matcher_cache_;  // submaps with a matcher, least recently used first
+  std::size_t matcher_bytes_{0};    // their grids' bytes
   GlobalSlamStats stats_;
 };
 

@@ -1,6 +1,7 @@
 // One level of the SLAM map: a fixed-size log-odds occupancy grid with bilinear interpolation
 // of occupancy probability and its gradient (what the scan matcher follows), and the scan
-// update (free along each beam, occupied at its end).
+// update (free along each beam, occupied at its end). A grid that no longer changes (a
+// finished submap's) can be packed: one byte a cell instead of five.
 #pragma once
 
 #include <Eigen/Core>
@@ -29,18 +30,25 @@ class LogOddsGrid {
               std::vector<float> cells, std::vector<uint8_t> touched);
 
   double resolution() const { return resolution_; }
-  const std::vector<float>& cells() const { return cells_; }
-  const std::vector<uint8_t>& touched() const { return touched_; }
+  /// Every cell's log-odds and touched flag, row y = 0 first (copies).
+  std::vector<float> cells() const;
+  std::vector<uint8_t> touched() const;
   int width() const { return width_; }
   int height() const { return height_; }
   const Eigen::Vector2d& origin() const { return origin_; }
   bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
 
-  float log_odds(int x, int y) const { return cells_[index(x, y)]; }
+  float log_odds(int x, int y) const {
+    if (packed_.empty()) return cells_[index(x, y)];
+    const int8_t q = packed_[index(x, y)];
+    return q == kUnknown ? 0.0f : static_cast<float>(q) * packed_step_;
+  }
   /// Occupancy probability of cell (`x`, `y`); 0.5 when unknown.
   double probability(int x, int y) const;
   /// True once a scan has updated the cell.
-  bool known(int x, int y) const { return touched_[index(x, y)] != 0; }
+  bool known(int x, int y) const {
+    return packed_.empty() ? touched_[index(x, y)] != 0 : packed_[index(x, y)] != kUnknown;
+  }
 
   /// The cell holding map point `p` (may be outside the grid).
   Eigen::Vector2i cell_of(const Eigen::Vector2d& p) const;
@@ -63,9 +71,16 @@ class LogOddsGrid {
   /// cell), at the same resolution and in the same frame.
   LogOddsGrid cropped(Eigen::Vector2i lo, Eigen::Vector2i hi) const;
 
+  /// Stores the cells in one byte each from now on: the log-odds in 255 steps of the largest
+  /// |log-odds| / 127 (with the clamp at 4, steps of 0.031: occupancy probabilities within
+  /// 0.008), unknown apart. A packed grid is read, not updated (update() throws).
+  void pack();
+  bool packed() const { return !packed_.empty(); }
+
   /// Bytes held by the cells.
   std::size_t memory_bytes() const {
-    return cells_.capacity() * sizeof(float) + touched_.capacity() + stamp_.capacity() * 4;
+    return cells_.capacity() * sizeof(float) + touched_.capacity() + stamp_.capacity() * 4 +
+           packed_.capacity();
   }
 
  private:
@@ -78,6 +93,9 @@ class LogOddsGrid {
   std::vector<float> cells_;
   std::vector<uint8_t> touched_;
   std::vector<uint32_t> stamp_;  // last update in which a cell changed
+  static constexpr int8_t kUnknown = -128;
+  std::vector<int8_t> packed_;   // when packed (cells_, touched_ then empty)
+  float packed_step_{0.0f};
   uint32_t update_{0};
   Eigen::Vector2i known_min_{1, 1}, known_max_{0, 0};
 };

@@ -1,7 +1,7 @@
 // A submap: a multi-resolution log-odds map built from a fixed number of range scans, in the
 // local SLAM frame, anchored at `local_pose` (the pose of its first scan). While active it
 // is a fixed-size grid centred on that pose; once finished it keeps its two finest levels,
-// cropped to the cells its scans touched, and never changes again.
+// cropped to the cells its scans touched and packed to a byte a cell, and never changes again.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,6 +19,7 @@ struct SubmapConfig {
   int levels{4};            ///< Levels, each twice as coarse as the one before.
   double size{80.0};        ///< Edge of an active submap's square grid (m).
   GridUpdateConfig update{};
+  bool pack_finished{true};  ///< A finished submap's levels are packed (a byte a cell).
 
   /// An empty string, or what is wrong.
   std::string validate() const;
@@ -42,7 +43,8 @@ class Submap {
   /// the local SLAM frame. Precondition: not finished.
   void insert(const Eigen::Vector2d& sensor, const std::vector<Eigen::Vector2d>& hits);
 
-  /// Keeps the two finest levels, crops them to their known cells and freezes the submap.
+  /// Keeps the two finest levels, crops them to their known cells, packs them (unless
+  /// `pack_finished` is off) and freezes the submap.
   void finish();
 
   const std::vector<LogOddsGrid>& levels() const { return levels_; }
@@ -53,6 +55,7 @@ class Submap {
   int id_;
   Pose2D local_pose_;
   GridUpdateConfig update_;
+  bool pack_finished_{true};
   std::vector<LogOddsGrid> levels_;
   int num_scans_{0};
   bool finished_{false};
