@@ -4,13 +4,16 @@ case 1 world, real time).
 
 `ros2 action list -t` and `ros2 action info -t` (both RMWs), then with rmw_fastrtps_cpp: an rclpy
 ActionClient (jazzy/navigate_probe.py) sees feedback while the robot drives, cancels and sees the
-robot stop, preempts a goal with a second one; a goal with a NaN, one in an unknown frame and one
+robot stop, preempts a goal with a second one; `ros2 lifecycle nodes` lists the managed
+components, and the DWA controller deactivated while driving sends a zero command within its
+transition and the robot stops (jazzy/controller_deactivate_probe.py); a goal with a NaN, one in an unknown frame and one
 in an obstacle end ABORTED with Nav2's error codes; nav2_simple_commander follows two waypoints (follow_waypoints); its getPath gets a path from the planner's compute_path_to_pose (and
 GOAL_OUTSIDE_MAP for a goal off the map); `ros2 action send_goal --feedback` drives the robot
 1 m ahead;
 and last Nav2's nav2_simple_commander (jazzy/simple_commander_goto.py: goToPose, getFeedback,
-isTaskComplete, getResult) drives it across the world to 0.6 m short of the world's goal, where
-the simulator's ground truth (/sim/status) finds it. (Goals need services, which do not
+isTaskComplete, getResult) drives it across the world to the world's goal: the script's task
+SUCCEEDS (the simulator's clock goes on after the run's outcome, so the navigator sees the goal
+reached too) and the simulator's outcome (/sim/status) is SUCCEEDED. (Goals need services, which do not
 work between rmw_cyclonedds_cpp and a Fast DDS peer: test_jazzy_actions.py.)
 """
 import json
@@ -24,10 +27,8 @@ import jazzy_support as jz
 NAV_TYPE = "nav2_msgs/action/NavigateToPose"
 GOAL = (9.0, 3.0)  # the paper's case 1 goal
 AHEAD = (2.0, 3.0)  # 1 m ahead of the world's start (1, 3)
-# 0.6 m short of the world's goal: the simulator ends the run (and, live, stops its clock) when
-# the robot reaches the world's goal, before the navigator can see it (requests-24.md).
-SHORT = (GOAL[0] - 0.6, GOAL[1])
 CANCELED, SUCCEEDED, ABORTED = 5, 4, 6
+MANAGED = ("/dwa_controller", "/global_costmap", "/local_costmap", "/planner", "/navigator")
 GOAL_OUTSIDE_MAP, TF_ERROR, GOAL_OCCUPIED = 204, 202, 206  # ComputePathToPose's codes
 
 
@@ -97,6 +98,33 @@ class JazzyNavigateToPose(unittest.TestCase):
         self.assertEqual(p["first_msg"], "preempted by a new goal")
         self.assertEqual(p["second"], CANCELED, p)
 
+    def test_d_deactivated_controller_stops_the_robot_within_one_control_period(self):
+        nodes = jz.ros2_until(["lifecycle", "nodes"], self.jenv,
+                              lambda out: all(n in out for n in MANAGED))
+        self.addCleanup(jz.stop_daemon, self.jenv)
+        for n in MANAGED:
+            self.assertIn(n, nodes)
+        r = s.run(["python3", jz.script("controller_deactivate_probe.py"), str(GOAL[0]),
+                   str(GOAL[1])], self.jenv, timeout=400)
+        self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-3000:])
+        out = json.loads(r.stdout.strip().splitlines()[-1])
+        self.assertTrue(out["moving"], out)
+        self.assertTrue(out["deactivated"], out)
+        stamps = {(a, b): t for a, b, t in out["events"]}
+        began, done = stamps[("active", "deactivating")], stamps[("deactivating", "inactive")]
+        # The zero command goes out inside the transition (on_deactivate), which takes less
+        # than one control period (20 Hz) of the controller's sim time.
+        self.assertLessEqual(done - began, 50_000_000, out)
+        # The controller's commands come in order (one writer): the last is zero, and so is
+        # every one that came after the transition had answered.
+        cmds = out["cmds"]
+        self.assertTrue(cmds, out)
+        self.assertEqual(cmds[-1][:2], [0.0, 0.0], out)
+        self.assertEqual([c for c in cmds if c[2] == "after" and c[:2] != [0.0, 0.0]], [], out)
+        self.assertLess(abs(out["truth_v"]), 0.01, out)  # the robot stands
+        self.assertEqual(out["state"], "inactive")
+        self.assertTrue(out["reactivated"], out)
+
     def test_w_simple_commander_follows_waypoints(self):
         r = s.run(["python3", jz.script("simple_commander_waypoints.py"), "2.0", "3.0", "1.5",
                    "3.0"], self.jenv, timeout=400)
@@ -130,22 +158,23 @@ class JazzyNavigateToPose(unittest.TestCase):
                       r.stdout[-3000:] + self.stack.output()[-3000:])
 
     def test_z_simple_commander_drives_the_robot_across_the_world(self):
-        r = s.run(["python3", jz.script("simple_commander_goto.py"), str(SHORT[0]),
-                   str(SHORT[1])], self.jenv, timeout=600)
+        r = s.run(["python3", jz.script("simple_commander_goto.py"), str(GOAL[0]),
+                   str(GOAL[1])], self.jenv, timeout=600)
         self.assertEqual(r.returncode, 0, r.stdout[-3000:] + r.stderr[-3000:] +
                          self.stack.output()[-3000:])
         out = json.loads(r.stdout.strip().splitlines()[-1])
         self.assertEqual(out["result"], "TaskResult.SUCCEEDED")
         self.assertGreater(out["feedback"], 0)
         self.assertLess(out["least_distance_remaining"], 1.0)
-        # The simulator's ground truth: the robot stands where the script sent it, 0.6 m from
-        # the world's goal (within the navigator's 0.25 m tolerance), and the run goes on.
+        # The simulator's ground truth: the run ended at the world's goal.
         status = s.run(["veer", "topic", "echo", "/sim/status", "--once", "--timeout", "30"],
                        self.env, timeout=60)
-        m = re.search(r"distance_to_goal: ([0-9.eE+-]+)", status.stdout)
+        m = re.search(r"outcome: (\d+)", status.stdout)
         self.assertIsNotNone(m, status.stdout + status.stderr)
-        self.assertLess(abs(float(m.group(1)) - 0.6), 0.3, status.stdout)
-        self.assertIn("outcome: 0", status.stdout)  # RUNNING: nothing collided
+        self.assertEqual(int(m.group(1)), 1, status.stdout)  # SUCCEEDED
+        m = re.search(r"distance_to_goal: ([0-9.eE+-]+)", status.stdout)
+        self.assertLess(float(m.group(1)), 0.3, status.stdout)
+        self.assertEqual(self.stack.output().count("run ended at"), 1, "the outcome once")
 
 
 if __name__ == "__main__":

@@ -9,25 +9,16 @@ import sys
 
 import rclpy
 from geometry_msgs.msg import PoseStamped
+from commander_support import map_pose
 from nav2_simple_commander.robot_navigator import BasicNavigator
-
-
-def pose(navigator, x, y):
-    p = PoseStamped()
-    p.header.frame_id = "map"
-    p.header.stamp = navigator.get_clock().now().to_msg()
-    p.pose.position.x = x
-    p.pose.position.y = y
-    p.pose.orientation.w = 1.0
-    return p
 
 
 def main():
     rclpy.init()
     navigator = BasicNavigator()
     x, y = float(sys.argv[1]), float(sys.argv[2])
-    path = navigator.getPath(PoseStamped(), pose(navigator, x, y))
-    off = navigator._getPathImpl(PoseStamped(), pose(navigator, 100.0, 100.0))
+    path = navigator.getPath(PoseStamped(), map_pose(navigator, x, y))
+    off = navigator._getPathImpl(PoseStamped(), map_pose(navigator, 100.0, 100.0))
     print(json.dumps({
         "poses": len(path.poses) if path else 0,
         "frame": path.header.frame_id if path else None,

@@ -8,7 +8,7 @@ import json
 import sys
 
 import rclpy
-from geometry_msgs.msg import PoseStamped
+from commander_support import map_pose
 from nav2_simple_commander.robot_navigator import BasicNavigator, TaskResult
 
 
@@ -17,15 +17,7 @@ def main():
     navigator = BasicNavigator()
     navigator.waitUntilNav2Active(navigator="navigator", localizer="robot_localization")
     coords = [float(v) for v in sys.argv[1:]]
-    poses = []
-    for x, y in zip(coords[0::2], coords[1::2]):
-        p = PoseStamped()
-        p.header.frame_id = "map"
-        p.header.stamp = navigator.get_clock().now().to_msg()
-        p.pose.position.x = x
-        p.pose.position.y = y
-        p.pose.orientation.w = 1.0
-        poses.append(p)
+    poses = [map_pose(navigator, x, y) for x, y in zip(coords[0::2], coords[1::2])]
     navigator.followWaypoints(poses)
     seen = []
     while not navigator.isTaskComplete():
