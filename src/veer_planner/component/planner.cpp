@@ -13,13 +13,17 @@
 // goal on the global costmap, planned at once; the result carries the path, the planning time
 // and ComputePathToPose's error code (TF_ERROR, START/GOAL_OUTSIDE_MAP, START/GOAL_OCCUPIED,
 // NO_VALID_PATH, INVALID_PLANNER for a planner_id other than `planner`). Such a path goes to the
-// caller only, not on plan, and does not change the goal the planner follows.
+// caller only, not on plan, and does not change the goal the planner follows. So does
+// compute_path_through_poses (nav2_msgs/action/ComputePathThroughPoses): one path through the
+// goals in turn, each leg planned as above (with its codes, 300 ..., and NO_VIAPOINTS_GIVEN
+// for no goals).
 //
 // The planner is a managed node (veer_runtime/lifecycle.hpp; autostart: configured and
 // activated at start): it plans only while active; deactivated it drops its goal, publishes no
-// more plans and rejects compute_path_to_pose goals.
+// more plans and rejects compute_path_to_pose and compute_path_through_poses goals.
 //
-// Actions: serves compute_path_to_pose (nav2_msgs/action/ComputePathToPose)
+// Actions: serves compute_path_to_pose (nav2_msgs/action/ComputePathToPose) and
+//          compute_path_through_poses (nav2_msgs/action/ComputePathThroughPoses)
 // Services: the lifecycle services of the node (~/get_state, ~/change_state, ...)
 // Topics:
 //   subscribes goal_pose (geometry_msgs/PoseStamped; without use_navigator),
@@ -31,6 +35,7 @@
 #include <optional>
 
 #include <geometry_msgs/msg/pose_stamped.hpp>
+#include <nav2_msgs/action/compute_path_through_poses.hpp>
 #include <nav2_msgs/action/compute_path_to_pose.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <veer_msgs/msg/navigation_status.hpp>
@@ -54,6 +59,8 @@ namespace S = veer_msgs::msg;
 namespace Status = veer_msgs::msg::NavigationStatus_Constants;
 using ComputePathToPose = nav2_msgs::action::ComputePathToPose;
 namespace Code = nav2_msgs::action::ComputePathToPose_Result_Constants;
+using ComputePathThroughPoses = nav2_msgs::action::ComputePathThroughPoses;
+namespace ThroughCode = nav2_msgs::action::ComputePathThroughPoses_Result_Constants;
 
 class Planner : public veer::Component {
  public:
@@ -125,7 +132,20 @@ class Planner : public veer::Component {
         nullptr,
         [this](const std::shared_ptr<veer::ServerGoalHandle<ComputePathToPose>>& h) {
           h->execute();
-          compute_path(h);
+          compute_path(h, {h->goal().goal()}, Code::UNKNOWN);
+        });
+    through_server_ = veer::create_action_server<ComputePathThroughPoses>(
+        n, "compute_path_through_poses",
+        [this](const veer::GoalId&, const ComputePathThroughPoses::Goal&) {
+          if (lifecycle_ && lifecycle_->is_active()) return veer::GoalResponse::Accept;
+          VEER_WARN(node().logger(),
+                    "compute_path_through_poses goal rejected: the planner is not active");
+          return veer::GoalResponse::Reject;
+        },
+        nullptr,
+        [this](const std::shared_ptr<veer::ServerGoalHandle<ComputePathThroughPoses>>& h) {
+          h->execute();
+          compute_path(h, h->goal().goals(), ThroughCode::UNKNOWN);
         });
     // Blocked checks at 5 Hz; full replans at replan_frequency.
     check_timer_ = n.create_timer(veer::Duration::from_seconds(0.2), [this] { check(); });
@@ -304,13 +324,19 @@ class Planner : public veer::Component {
     }
   }
 
-  // compute_path_to_pose: plans at once and ends the goal with the path or Nav2's error code.
-  void compute_path(const std::shared_ptr<veer::ServerGoalHandle<ComputePathToPose>>& h) {
+  // Nav2's path actions: plans at once from the robot (or, with use_start, the goal's start)
+  // through each goal in turn and ends the goal with the joined path, or with the action's
+  // error code. Nav2 numbers each action's codes in a range of its own, in one order
+  // (ComputePathToPose's UNKNOWN 200 ... NO_VALID_PATH 208, ComputePathThroughPoses's 300 ...
+  // 308, and its NO_VIAPOINTS_GIVEN 309): `base` is the range's UNKNOWN.
+  template <class A>
+  void compute_path(const std::shared_ptr<veer::ServerGoalHandle<A>>& h,
+                    const std::vector<geometry_msgs::msg::PoseStamped>& goals, uint16_t base) {
     const auto& g = h->goal();
-    ComputePathToPose::Result result;
-    auto give_up = [&](uint16_t code, const std::string& why) {
-      VEER_WARN(node().logger(), "compute_path_to_pose: " << why);
-      result.error_code(code);
+    typename A::Result result;
+    auto give_up = [&](uint16_t to_pose_code, const std::string& why) {
+      VEER_WARN(node().logger(), veer::ActionTraits<A>::ros_name << ": " << why);
+      result.error_code(static_cast<uint16_t>(base + (to_pose_code - Code::UNKNOWN)));
       result.error_msg(why);
       h->abort(result);
     };
@@ -319,51 +345,64 @@ class Planner : public veer::Component {
                                                 "' is not this planner's ('" + config_.planner +
                                                 "')");
     }
+    if (goals.empty()) {
+      // NO_VIAPOINTS_GIVEN, which only compute_path_through_poses has (its goals may be none).
+      return give_up(Code::UNKNOWN + (ThroughCode::NO_VIAPOINTS_GIVEN - ThroughCode::UNKNOWN),
+                     "no poses to plan through");
+    }
     const auto view = veer::costmap::CostmapRegistry::instance().find(costmap_name_);
     if (!view || view->empty()) {
       return give_up(Code::UNKNOWN, "there is no global costmap '" + costmap_name_ + "'");
     }
     if (!make_planners()) return give_up(Code::UNKNOWN, "the global costmap has no footprint yet");
     std::string why;
-    const auto start = g.use_start() ? in_frame(g.start(), view->frame_id(), why)
-                                     : lookup(view->frame_id(), why);
+    auto start = g.use_start() ? in_frame(g.start(), view->frame_id(), why)
+                               : lookup(view->frame_id(), why);
     if (!start) return give_up(Code::TF_ERROR, "no start: " + why);
-    const auto goal = in_frame(g.goal(), view->frame_id(), why);
-    if (!goal) return give_up(Code::TF_ERROR, "no goal: " + why);
     int mx, my;
     if (!std::isfinite(start->x) || !std::isfinite(start->y) ||
         !view->world_to_map(start->x, start->y, mx, my)) {
       return give_up(Code::START_OUTSIDE_MAP, "the start is outside the global costmap");
     }
-    if (!std::isfinite(goal->x) || !std::isfinite(goal->y) ||
-        !view->world_to_map(goal->x, goal->y, mx, my)) {
-      return give_up(Code::GOAL_OUTSIDE_MAP, "the goal is outside the global costmap");
-    }
-    const auto r = planner_->plan(*view, *start, *goal);
-    if (!r.ok) {
-      // GlobalPlanner says "start (x, y, yaw) is in a lethal cell" and the like (path_check).
-      const bool at_start = r.error.rfind("start (", 0) == 0;
-      const bool at_goal = r.error.rfind("goal (", 0) == 0;
-      const bool blocked = r.error.find("collision") != std::string::npos ||
-                           r.error.find("lethal") != std::string::npos ||
-                           r.error.find("unknown cell") != std::string::npos;
-      const uint16_t code = blocked && at_start  ? Code::START_OCCUPIED
-                            : blocked && at_goal ? Code::GOAL_OCCUPIED
-                                                 : Code::NO_VALID_PATH;
-      return give_up(code, r.error);
-    }
     const veer::Time now = node().now();
     veer::set_header(result.path().header(), now, view->frame_id());
-    for (const auto& p : r.poses) {
-      geometry_msgs::msg::PoseStamped ps;
-      veer::set_header(ps.header(), now, view->frame_id());
-      ps.pose().position().x(p.x);
-      ps.pose().position().y(p.y);
-      ps.pose().orientation().z(std::sin(0.5 * p.yaw));
-      ps.pose().orientation().w(std::cos(0.5 * p.yaw));
-      result.path().poses().push_back(ps);
+    double planning_time = 0.0;
+    for (size_t i = 0; i < goals.size(); ++i) {
+      const std::string which = goals.size() > 1 ? "goal " + std::to_string(i) : "the goal";
+      const auto goal = in_frame(goals[i], view->frame_id(), why);
+      if (!goal) return give_up(Code::TF_ERROR, "no " + which + ": " + why);
+      if (!std::isfinite(goal->x) || !std::isfinite(goal->y) ||
+          !view->world_to_map(goal->x, goal->y, mx, my)) {
+        return give_up(Code::GOAL_OUTSIDE_MAP, which + " is outside the global costmap");
+      }
+      const auto r = planner_->plan(*view, *start, *goal);
+      if (!r.ok) {
+        // GlobalPlanner says "start (x, y, yaw) is in a lethal cell" and the like (path_check).
+        const bool at_start = r.error.rfind("start (", 0) == 0;
+        const bool at_goal = r.error.rfind("goal (", 0) == 0;
+        const bool blocked = r.error.find("collision") != std::string::npos ||
+                             r.error.find("lethal") != std::string::npos ||
+                             r.error.find("unknown cell") != std::string::npos;
+        const uint16_t code = blocked && at_start  ? Code::START_OCCUPIED
+                              : blocked && at_goal ? Code::GOAL_OCCUPIED
+                                                   : Code::NO_VALID_PATH;
+        return give_up(code, goals.size() > 1 ? which + ": " + r.error : r.error);
+      }
+      // Each leg after the first begins where the last ended: its first pose is not repeated.
+      for (size_t k = i == 0 ? 0 : 1; k < r.poses.size(); ++k) {
+        const auto& p = r.poses[k];
+        geometry_msgs::msg::PoseStamped ps;
+        veer::set_header(ps.header(), now, view->frame_id());
+        ps.pose().position().x(p.x);
+        ps.pose().position().y(p.y);
+        ps.pose().orientation().z(std::sin(0.5 * p.yaw));
+        ps.pose().orientation().w(std::cos(0.5 * p.yaw));
+        result.path().poses().push_back(ps);
+      }
+      planning_time += r.planning_time;
+      start = goal;
     }
-    const veer::Time t = veer::Time::from_seconds(r.planning_time);
+    const veer::Time t = veer::Time::from_seconds(planning_time);
     result.planning_time().sec(t.sec());
     result.planning_time().nanosec(t.nanosec());
     h->succeed(result);
@@ -475,6 +514,7 @@ class Planner : public veer::Component {
   std::shared_ptr<veer::Subscription<geometry_msgs::msg::PoseStamped>> goal_sub_;
   std::shared_ptr<veer::Timer> check_timer_;
   std::shared_ptr<veer::ActionServer<ComputePathToPose>> path_server_;
+  std::shared_ptr<veer::ActionServer<ComputePathThroughPoses>> through_server_;
   std::unique_ptr<veer::Lifecycle> lifecycle_;
 };
 

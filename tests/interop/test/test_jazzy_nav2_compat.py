@@ -7,9 +7,10 @@ rmw_cyclonedds_cpp and a Fast DDS peer; test_jazzy_actions.py).
 
 `ros2 lifecycle nodes` lists the managed nodes, every one active once the managers have brought
 them up; then jazzy/nav2_compat_commander.py: setInitialPose, waitUntilNav2Active(), the
-navigation manager's is_active, getPath, clearAllCostmaps, followWaypoints, a goToPose it
-cancels, a goToPose to the world's goal that SUCCEEDS (and the simulator's ground truth finds
-the robot there), and lifecycleShutdown, after which bt_navigator is finalized.
+navigation manager's is_active, getPath, getPathThroughPoses, clearAllCostmaps,
+followWaypoints, a goToPose it cancels, a goToPose to the world's goal that SUCCEEDS (and the
+simulator's ground truth finds the robot there), and lifecycleShutdown, after which
+bt_navigator is finalized.
 """
 import json
 import os
@@ -50,6 +51,9 @@ class JazzyNav2Compat(unittest.TestCase):
         out = json.loads(r.stdout.strip().splitlines()[-1])
         self.assertTrue(out["is_active"], out)
         self.assertGreater(out["path_poses"], 10, out)
+        self.assertGreater(out["through_poses"], out["path_poses"] // 2, out)
+        last = out["through_last"]
+        self.assertLess(abs(last[0] - GOAL[0]) + abs(last[1] - GOAL[1]), 0.6, out)
         self.assertEqual(out["waypoints"], "TaskResult.SUCCEEDED", out)
         self.assertEqual(out["missed"], [], out)
         self.assertEqual(out["canceled"], "TaskResult.CANCELED", out)

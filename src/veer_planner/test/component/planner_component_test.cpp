@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nav2_msgs/action/compute_path_through_poses.hpp>
 #include <nav2_msgs/action/compute_path_to_pose.hpp>
 #include <optional>
 
@@ -145,6 +146,60 @@ TEST(PlannerComputePathToPose, RefusalsCarryNav2sCodes) {
                                               << r->result.error_msg();
     EXPECT_FALSE(r->result.error_msg().empty());
   }
+}
+
+TEST(PlannerComputePathThroughPoses, OnePathThroughTheGoalsInTurn) {
+  Rig rig;
+  using Through = nav2_msgs::action::ComputePathThroughPoses;
+  namespace TC = nav2_msgs::action::ComputePathThroughPoses_Result_Constants;
+  auto client = veer::create_action_client<Through>(*rig.node, "/compute_path_through_poses");
+  rig.settle();
+  auto ask = [&](const std::vector<std::pair<double, double>>& xy) {
+    Through::Goal goal;
+    for (const auto& [x, y] : xy) {
+      geometry_msgs::msg::PoseStamped p;
+      p.header().frame_id("map");
+      p.pose().position().x(x);
+      p.pose().position().y(y);
+      p.pose().orientation().w(1.0);
+      goal.goals().push_back(p);
+    }
+    std::optional<veer::ActionClient<Through>::WrappedResult> result;
+    veer::ActionClient<Through>::SendGoalOptions o;
+    o.result = [&result](const auto& r) { result = r; };
+    client->async_send_goal(goal, o);
+    rig.settle();
+    return result;
+  };
+  // Down to (0, -4), then round the wall's end at y 3 to (4, 0).
+  const auto r = ask({{0.0, -4.0}, {4.0, 0.0}});
+  ASSERT_TRUE(r.has_value());
+  ASSERT_EQ(r->status, veer::GoalStatus::Succeeded) << r->result.error_msg();
+  const auto& poses = r->result.path().poses();
+  double bottom = 1e9, top = -1e9;
+  for (const auto& p : poses) {
+    bottom = std::min(bottom, p.pose().position().y());
+    top = std::max(top, p.pose().position().y());
+  }
+  EXPECT_LT(bottom, -3.8) << "through the first goal";
+  EXPECT_GT(top, 3.0) << "round the wall to the second";
+  EXPECT_NEAR(poses.back().pose().position().x(), 4.0, 0.11);
+  for (size_t i = 1; i < poses.size(); ++i) {
+    EXPECT_FALSE(poses[i].pose().position().x() == poses[i - 1].pose().position().x() &&
+                 poses[i].pose().position().y() == poses[i - 1].pose().position().y())
+        << "no pose twice where the legs meet (" << i << ")";
+  }
+  const auto none = ask({});
+  ASSERT_TRUE(none.has_value());
+  EXPECT_EQ(none->status, veer::GoalStatus::Aborted);
+  EXPECT_EQ(none->result.error_code(), TC::NO_VIAPOINTS_GIVEN);
+  const auto occupied = ask({{0.0, -4.0}, {2.5, -2.0}});
+  ASSERT_TRUE(occupied.has_value());
+  EXPECT_EQ(occupied->result.error_code(), TC::GOAL_OCCUPIED) << occupied->result.error_msg();
+  EXPECT_NE(occupied->result.error_msg().find("goal 1"), std::string::npos);
+  const auto off = ask({{20.0, 0.0}});
+  ASSERT_TRUE(off.has_value());
+  EXPECT_EQ(off->result.error_code(), TC::GOAL_OUTSIDE_MAP);
 }
 
 TEST(PlannerLifecycle, DeactivatedItRejectsPathRequests) {

@@ -1,7 +1,7 @@
 """Drives Veer under Nav2's names (launch-scripts/nav2_compat.launch.yaml) with Nav2 Jazzy's
 nav2_simple_commander and nothing but its defaults, as a Nav2 user's script does:
 setInitialPose, waitUntilNav2Active() (amcl, the initial pose, bt_navigator), getPath,
-clearAllCostmaps, followWaypoints, goToPose with cancelTask, goToPose to the world's goal, then
+getPathThroughPoses, clearAllCostmaps, followWaypoints, goToPose with cancelTask, goToPose to the world's goal, then
 lifecycleShutdown. Prints one JSON line of what it saw; exit status 0 when the last goal
 SUCCEEDED.
 
@@ -56,6 +56,11 @@ def main():
 
     path = navigator.getPath(start, map_pose(navigator, gx, gy))
     out["path_poses"] = len(path.poses) if path else 0
+    through = navigator.getPathThroughPoses(
+        start, [map_pose(navigator, sx + 1.0, sy), map_pose(navigator, gx, gy)])
+    out["through_poses"] = len(through.poses) if through else 0
+    out["through_last"] = ([through.poses[-1].pose.position.x, through.poses[-1].pose.position.y]
+                           if through else None)
     navigator.clearAllCostmaps()
     out["cleared"] = True
 
