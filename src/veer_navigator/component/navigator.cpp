@@ -23,10 +23,12 @@
 // stop_reason from dwa/diagnostics ("controller stopped: no odometry for 0.5 s"); a stop on a
 // missing or stale input pauses the progress check and, after input_fault_timeout, aborts.
 //
-// It also serves Nav2's follow_waypoints (waypoint_follower.hpp), over its own navigate_to_pose.
+// It also serves Nav2's follow_waypoints (waypoint_follower.hpp) and navigate_through_poses
+// (through_poses.hpp), over its own navigate_to_pose.
 //
 // Actions: serves navigate_to_pose (nav2_msgs/action/NavigateToPose),
-//          follow_waypoints (nav2_msgs/action/FollowWaypoints)
+//          follow_waypoints (nav2_msgs/action/FollowWaypoints),
+//          navigate_through_poses (nav2_msgs/action/NavigateThroughPoses)
 // Services: the lifecycle services of the node (~/get_state, ~/change_state, ...)
 // Topics:
 //   subscribes goal_pose (geometry_msgs/PoseStamped), navigation/cancel (std_msgs/Empty),
@@ -55,6 +57,7 @@
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_navigator/goal_check.hpp"
 #include "veer_navigator/nav2_error_codes.hpp"
+#include "through_poses.hpp"
 #include "waypoint_follower.hpp"
 #include "veer_navigator/navigator.hpp"
 #include "veer_runtime/action_client.hpp"
@@ -214,6 +217,7 @@ class Navigator : public veer::Component {
         [this](const std::shared_ptr<NavHandle>& h) { on_accepted(h); });
     self_client_ = veer::create_action_client<NavigateToPose>(n, "navigate_to_pose");
     waypoints_ = std::make_unique<WaypointFollower>(n, self_client_);
+    through_poses_ = std::make_unique<ThroughPoses>(n, self_client_);
     goal_sub_ = n.create_subscription<geometry_msgs::msg::PoseStamped>(
         "goal_pose", veer::qos::default_profile(), [this](const geometry_msgs::msg::PoseStamped& m) {
           NavigateToPose::Goal g;
@@ -517,6 +521,7 @@ class Navigator : public veer::Component {
     try_pending();
     const double now = now_s();
     waypoints_->tick();
+    through_poses_->tick();
     take_cancels(now);
     const auto pose = robot_pose();
     track_speed(now, pose);
@@ -579,6 +584,7 @@ class Navigator : public veer::Component {
   std::shared_ptr<veer::ActionServer<NavigateToPose>> nav_server_;
   std::shared_ptr<veer::ActionClient<NavigateToPose>> self_client_;
   std::unique_ptr<WaypointFollower> waypoints_;
+  std::unique_ptr<ThroughPoses> through_poses_;
   std::shared_ptr<veer::Publisher<K::NavigationStatus>> status_pub_;
   std::shared_ptr<veer::Publisher<std_msgs::msg::Empty>> clear_pub_;
   std::unique_ptr<veer::CmdVelPublisher> cmd_;

@@ -8,68 +8,33 @@
 // follow_waypoints goal preempts (the older ends ABORTED).
 #pragma once
 
+#include <cstddef>
 #include <memory>
-#include <optional>
-#include <string>
-#include <vector>
 
 #include <nav2_msgs/action/follow_waypoints.hpp>
-#include <nav2_msgs/action/navigate_to_pose.hpp>
 
-#include "veer_runtime/action_client.hpp"
-#include "veer_runtime/action_server.hpp"
-#include "veer_runtime/node.hpp"
+#include "pose_sequence.hpp"
 
 namespace veer_navigator {
 
-class WaypointFollower {
+class WaypointFollower : public PoseSequence<nav2_msgs::action::FollowWaypoints> {
  public:
   using FollowWaypoints = nav2_msgs::action::FollowWaypoints;
-  using NavigateToPose = nav2_msgs::action::NavigateToPose;
-  using Handle = veer::ServerGoalHandle<FollowWaypoints>;
 
   /// Serves follow_waypoints on `node`, driving through `navigate` (navigate_to_pose).
   WaypointFollower(veer::Node& node, std::shared_ptr<veer::ActionClient<NavigateToPose>> navigate)
-      : node_(node), navigate_(std::move(navigate)) {
-    server_ = veer::create_action_server<FollowWaypoints>(
-        node_, "follow_waypoints",
-        [](const veer::GoalId&, const FollowWaypoints::Goal&) { return veer::GoalResponse::Accept; },
-        [](const std::shared_ptr<Handle>&) { return veer::CancelResponse::Accept; },
-        [this](const std::shared_ptr<Handle>& h) { on_accepted(h); });
-  }
-
-  /// Passes a cancel of the follow goal on to the waypoint's goal; call at the node's rate.
-  void tick() {
-    if (!current_ || !current_->is_active() || !current_->is_canceling() || cancel_sent_) return;
-    cancel_sent_ = true;
-    if (nav_goal_) {
-      navigate_->async_cancel_goal(*nav_goal_, nullptr);
-    } else {
-      current_->canceled(result_);
-    }
-  }
+      : PoseSequence(node, std::move(navigate), "follow_waypoints") {}
 
  private:
-  void on_accepted(const std::shared_ptr<Handle>& h) {
-    h->execute();
-    if (current_ && current_->is_active()) {
-      FollowWaypoints::Result r = result_;
-      r.error_msg("preempted by a new follow_waypoints goal");
-      current_->abort(r);
-    }
-    current_ = h;
-    result_ = FollowWaypoints::Result{};
-    cancel_sent_ = false;
-    nav_goal_.reset();
-    ++generation_;
-    if (h->goal().poses().empty()) {
+  void start() override {
+    if (current_->goal().poses().empty()) {
       result_.error_code(nav2_msgs::action::FollowWaypoints_Result_Constants::UNKNOWN);
       result_.error_msg("the goal has no poses");
       VEER_WARN(node_.logger(), "follow_waypoints: the goal has no poses");
-      h->abort(result_);
+      current_->abort(result_);
       return;
     }
-    index_ = h->goal().goal_index();
+    index_ = current_->goal().goal_index();
     loops_done_ = 0;
     next();
   }
@@ -90,24 +55,11 @@ class WaypointFollower {
     FollowWaypoints::Feedback f;
     f.current_waypoint(static_cast<uint32_t>(index_));
     current_->publish_feedback(f);
-    NavigateToPose::Goal g;
-    g.pose(poses[index_]);
-    veer::ActionClient<NavigateToPose>::SendGoalOptions o;
-    const uint64_t generation = generation_;
-    o.result = [this, generation](const veer::ActionClient<NavigateToPose>::WrappedResult& r) {
-      if (generation == generation_) on_waypoint_done(r);
-    };
     VEER_INFO(node_.logger(), "follow_waypoints: waypoint " << index_ << " of " << poses.size());
-    nav_goal_ = navigate_->async_send_goal(g, o);
+    drive_to(poses[index_]);
   }
 
-  void on_waypoint_done(const veer::ActionClient<NavigateToPose>::WrappedResult& r) {
-    nav_goal_.reset();
-    if (!current_ || !current_->is_active()) return;
-    if (current_->is_canceling()) {
-      current_->canceled(result_);
-      return;
-    }
+  void pose_done(const NavResult& r) override {
     if (r.status != veer::GoalStatus::Succeeded) {
       nav2_msgs::msg::MissedWaypoint missed;
       missed.index(static_cast<uint32_t>(index_));
@@ -122,16 +74,8 @@ class WaypointFollower {
     next();
   }
 
-  veer::Node& node_;
-  std::shared_ptr<veer::ActionClient<NavigateToPose>> navigate_;
-  std::shared_ptr<veer::ActionServer<FollowWaypoints>> server_;
-  std::shared_ptr<Handle> current_;
-  FollowWaypoints::Result result_;
-  std::optional<veer::GoalId> nav_goal_;
   std::size_t index_{0};
   uint32_t loops_done_{0};
-  uint64_t generation_{0};
-  bool cancel_sent_{false};
 };
 
 }  // namespace veer_navigator

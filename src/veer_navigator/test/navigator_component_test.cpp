@@ -11,6 +11,7 @@
 #include <geometry_msgs/msg/pose_stamped.hpp>
 #include <geometry_msgs/msg/twist.hpp>
 #include <nav2_msgs/action/follow_waypoints.hpp>
+#include <nav2_msgs/action/navigate_through_poses.hpp>
 #include <nav2_msgs/action/navigate_to_pose.hpp>
 #include <nav_msgs/msg/path.hpp>
 #include <std_msgs/msg/empty.hpp>
@@ -585,6 +586,31 @@ TEST(NavigatorLifecycle, DeactivatedItStopsTheRobotAndRejectsGoals) {
   EXPECT_FALSE(refused.answer->accepted);
 }
 
+// ------------------------------------------------------------------ pose sequences
+
+// Poses at each (x, y) in map, orientation all zeros: any heading.
+std::vector<geometry_msgs::msg::PoseStamped> map_poses(
+    std::initializer_list<std::pair<double, double>> xy) {
+  std::vector<geometry_msgs::msg::PoseStamped> poses;
+  for (const auto& [x, y] : xy) {
+    geometry_msgs::msg::PoseStamped p;
+    p.header().frame_id("map");
+    p.pose().position().x(x);
+    p.pose().position().y(y);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+// The planner's plan to (x, y) comes, and the robot gets there.
+void arrive(Rig& rig, double x, double y) {
+  rig.send_plan(x, y);
+  rig.advance(0.2);
+  rig.pose.x = x;
+  rig.pose.y = y;
+  rig.advance(0.3);
+}
+
 TEST(NavigatorFollowWaypoints, DrivesEachInTurnAndRecordsTheMissedOnes) {
   using FollowWaypoints = nav2_msgs::action::FollowWaypoints;
   Rig rig;
@@ -592,13 +618,7 @@ TEST(NavigatorFollowWaypoints, DrivesEachInTurnAndRecordsTheMissedOnes) {
   auto client = veer::create_action_client<FollowWaypoints>(*rig.node, "/follow_waypoints");
   ASSERT_TRUE(client->action_server_is_ready());
   FollowWaypoints::Goal goal;
-  for (const auto& [x, y] : {std::pair{1.0, 0.0}, std::pair{2.5, 0.0}, std::pair{1.0, 1.0}}) {
-    geometry_msgs::msg::PoseStamped p;
-    p.header().frame_id("map");
-    p.pose().position().x(x);
-    p.pose().position().y(y);
-    goal.poses().push_back(p);  // orientation all zeros: any heading
-  }
+  goal.poses(map_poses({{1.0, 0.0}, {2.5, 0.0}, {1.0, 1.0}}));
   std::vector<uint32_t> waypoints;
   std::optional<veer::ActionClient<FollowWaypoints>::WrappedResult> result;
   veer::ActionClient<FollowWaypoints>::SendGoalOptions o;
@@ -611,18 +631,12 @@ TEST(NavigatorFollowWaypoints, DrivesEachInTurnAndRecordsTheMissedOnes) {
   client->async_send_goal(goal, o);
   rig.advance(0.2);
   ASSERT_EQ(rig.last().state(), C::PLANNING);
-  rig.send_plan(1.0, 0.0);
-  rig.advance(0.2);
-  rig.pose.x = 1.0;
-  rig.advance(0.3);
+  arrive(rig, 1.0, 0.0);
   // Waypoint 1 is in the obstacle: refused (missed), and waypoint 2 follows.
   rig.advance(0.8);
   ASSERT_EQ(rig.last().state(), C::PLANNING) << rig.last().reason();
   EXPECT_DOUBLE_EQ(rig.last().goal().pose().position().y(), 1.0);
-  rig.send_plan(1.0, 1.0);
-  rig.advance(0.2);
-  rig.pose.y = 1.0;
-  rig.advance(0.3);
+  arrive(rig, 1.0, 1.0);
   ASSERT_TRUE(result.has_value());
   EXPECT_EQ(result->status, veer::GoalStatus::Succeeded);
   ASSERT_EQ(result->result.missed_waypoints().size(), 1u);
@@ -663,6 +677,55 @@ TEST(NavigatorFollowWaypoints, ACancelStopsTheWaypointAndEndsCanceled) {
   ASSERT_TRUE(refused.has_value());
   EXPECT_EQ(refused->status, veer::GoalStatus::Aborted);
   EXPECT_EQ(refused->result.error_code(), 600);  // FollowWaypoints' UNKNOWN
+}
+
+TEST(NavigatorThroughPoses, DrivesToEachInTurnWithFeedbackAndAbortsOnAFailure) {
+  using Through = nav2_msgs::action::NavigateThroughPoses;
+  Rig rig;
+  rig.offer_costmaps();
+  auto client = veer::create_action_client<Through>(*rig.node, "/navigate_through_poses");
+  ASSERT_TRUE(client->action_server_is_ready());
+  auto goal_of = [](std::initializer_list<std::pair<double, double>> xy) {
+    Through::Goal goal;
+    goal.poses(map_poses(xy));
+    return goal;
+  };
+  std::vector<int16_t> remaining;
+  std::optional<veer::ActionClient<Through>::WrappedResult> result;
+  veer::ActionClient<Through>::SendGoalOptions o;
+  o.feedback = [&](const veer::GoalId&, const Through::Feedback& f) {
+    if (remaining.empty() || remaining.back() != f.number_of_poses_remaining()) {
+      remaining.push_back(f.number_of_poses_remaining());
+    }
+  };
+  o.result = [&](const veer::ActionClient<Through>::WrappedResult& r) { result = r; };
+  client->async_send_goal(goal_of({{1.0, 0.0}, {1.0, 1.0}}), o);
+  rig.advance(0.2);
+  ASSERT_EQ(rig.last().state(), C::PLANNING);
+  arrive(rig, 1.0, 0.0);
+  ASSERT_EQ(rig.last().state(), C::PLANNING) << rig.last().reason();
+  EXPECT_DOUBLE_EQ(rig.last().goal().pose().position().y(), 1.0);
+  arrive(rig, 1.0, 1.0);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->status, veer::GoalStatus::Succeeded) << result->result.error_msg();
+  EXPECT_EQ(remaining, (std::vector<int16_t>{1, 0}));
+
+  // The second pose is in the obstacle: the goal ends there, with its code.
+  result.reset();
+  client->async_send_goal(goal_of({{1.0, 0.5}, {2.5, 0.0}, {1.0, 1.0}}), o);
+  rig.advance(0.2);
+  arrive(rig, 1.0, 0.5);
+  rig.advance(0.8);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->status, veer::GoalStatus::Aborted);
+  EXPECT_EQ(result->result.error_code(), E::kGoalOccupied);
+  EXPECT_EQ(result->result.error_msg().rfind("pose 1: ", 0), 0u) << result->result.error_msg();
+
+  result.reset();
+  client->async_send_goal(Through::Goal{}, o);
+  rig.advance(0.1);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->status, veer::GoalStatus::Aborted);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@ rmw_cyclonedds_cpp and a Fast DDS peer; test_jazzy_actions.py).
 `ros2 lifecycle nodes` lists the managed nodes, every one active once the managers have brought
 them up; then jazzy/nav2_compat_commander.py: setInitialPose, waitUntilNav2Active(), the
 navigation manager's is_active, getPath, getPathThroughPoses, clearAllCostmaps,
-followWaypoints, a goToPose it cancels, a goToPose to the world's goal that SUCCEEDS (and the
+followWaypoints, goThroughPoses, a goToPose it cancels, a goToPose to the world's goal that SUCCEEDS (and the
 simulator's ground truth finds the robot there), and lifecycleShutdown, after which
 bt_navigator is finalized.
 """
@@ -56,6 +56,8 @@ class JazzyNav2Compat(unittest.TestCase):
         self.assertLess(abs(last[0] - GOAL[0]) + abs(last[1] - GOAL[1]), 0.6, out)
         self.assertEqual(out["waypoints"], "TaskResult.SUCCEEDED", out)
         self.assertEqual(out["missed"], [], out)
+        self.assertEqual(out["through"], "TaskResult.SUCCEEDED", out)
+        self.assertGreater(out["through_feedback"], 0, out)
         self.assertEqual(out["canceled"], "TaskResult.CANCELED", out)
         self.assertEqual(out["result"], "TaskResult.SUCCEEDED", out)
         self.assertGreater(out["feedback"], 0, out)

@@ -1,8 +1,8 @@
 """Drives Veer under Nav2's names (launch-scripts/nav2_compat.launch.yaml) with Nav2 Jazzy's
 nav2_simple_commander and nothing but its defaults, as a Nav2 user's script does:
 setInitialPose, waitUntilNav2Active() (amcl, the initial pose, bt_navigator), getPath,
-getPathThroughPoses, clearAllCostmaps, followWaypoints, goToPose with cancelTask, goToPose to the world's goal, then
-lifecycleShutdown. Prints one JSON line of what it saw; exit status 0 when the last goal
+getPathThroughPoses, clearAllCostmaps, followWaypoints, goThroughPoses, goToPose with
+cancelTask, goToPose to the world's goal, then lifecycleShutdown. Prints one JSON line of what it saw; exit status 0 when the last goal
 SUCCEEDED.
 
   nav2_compat_commander.py START_X START_Y GOAL_X GOAL_Y
@@ -67,6 +67,9 @@ def main():
     navigator.followWaypoints([map_pose(navigator, sx + 1.0, sy), map_pose(navigator, sx + 0.5, sy)])
     out["waypoints"], _ = drive(navigator)
     out["missed"] = [m.index for m in navigator.result_future.result().result.missed_waypoints]
+    navigator.goThroughPoses([map_pose(navigator, sx + 1.0, sy),
+                              map_pose(navigator, sx + 0.5, sy)])
+    out["through"], out["through_feedback"] = drive(navigator)
 
     navigator.goToPose(map_pose(navigator, gx, gy))
     began = time.monotonic()
