@@ -17,7 +17,9 @@
 #   veer launch launch-scripts/nav2_compat.launch.yaml [world:=WORLD.yaml]
 # The parameters of the robot come from params/robot_paper.yaml by node name; the three nodes
 # whose Nav2 names differ from Veer's take theirs below (the paper robot's, and Table 1's
-# case 1 weights for the controller).
+# case 1 weights for the controller): yaml-cpp's aliases reach only within one file, and a
+# parameter file's sections go by node name, so they are inline; the settings every managed
+# node shares are anchored once (&sim_time, &managed) and aliased.
 launch:
   - arg: {name: world, default: "$(dirname)/../../shared/data/scenarios/paper_case1.yaml",
           description: "The world file."}
@@ -42,29 +44,29 @@ launch:
           name: amcl
           param:
             - from: $(var robot_params)
-            - {name: use_sim_time, value: true}
-            - {name: autostart, value: false}
+            - &sim_time {name: use_sim_time, value: true}
+            - &managed {name: autostart, value: false}
         - pkg: veer_costmap
           plugin: veer_costmap::Costmap
           name: global_costmap
           param:
             - from: $(var robot_params)
-            - {name: use_sim_time, value: true}
-            - {name: autostart, value: false}
+            - *sim_time
+            - *managed
         - pkg: veer_costmap
           plugin: veer_costmap::Costmap
           name: local_costmap
           param:
             - from: $(var robot_params)
-            - {name: use_sim_time, value: true}
-            - {name: autostart, value: false}
+            - *sim_time
+            - *managed
         - pkg: veer_planner
           plugin: veer_planner::Planner
           name: planner_server
           param:
-            - {name: use_sim_time, value: true}
-            - {name: autostart, value: false}
-            - {name: use_navigator, value: true}
+            - *sim_time
+            - *managed
+            - &use_navigator {name: use_navigator, value: true}
             - {name: planner, value: hybrid}
             - {name: time_budget_s, value: 2.0}
             - {name: cost_weight, value: 2.0}
@@ -78,9 +80,9 @@ launch:
           plugin: veer_dwa::DwaController
           name: controller_server
           param:
-            - {name: use_sim_time, value: true}
-            - {name: autostart, value: false}
-            - {name: use_navigator, value: true}
+            - *sim_time
+            - *managed
+            - *use_navigator
             - {name: controller_frequency, value: 20.0}
             - {name: max_v, value: 0.6}
             - {name: min_v, value: 0.0}
@@ -104,8 +106,8 @@ launch:
           plugin: veer_navigator::Navigator
           name: bt_navigator
           param:
-            - {name: use_sim_time, value: true}
-            - {name: autostart, value: false}
+            - *sim_time
+            - *managed
             - {name: global_frame, value: map}
             - {name: robot_base_frame, value: base_link}
             - {name: xy_goal_tolerance, value: 0.25}
@@ -124,7 +126,7 @@ launch:
           name: lifecycle_manager_localization
           param:
             - {name: node_names, value: [amcl]}
-            - {name: autostart, value: true}
+            - &startup {name: autostart, value: true}
         - pkg: veer_runtime
           plugin: veer_lifecycle::LifecycleManager
           name: lifecycle_manager_navigation
@@ -132,4 +134,4 @@ launch:
             - {name: node_names,
                value: [global_costmap, local_costmap, planner_server, controller_server,
                        bt_navigator]}
-            - {name: autostart, value: true}
+            - *startup
