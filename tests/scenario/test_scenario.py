@@ -369,7 +369,7 @@ class NavigationStackTest(ScenarioBase):
     # sha256 of trajectory.csv of paper case 2, seed 5, with the whole stack's defaults: the
     # same bytes on any x86-64 machine (veer scenario runs libm's portable paths, docs/dwa.md).
     # A change of behaviour changes it; then run the test, check the new run, and pin it anew.
-    PINNED_CASE2_SEED5 = "dcd5bac848d93af41d42a3c8448540b1ca173bbc173542ba88a4598a0b7713e2"
+    PINNED_CASE2_SEED5 = "a9d058f7c533ca547ab869d2b8a175a0ef010db564a993ef34954c6842f72a67"
 
     def test_a_trajectory_is_the_same_bytes_on_any_machine(self):
         world_file = os.path.join(PAPER, "paper_case2.yaml")

@@ -324,7 +324,16 @@ class DwaController : public veer::Component {
         FloatingPointRange{0.0, 100.0});
     tracker_config_.process_noise = p.declare<double>(
         "tracker.process_noise", tracker_config_.process_noise,
-        "White acceleration of the tracks' constant-velocity model (m/s^2).", pos(100));
+        "White acceleration of the tracks' steady constant-velocity model (m/s^2).", pos(100));
+    tracker_config_.maneuver_noise = p.declare<double>(
+        "tracker.maneuver_noise", tracker_config_.maneuver_noise,
+        "White acceleration of the tracks' manoeuvring model, which follows a start, stop or turn "
+        "within a few scans; 0 tracks with the steady model alone (m/s^2).",
+        FloatingPointRange{0.0, 100.0});
+    tracker_config_.maneuver_rate = p.declare<double>(
+        "tracker.maneuver_rate", tracker_config_.maneuver_rate,
+        "How often a mover is taken to switch between steady motion and a manoeuvre (1/s).",
+        FloatingPointRange{0.0, 100.0});
     tracker_config_.measurement_noise = p.declare<double>(
         "tracker.measurement_noise", tracker_config_.measurement_noise,
         "Standard deviation of a cluster's centroid (m).", pos(100));

@@ -28,6 +28,93 @@ Cluster cluster_of(const std::vector<Eigen::Vector2d>& points, size_t from, size
   return c;
 }
 
+
+// The covariance a white acceleration of `sigma` (m/s^2) adds to [x, y, vx, vy] over dt.
+Eigen::Matrix4d white_acceleration(double sigma, double dt) {
+  const double q = sigma * sigma;
+  const double dt2 = dt * dt, dt3 = dt2 * dt / 2.0, dt4 = dt2 * dt2 / 4.0;
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  Q(0, 0) = Q(1, 1) = dt4 * q;
+  Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = dt3 * q;
+  Q(2, 2) = Q(3, 3) = dt2 * q;
+  return Q;
+}
+
+// The track's position, velocity and covariance: the mixture of its models.
+void combine(Track& tr) {
+  Eigen::Vector4d x = Eigen::Vector4d::Zero();
+  for (const Track::Model& m : tr.models) x += m.probability * m.state;
+  Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+  for (const Track::Model& m : tr.models) {
+    const Eigen::Vector4d d = m.state - x;
+    P += m.probability * (m.covariance + d * d.transpose());
+  }
+  tr.position = x.head<2>();
+  tr.velocity = x.tail<2>();
+  tr.covariance = P;
+}
+
+// The IMM's prediction over dt: the models mixed by the chance of a switch, each predicted
+// at constant velocity with its own white acceleration.
+void imm_predict(Track& tr, const TrackerConfig& config, double dt) {
+  const double noise[2] = {config.process_noise, config.maneuver_noise};
+  const double p_switch = config.maneuver_noise > 0.0 ? 1.0 - std::exp(-config.maneuver_rate * dt) : 0.0;
+  std::array<Track::Model, 2> mixed = tr.models;
+  for (int j = 0; j < 2; ++j) {
+    // The chance of model j after the switch, and of each model i before it given j after.
+    double w[2];
+    double c = 0.0;
+    for (int i = 0; i < 2; ++i) {
+      w[i] = (i == j ? 1.0 - p_switch : p_switch) * tr.models[i].probability;
+      c += w[i];
+    }
+    mixed[j].probability = c;
+    if (c <= 1e-300) continue;  // a model with no chance keeps its state
+    mixed[j].state = (w[0] * tr.models[0].state + w[1] * tr.models[1].state) / c;
+    mixed[j].covariance.setZero();
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector4d d = tr.models[i].state - mixed[j].state;
+      mixed[j].covariance += w[i] / c * (tr.models[i].covariance + d * d.transpose());
+    }
+  }
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F(0, 2) = F(1, 3) = dt;
+  for (int j = 0; j < 2; ++j) {
+    mixed[j].state = F * mixed[j].state;
+    mixed[j].covariance = F * mixed[j].covariance * F.transpose() + white_acceleration(noise[j], dt);
+  }
+  tr.models = mixed;
+  combine(tr);
+}
+
+// The IMM's update with a centroid `z` of variance `r` per axis: each model's Kalman update,
+// and the models' chances weighed by how well each predicted z.
+void imm_update(Track& tr, const Eigen::Vector2d& z, double r) {
+  Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
+  H(0, 0) = H(1, 1) = 1.0;
+  double log_likelihood[2];
+  for (int j = 0; j < 2; ++j) {
+    Track::Model& m = tr.models[j];
+    const Eigen::Matrix2d S = H * m.covariance * H.transpose() + r * Eigen::Matrix2d::Identity();
+    const Eigen::Matrix2d S_inv = S.inverse();
+    const Eigen::Vector2d nu = z - H * m.state;
+    const Eigen::Matrix<double, 4, 2> K = m.covariance * H.transpose() * S_inv;
+    m.state += K * nu;
+    m.covariance = (Eigen::Matrix4d::Identity() - K * H) * m.covariance;
+    log_likelihood[j] = -0.5 * nu.dot(S_inv * nu) - 0.5 * std::log(S.determinant());
+  }
+  if (tr.models[1].probability > 0.0) {
+    const double top = std::max(log_likelihood[0], log_likelihood[1]);
+    double total = 0.0;
+    for (int j = 0; j < 2; ++j) {
+      tr.models[j].probability *= std::exp(log_likelihood[j] - top);
+      total += tr.models[j].probability;
+    }
+    for (Track::Model& m : tr.models) m.probability /= total;
+  }
+  combine(tr);
+}
+
 }  // namespace
 
 void TrackerConfig::validate() const {
@@ -36,6 +123,9 @@ void TrackerConfig::validate() const {
   require(positive(max_cluster_radius), "max_cluster_radius", "must be positive");
   require(positive(gate), "gate", "must be positive");
   require(positive(process_noise), "process_noise", "must be positive");
+  require(std::isfinite(maneuver_noise) && maneuver_noise >= 0.0, "maneuver_noise",
+          "must not be negative");
+  require(std::isfinite(maneuver_rate) && maneuver_rate >= 0.0, "maneuver_rate", "must not be negative");
   require(positive(measurement_noise), "measurement_noise", "must be positive");
   require(positive(lifetime), "lifetime", "must be positive");
   require(std::isfinite(blind_lifetime) && blind_lifetime >= lifetime, "blind_lifetime",
@@ -95,18 +185,7 @@ void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
   started_ = true;
   last_t_ = t;
   // Predict every track to t.
-  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
-  F(0, 2) = F(1, 3) = dt;
-  const double q = config_.process_noise * config_.process_noise;
-  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
-  const double dt2 = dt * dt, dt3 = dt2 * dt / 2.0, dt4 = dt2 * dt2 / 4.0;
-  Q(0, 0) = Q(1, 1) = dt4 * q;
-  Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = dt3 * q;
-  Q(2, 2) = Q(3, 3) = dt2 * q;
-  for (Track& tr : tracks_) {
-    tr.position += tr.velocity * dt;
-    tr.covariance = F * tr.covariance * F.transpose() + Q;
-  }
+  for (Track& tr : tracks_) imm_predict(tr, config_, dt);
 
   // The clusters the static map does not explain.
   std::vector<Cluster> clusters =
@@ -153,20 +232,12 @@ void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
   });
   std::vector<bool> track_used(tracks_.size(), false), cluster_used(clusters.size(), false);
   const double r = config_.measurement_noise * config_.measurement_noise;
-  Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
-  H(0, 0) = H(1, 1) = 1.0;
   for (const Pair& p : pairs) {
     if (track_used[p.track] || cluster_used[p.cluster]) continue;
     track_used[p.track] = cluster_used[p.cluster] = true;
     Track& tr = tracks_[p.track];
     const Cluster& c = clusters[p.cluster];
-    Eigen::Vector4d x(tr.position.x(), tr.position.y(), tr.velocity.x(), tr.velocity.y());
-    const Eigen::Matrix2d S = H * tr.covariance * H.transpose() + r * Eigen::Matrix2d::Identity();
-    const Eigen::Matrix<double, 4, 2> K = tr.covariance * H.transpose() * S.inverse();
-    x += K * (c.centroid - H * x);
-    tr.covariance = (Eigen::Matrix4d::Identity() - K * H) * tr.covariance;
-    tr.position = x.head<2>();
-    tr.velocity = x.tail<2>();
+    imm_update(tr, c.centroid, r);
     // A mover seen whole shows its size; seen edge on or half hidden it looks smaller: the
     // radius grows at once and shrinks slowly.
     tr.radius = std::max({c.radius, 0.95 * tr.radius + 0.05 * c.radius, config_.min_radius});
@@ -184,9 +255,17 @@ void Tracker::update(double t, const std::vector<Eigen::Vector2d>& points,
     tr.hits = 1;
     tr.last_seen = t;
     tr.confirmed = config_.confirm_hits <= 1;
-    tr.covariance = Eigen::Matrix4d::Identity();
-    tr.covariance(0, 0) = tr.covariance(1, 1) = r;
-    tr.covariance(2, 2) = tr.covariance(3, 3) = 1.0;
+    Track::Model m;
+    m.state << tr.position, 0.0, 0.0;
+    m.covariance = Eigen::Matrix4d::Identity();
+    m.covariance(0, 0) = m.covariance(1, 1) = r;
+    m.covariance(2, 2) = m.covariance(3, 3) = 1.0;
+    const bool two = config_.maneuver_noise > 0.0;
+    m.probability = two ? 0.5 : 1.0;
+    tr.models[0] = m;
+    m.probability = two ? 0.5 : 0.0;
+    tr.models[1] = m;
+    combine(tr);
     tracks_.push_back(tr);
   }
   // Forget tracks unseen for too long; longer when the track is where the laser cannot see.

@@ -166,12 +166,71 @@ TEST(Tracker, TwoMoversPassingSideBySideKeepTheirVelocities) {
   EXPECT_LT(split_b, 0.1);
 }
 
+// A disc that stands 2 s and then walks off at 0.5 m/s, or walks and turns back: the velocity
+// `after` seconds past the change, tracked with `config`.
+Eigen::Vector2d velocity_after_a_change(const TrackerConfig& config, bool turn_back, double after) {
+  Tracker tracker(config);
+  std::mt19937 rng(9);
+  const Eigen::Vector2d start(3.0, -1.0), v(0.0, 0.5);
+  Eigen::Vector2d c = start;
+  const double change = 2.0, dt = 0.04;
+  for (int k = 0; k * dt <= change + after + 1e-9; ++k) {
+    const double t = k * dt;
+    const Eigen::Vector2d vt = t < change ? (turn_back ? v : Eigen::Vector2d::Zero()) : (turn_back ? -v : v);
+    if (k > 0) c += vt * dt;
+    tracker.update(t, disc_points(c, 0.25, rng));
+  }
+  EXPECT_EQ(tracker.tracks().size(), 1u);
+  return tracker.tracks().empty() ? Eigen::Vector2d::Zero() : tracker.tracks()[0].velocity;
+}
+
+TEST(Tracker, TheManoeuvringModelFollowsAStartAndATurnWithinAFewScans) {
+  TrackerConfig steady_only;
+  steady_only.maneuver_noise = 0.0;
+  const Eigen::Vector2d v(0.0, 0.5);
+  // 0.4 s (ten scans) after it starts, the IMM has the new velocity to 0.1 m/s; the steady
+  // filter alone has half of it.
+  const Eigen::Vector2d imm_start = velocity_after_a_change(TrackerConfig{}, false, 0.4);
+  const Eigen::Vector2d kf_start = velocity_after_a_change(steady_only, false, 0.4);
+  EXPECT_LT((imm_start - v).norm(), 0.1) << imm_start.transpose();
+  EXPECT_GT((kf_start - v).norm(), 0.2) << kf_start.transpose();
+  // Turning back is a change of 1 m/s: 0.3 s after it the IMM is within 0.1 m/s, while the
+  // steady filter still has the mover coming on.
+  const Eigen::Vector2d imm_turn = velocity_after_a_change(TrackerConfig{}, true, 0.3);
+  const Eigen::Vector2d kf_turn = velocity_after_a_change(steady_only, true, 0.3);
+  EXPECT_LT((imm_turn + v).norm(), 0.1) << imm_turn.transpose();
+  EXPECT_GT(kf_turn.dot(v), 0.0) << kf_turn.transpose();
+}
+
+TEST(Tracker, TheManoeuvringModelAddsLittleNoiseToASteadyMover) {
+  // A standing disc with the laser's noise: the IMM's velocity stays under the moving speed
+  // over 4 s of scans, so a standing mover is not taken for a moving one.
+  Tracker tracker(TrackerConfig{});
+  std::mt19937 rng(10);
+  double worst = 0.0;
+  for (int k = 0; k <= 100; ++k) {
+    tracker.update(k * 0.04, disc_points({2.5, 0.5}, 0.2, rng, 0.012));
+    if (k > 25) worst = std::max(worst, tracker.tracks().at(0).velocity.norm());
+  }
+  EXPECT_LT(worst, TrackerConfig{}.moving_speed);
+  EXPECT_TRUE(tracker.moving(4.0).empty());
+  const auto& models = tracker.tracks().at(0).models;
+  EXPECT_GT(models[0].probability, models[1].probability);
+  EXPECT_NEAR(models[0].probability + models[1].probability, 1.0, 1e-12);
+}
+
 TEST(TrackerConfig, RejectsBadValues) {
   TrackerConfig c;
   c.gate = 0.0;
   EXPECT_THROW(Tracker{c}, std::invalid_argument);
   c = TrackerConfig{};
   c.confirm_hits = 0;
+  EXPECT_THROW(Tracker{c}, std::invalid_argument);
+  c = TrackerConfig{};
+  c.maneuver_noise = -1.0;
+  EXPECT_THROW(Tracker{c}, std::invalid_argument);
+  c = TrackerConfig{};
+  c.maneuver_rate = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(Tracker{c}, std::invalid_argument);
 }
 

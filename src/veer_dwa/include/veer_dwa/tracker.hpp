@@ -1,8 +1,11 @@
 // Moving obstacles from the laser: the scan's points that the static map does not explain,
-// cut into clusters, each cluster followed by a constant-velocity Kalman filter. What the DWA
-// predicts when predict_moving_obstacles is on.
+// cut into clusters, each cluster followed by an interacting multiple model (IMM) filter of two
+// constant-velocity Kalman filters, a steady one and a manoeuvring one (Bar-Shalom, Li and
+// Kirubarajan, "Estimation with Applications to Tracking and Navigation", 11.6). What the
+// planners predict the movers from.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -17,7 +20,14 @@ struct TrackerConfig {
   int min_cluster_points{3};       ///< fewer points are noise
   double max_cluster_radius{0.6};  ///< m: larger clusters are walls or structure, not movers
   double gate{0.6};                ///< m: the farthest a cluster may lie from a track's prediction
-  double process_noise{0.5};       ///< m/s^2: the white acceleration of the constant-velocity model
+  double process_noise{0.5};       ///< m/s^2: the white acceleration of the steady model
+  /// m/s^2: the white acceleration of the manoeuvring model, which follows a mover that
+  /// starts, stops or turns within a few scans; 0 leaves the steady model alone (a plain
+  /// Kalman filter).
+  double maneuver_noise{4.0};
+  /// 1/s: how often a mover is taken to switch between steady motion and a manoeuvre (the
+  /// IMM's Markov switching rate; per scan 1 - exp(-rate dt)).
+  double maneuver_rate{0.3};
   double measurement_noise{0.05};  ///< m: the centroid's standard deviation
   double lifetime{1.0};            ///< s: a track unseen this long is dropped
   /// s: but one predicted inside the laser's blind zone (nearer the laser than the scan's
@@ -67,6 +77,14 @@ struct Track {
   bool confirmed{false};
   /// The covariance of [x, y, vx, vy].
   Eigen::Matrix4d covariance{Eigen::Matrix4d::Identity()};
+  /// The IMM's models (0 steady, 1 manoeuvring): each one's state [x, y, vx, vy], its
+  /// covariance and its probability. position, velocity and covariance are their mixture.
+  struct Model {
+    Eigen::Vector4d state{Eigen::Vector4d::Zero()};
+    Eigen::Matrix4d covariance{Eigen::Matrix4d::Identity()};
+    double probability{0.5};
+  };
+  std::array<Model, 2> models{};
 };
 
 class Tracker {
