@@ -32,12 +32,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/veer_navigatorConfig.cmake
 # The component: topics, parameters, the in-process costmaps.
 find_package(veer_runtime REQUIRED)
 find_package(veer_costmap REQUIRED)
-add_library(veer_navigator_components SHARED component/navigator.cpp)
+add_library(veer_navigator_components SHARED component/navigator.cpp component/behavior_server.cpp)
 target_link_libraries(veer_navigator_components PRIVATE veer_navigator veer_runtime::veer_runtime
   veer_costmap::veer_costmap)
 set_target_properties(veer_navigator_components PROPERTIES INSTALL_RPATH "$ORIGIN"
   INSTALL_RPATH_USE_LINK_PATH TRUE)
 veer_register_component(veer_navigator_components "veer_navigator::Navigator")
+veer_register_component(veer_navigator_components "veer_navigator::BehaviorServer")
 veer_install_component_index()
 install(TARGETS veer_navigator_components LIBRARY DESTINATION lib)
 
