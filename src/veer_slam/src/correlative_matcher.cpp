@@ -9,7 +9,7 @@ namespace veer::slam {
 
 PrecomputationGrids::PrecomputationGrids(const LogOddsGrid& grid, int depth, double blur_sigma)
     : resolution_(grid.resolution()), origin_(grid.origin()), width_(grid.width()),
-      height_(grid.height()) {
+      height_(grid.height()), depth_(depth) {
   if (depth < 1 || depth > 12) throw std::invalid_argument("PrecomputationGrids: depth must be 1..12");
   if (!(blur_sigma >= 0.0)) throw std::invalid_argument("PrecomputationGrids: blur_sigma must be >= 0");
   std::vector<float> p(static_cast<std::size_t>(width_) * height_, 0.0f);
@@ -50,9 +50,9 @@ PrecomputationGrids::PrecomputationGrids(const LogOddsGrid& grid, int depth, dou
     }
   }
   levels_.push_back(std::move(base));
-  // Level d from level d - 1: the maximum of the four cells h = 2^(d-1) apart covers the
-  // 2^d x 2^d block.
-  for (int d = 1; d < depth; ++d) {
+  // The even depths, d from d - 2: the maximum of the sixteen cells of depth d - 2 that are
+  // q = 2^(d-2) apart covers the 2^d x 2^d block (value() gives depth d - 1 from d - 2).
+  for (int d = 2; d < depth; d += 2) {
     const int h = 1 << (d - 1);
     Level next;
     next.pad = (1 << d) - 1;
@@ -81,8 +81,25 @@ std::size_t PrecomputationGrids::memory_bytes() const {
 long PrecomputationGrids::sum(int depth, const std::vector<Eigen::Vector2i>& cells,
                               const Eigen::Vector2i& lo, const Eigen::Vector2i& hi, int dx,
                               int dy) const {
-  const Level& l = levels_[depth];
   long total = 0;
+  if (depth % 2 == 1) {
+    // The maximum of the four cells of the stored depth below, h apart.
+    const Level& l = levels_[depth / 2];
+    const int h = 1 << (depth - 1);
+    if (lo.x() + dx + l.pad >= 0 && lo.y() + dy + l.pad >= 0 && hi.x() + dx + h + l.pad < l.width &&
+        hi.y() + dy + h + l.pad < l.height) {
+      const uint8_t* base = l.cells.data() + static_cast<std::ptrdiff_t>(dy + l.pad) * l.width + dx + l.pad;
+      const std::ptrdiff_t right = h, up = static_cast<std::ptrdiff_t>(h) * l.width;
+      for (const auto& c : cells) {
+        const uint8_t* q = base + static_cast<std::ptrdiff_t>(c.y()) * l.width + c.x();
+        total += std::max(std::max(q[0], q[right]), std::max(q[up], q[up + right]));
+      }
+      return total;
+    }
+    for (const auto& c : cells) total += value(depth, c.x() + dx, c.y() + dy);
+    return total;
+  }
+  const Level& l = levels_[depth / 2];
   if (lo.x() + dx + l.pad >= 0 && lo.y() + dy + l.pad >= 0 && hi.x() + dx + l.pad < l.width &&
       hi.y() + dy + l.pad < l.height) {
     const uint8_t* base = l.cells.data() + static_cast<std::ptrdiff_t>(dy + l.pad) * l.width + dx + l.pad;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -22,14 +23,16 @@ using veer::localization::Pose2D;
 /// The finest grid's occupancy probability (unknown cells 0), blurred as Olson's rasterised
 /// cost table (each cell the maximum over its neighbours within 2 `blur_sigma` of p x
 /// exp(-d^2 / 2 blur_sigma^2), so that an end point a cell off a wall still scores), as
-/// 0..255, and its max-pooled copies at depths 1 .. depth-1.
+/// 0..255, and its max-pooled copies at depths 1 .. depth-1. Only the even depths are stored;
+/// an odd depth's bound is the maximum of four of the depth below (the same values, in about
+/// half the bytes).
 class PrecomputationGrids {
  public:
   /// From `grid` (the submap's finest level), `depth` levels (at least 1); `blur_sigma` in
   /// metres, 0: no blur.
   PrecomputationGrids(const LogOddsGrid& grid, int depth, double blur_sigma = 0.0);
 
-  int depth() const { return static_cast<int>(levels_.size()); }
+  int depth() const { return depth_; }
   double resolution() const { return resolution_; }
   const Eigen::Vector2d& origin() const { return origin_; }
   int width() const { return width_; }
@@ -37,7 +40,12 @@ class PrecomputationGrids {
   /// The bound at `depth` for cell (`x`, `y`) of the finest grid: the maximum over cells
   /// [x, x + 2^depth) x [y, y + 2^depth); 0 off the grid.
   uint8_t value(int depth, int x, int y) const {
-    const Level& l = levels_[depth];
+    if (depth % 2 == 1) {
+      const int h = 1 << (depth - 1);
+      return std::max(std::max(value(depth - 1, x, y), value(depth - 1, x + h, y)),
+                      std::max(value(depth - 1, x, y + h), value(depth - 1, x + h, y + h)));
+    }
+    const Level& l = levels_[depth / 2];
     const int ix = x + l.pad, iy = y + l.pad;
     if (ix < 0 || iy < 0 || ix >= l.width || iy >= l.height) return 0;
     return l.cells[static_cast<std::size_t>(iy) * l.width + ix];
@@ -57,7 +65,8 @@ class PrecomputationGrids {
   double resolution_;
   Eigen::Vector2d origin_;
   int width_, height_;
-  std::vector<Level> levels_;
+  int depth_;
+  std::vector<Level> levels_;  // depths 0, 2, 4, ...
 };
 
 struct CorrelativeSearchWindow {
