@@ -1,22 +1,27 @@
 # The whole stack, live, under the names Nav2's bringup gives its nodes, so that a Nav2 user's
 # nav2_simple_commander script drives it unchanged (BasicNavigator with its defaults:
-# setInitialPose, waitUntilNav2Active(), goToPose, followWaypoints, getPath, cancelTask,
-# clearAllCostmaps, lifecycleStartup/Shutdown; docs/ros2.md):
-#   bt_navigator       veer_navigator::Navigator: navigate_to_pose, follow_waypoints
-#   planner_server     veer_planner::Planner: compute_path_to_pose
+# setInitialPose, waitUntilNav2Active(), goToPose, followWaypoints, goThroughPoses, getPath,
+# getPathThroughPoses, spin, backup, cancelTask, clearAllCostmaps, lifecycleStartup/Shutdown;
+# docs/ros2.md):
+#   bt_navigator       veer_navigator::Navigator: navigate_to_pose, follow_waypoints,
+#                      navigate_through_poses
+#   planner_server     veer_planner::Planner: compute_path_to_pose, compute_path_through_poses
 #   controller_server  veer_dwa::DwaController
+#   behavior_server    veer_navigator::BehaviorServer: spin, backup, wait (the paper robot's
+#                      turn rate and acceleration; backing up at 0.1 m/s at most)
 #   amcl               veer_localization::Amcl on the simulator's map (/map), /initialpose,
 #                      /amcl_pose
 #   global_costmap, local_costmap  veer_costmap::Costmap, with Nav2's clear_entirely_* services
 #   lifecycle_manager_localization  brings up [amcl]
 #   lifecycle_manager_navigation    brings up [global_costmap, local_costmap, planner_server,
-#                                   controller_server, bt_navigator]
+#                                   controller_server, behavior_server, bt_navigator]
 # The managed nodes wait unconfigured (autostart: false) for their lifecycle managers, as
 # Nav2's do. The simulator runs in real time on `world` (the paper's case 1 by default) without
 # fake localization: AMCL localizes once the script sets the initial pose.
 #   veer launch launch-scripts/nav2_compat.launch.yaml [world:=WORLD.yaml]
-# The parameters of the robot come from params/robot_paper.yaml by node name; the three nodes
-# whose Nav2 names differ from Veer's take theirs below (the paper robot's, and Table 1's
+# The parameters of the robot come from params/robot_paper.yaml by node name; the nodes whose
+# Nav2 names differ from Veer's (and the behaviour server, which Veer has only here) take theirs
+# below (the paper robot's, and Table 1's
 # case 1 weights for the controller): yaml-cpp's aliases reach only within one file, and a
 # parameter file's sections go by node name, so they are inline; the settings every managed
 # node shares are anchored once (&sim_time, &managed) and aliased.
@@ -121,6 +126,17 @@ launch:
             - {name: rotate_speed, value: 0.5}
             - {name: back_up_distance, value: 0.3}
             - {name: back_up_speed, value: 0.1}
+        - pkg: veer_navigator
+          plugin: veer_navigator::BehaviorServer
+          name: behavior_server
+          param:
+            - *sim_time
+            - *managed
+            - {name: local_frame, value: odom}
+            - {name: robot_base_frame, value: base_link}
+            - {name: max_rotational_vel, value: 1.0}
+            - {name: rotational_acc_lim, value: 1.0}
+            - {name: max_back_up_speed, value: 0.1}
         - pkg: veer_runtime
           plugin: veer_lifecycle::LifecycleManager
           name: lifecycle_manager_localization
@@ -133,5 +149,5 @@ launch:
           param:
             - {name: node_names,
                value: [global_costmap, local_costmap, planner_server, controller_server,
-                       bt_navigator]}
+                       behavior_server, bt_navigator]}
             - *startup

@@ -40,6 +40,7 @@
 #include "veer_runtime/error.hpp"
 #include "veer_runtime/lifecycle.hpp"
 #include "veer_runtime/tf.hpp"
+#include "component_support.hpp"
 
 namespace veer_navigator {
 
@@ -50,14 +51,6 @@ using BackUp = nav2_msgs::action::BackUp;
 using Wait = nav2_msgs::action::Wait;
 
 namespace {
-
-builtin_interfaces::msg::Duration to_duration(double seconds) {
-  const veer::Time t = veer::Time::from_seconds(std::max(0.0, seconds));
-  builtin_interfaces::msg::Duration d;
-  d.sec(t.sec());
-  d.nanosec(t.nanosec());
-  return d;
-}
 
 double seconds_of(const builtin_interfaces::msg::Duration& d) {
   return static_cast<double>(d.sec()) + static_cast<double>(d.nanosec()) * 1e-9;
@@ -230,39 +223,19 @@ class BehaviorServer : public veer::Component {
     if (moved) cmd_->publish(0.0, 0.0);
   }
 
-  std::optional<veer::nav::Pose2D> robot_pose() {
-    try {
-      const auto t = tf_.lookup(local_frame_, base_frame_, veer::Time{0});
-      if ((node().now() - t.stamp).seconds() > limits_.pose_patience) return std::nullopt;
-      return veer::nav::Pose2D{t.transform.translation().x(), t.transform.translation().y(),
-                               veer::yaw_of(t.transform)};
-    } catch (const veer::TransformError&) {
-      return std::nullopt;
-    }
-  }
-
   // The footprint on the local costmap (in its frame) at a pose in local_frame; without a
   // costmap, or a transform to its frame, every pose counts as colliding.
   bool collides(const veer::nav::Pose2D& p) {
-    auto& registry = veer::costmap::CostmapRegistry::instance();
-    const auto view = registry.find(costmap_);
-    const auto footprint = registry.find_footprint(costmap_);
-    if (!view || view->empty() || !footprint) return true;
-    try {
-      const auto t = tf_.lookup(view->frame_id(), local_frame_, veer::Time{0});
-      const Eigen::Vector3d q = t.transform * Eigen::Vector3d(p.x, p.y, 0.0);
-      return veer::core::FootprintChecker(*view, *footprint)
-          .collides(q.x(), q.y(), p.yaw + veer::yaw_of(t.transform));
-    } catch (const veer::TransformError&) {
-      return true;
-    }
+    const auto f = footprint_at(tf_, costmap_, local_frame_, p);
+    return !f || veer::core::FootprintChecker(*f->view, *f->footprint).collides(f->x, f->y, f->yaw);
   }
 
   void tick() {
     if (!running_) return;
     const double now = now_s();
     if (running_->is_canceling()) return finish(veer::GoalStatus::Canceled, 0, "by its client");
-    const auto s = running_->behavior.step(now, robot_pose(),
+    const auto pose = robot_pose(tf_, node(), local_frame_, base_frame_, limits_.pose_patience);
+    const auto s = running_->behavior.step(now, pose,
                                            [this](const veer::nav::Pose2D& p) { return collides(p); });
     const Codes& c = running_->codes;
     switch (s.end) {

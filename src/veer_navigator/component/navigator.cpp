@@ -57,6 +57,7 @@
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_navigator/goal_check.hpp"
 #include "veer_navigator/nav2_error_codes.hpp"
+#include "component_support.hpp"
 #include "through_poses.hpp"
 #include "waypoint_follower.hpp"
 #include "veer_navigator/navigator.hpp"
@@ -92,14 +93,6 @@ static_assert(static_cast<uint8_t>(CS::kDriving) == DC::STATE_DRIVING &&
 // How far a plan's end may be from the goal (m): the planner may move a blocked goal within
 // its goal_tolerance (0.5 m).
 constexpr double kPlanGoalSlack = 1.0;
-
-builtin_interfaces::msg::Duration to_duration(double seconds) {
-  const veer::Time t = veer::Time::from_seconds(std::max(0.0, seconds));
-  builtin_interfaces::msg::Duration d;
-  d.sec(t.sec());
-  d.nanosec(t.nanosec());
-  return d;
-}
 
 NavigateToPose::Result result_of(uint16_t code, const std::string& why) {
   NavigateToPose::Result r;
@@ -405,31 +398,15 @@ class Navigator : public veer::Component {
   // ------------------------------------------------------------------ the cycle
 
   std::optional<veer::nav::Pose2D> robot_pose() {
-    try {
-      const auto t = tf_.lookup(global_frame_, base_frame_, veer::Time{0});
-      if ((node().now() - t.stamp).seconds() > pose_timeout_s_) return std::nullopt;
-      return veer::nav::Pose2D{t.transform.translation().x(), t.transform.translation().y(),
-                               veer::yaw_of(t.transform)};
-    } catch (const veer::TransformError&) {
-      return std::nullopt;
-    }
+    return veer_navigator::robot_pose(tf_, node(), global_frame_, base_frame_, pose_timeout_s_);
   }
 
   // The recovery motions' check: the footprint's clearance on the local costmap (in its
   // frame); unknown surroundings count as touching.
   double clearance(const veer::nav::Pose2D& p) {
-    auto& registry = veer::costmap::CostmapRegistry::instance();
-    const auto view = registry.find(local_costmap_);
-    const auto footprint = registry.find_footprint(local_costmap_);
-    if (!view || view->empty() || !footprint) return -1.0;
-    try {
-      const auto t = tf_.lookup(view->frame_id(), global_frame_, veer::Time{0});
-      const Eigen::Vector3d q = t.transform * Eigen::Vector3d(p.x, p.y, 0.0);
-      return veer::core::FootprintChecker(*view, *footprint)
-          .clearance(q.x(), q.y(), p.yaw + veer::yaw_of(t.transform), 1.0);
-    } catch (const veer::TransformError&) {
-      return -1.0;
-    }
+    const auto f = footprint_at(tf_, local_costmap_, global_frame_, p);
+    if (!f) return -1.0;
+    return veer::core::FootprintChecker(*f->view, *f->footprint).clearance(f->x, f->y, f->yaw, 1.0);
   }
 
   // Deactivated: the goals go, and the status leaves CONTROLLING (the controller stops).

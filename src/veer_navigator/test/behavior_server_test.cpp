@@ -17,9 +17,8 @@
 #include "veer_core/cost_values.hpp"
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_costmap/costmap_snapshot.hpp"
+#include "lockstep_rig.hpp"
 #include "veer_runtime/action_client.hpp"
-#include "veer_runtime/component_loader.hpp"
-#include "veer_runtime/container.hpp"
 #include "veer_runtime/tf.hpp"
 #include "veer_runtime/testing.hpp"
 
@@ -40,21 +39,13 @@ builtin_interfaces::msg::Duration secs(int s) {
 
 struct Rig {
   explicit Rig(std::vector<std::string> extra = {}) {
-    veer::ContextOptions o;
-    o.dds_enabled = false;
-    context = veer::Context::create(o);
-    context->time_source()->set_active(true);
-    context->time_source()->set_sim_time(veer::Time::from_seconds(1.0));
+    context = veer_navigator_test::sim_time_context();
     container = std::make_unique<veer::Container>(context);
-    veer::ComponentSpec spec;
-    spec.package = "";  // linked into the test: the class is registered already
-    spec.plugin = "veer_navigator::BehaviorServer";
-    spec.name = "behavior_server";
     std::vector<std::string> args{"use_sim_time:=true", std::string("local_costmap:=") + kCostmap,
                                   "max_back_up_speed:=0.3"};
     args.insert(args.end(), extra.begin(), extra.end());
-    spec.parameters = veer::parse_command_line_overrides(args);
-    container->load(spec);
+    veer_navigator_test::load_linked(*container, "veer_navigator::BehaviorServer", "behavior_server",
+                                     args);
     node = std::make_unique<veer::Node>(context, veer::testing::node_options("probe"));
     cmd_sub = node->create_subscription<geometry_msgs::msg::Twist>(
         "/cmd_vel", veer::qos::default_profile(), [this](const geometry_msgs::msg::Twist& m) {

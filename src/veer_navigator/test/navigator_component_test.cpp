@@ -23,6 +23,7 @@
 #include "veer_costmap/costmap_registry.hpp"
 #include "veer_costmap/costmap_snapshot.hpp"
 #include "veer_navigator/nav2_error_codes.hpp"
+#include "lockstep_rig.hpp"
 #include "veer_runtime/action_client.hpp"
 #include "veer_runtime/component_loader.hpp"
 #include "lifecycle_msgs/srv/change_state.hpp"
@@ -38,22 +39,13 @@ using Status = veer_msgs::msg::NavigationStatus;
 
 struct Rig {
   explicit Rig(std::vector<std::string> extra = {}, bool dds = false) {
-    veer::ContextOptions o = dds ? veer::ContextOptions::from_environment() : veer::ContextOptions{};
-    o.dds_enabled = dds;
-    context = veer::Context::create(o);
-    context->time_source()->set_active(true);
-    context->time_source()->set_sim_time(veer::Time::from_seconds(1.0));
+    context = veer_navigator_test::sim_time_context(dds);
     container = std::make_unique<veer::Container>(context);
-    veer::ComponentSpec spec;
-    spec.package = "";  // linked into the test: the class is registered already
-    spec.plugin = "veer_navigator::Navigator";
-    spec.name = "navigator";
     std::vector<std::string> args{"use_sim_time:=true", "global_costmap:=/test_global",
                                   "local_costmap:=/test_local", "goal_wait_s:=0.5",
                                   "progress_time:=2.0", "plan_timeout:=3.0"};
     args.insert(args.end(), extra.begin(), extra.end());
-    spec.parameters = veer::parse_command_line_overrides(args);
-    container->load(spec);
+    veer_navigator_test::load_linked(*container, "veer_navigator::Navigator", "navigator", args);
     node = std::make_unique<veer::Node>(context, veer::testing::node_options("probe"));
     status_sub = node->create_subscription<Status>(
         "/navigation/status", veer::qos::default_profile(),

@@ -1,5 +1,5 @@
 """Veer under Nav2's names (launch-scripts/nav2_compat.launch.yaml: bt_navigator, planner_server,
-controller_server, amcl, the costmaps, lifecycle_manager_navigation and
+controller_server, behavior_server, amcl, the costmaps, lifecycle_manager_navigation and
 lifecycle_manager_localization; live, real time, AMCL on the paper's case 1 world), driven by the
 real ROS 2 Jazzy's nav2_simple_commander with its defaults (../shared/tools/ros2-jazzy,
 rmw_fastrtps_cpp: goals and lifecycle are services, which do not work between
@@ -9,7 +9,9 @@ rmw_cyclonedds_cpp and a Fast DDS peer; test_jazzy_actions.py).
 them up; then jazzy/nav2_compat_commander.py: setInitialPose, waitUntilNav2Active(), the
 navigation manager's is_active, getPath, getPathThroughPoses, clearAllCostmaps,
 followWaypoints, goThroughPoses, a goToPose it cancels, a goToPose to the world's goal that SUCCEEDS (and the
-simulator's ground truth finds the robot there), and lifecycleShutdown, after which
+simulator's ground truth finds the robot there), spin() and backup() with BasicNavigator's
+defaults and a wait goal (rclpy's ActionClient: Jazzy's BasicNavigator has no wait()), each
+SUCCEEDED with feedback, and lifecycleShutdown, after which
 bt_navigator is finalized.
 """
 import json
@@ -23,7 +25,7 @@ import jazzy_support as jz
 START = (1.0, 3.0)  # the paper's case 1 start
 GOAL = (9.0, 3.0)  # and its goal
 MANAGED = ("/amcl", "/global_costmap", "/local_costmap", "/planner_server", "/controller_server",
-           "/bt_navigator")
+           "/behavior_server", "/bt_navigator")
 
 
 class JazzyNav2Compat(unittest.TestCase):
@@ -61,19 +63,25 @@ class JazzyNav2Compat(unittest.TestCase):
         self.assertEqual(out["canceled"], "TaskResult.CANCELED", out)
         self.assertEqual(out["result"], "TaskResult.SUCCEEDED", out)
         self.assertGreater(out["feedback"], 0, out)
+        for behavior in ("spin", "backup"):
+            self.assertTrue(out[behavior + "_accepted"], out)
+            self.assertEqual(out[behavior], "TaskResult.SUCCEEDED", out)
+            self.assertGreater(out[behavior + "_feedback"], 0, out)
+        self.assertTrue(out["wait"], out)
+        self.assertGreater(out["wait_feedback"], 0, out)
         self.assertEqual(out["after_shutdown"], "finalized", out)
         log = self.stack.output()
         self.assertIn("manage_nodes: STARTUP done", log)
         self.assertIn("manage_nodes: SHUTDOWN done", log)
         # The simulator's ground truth: the robot stands within the navigator's 0.25 m of the
-        # world's goal, give or take AMCL's error, and nothing collided. (The navigator and the
+        # world's goal and the backup's 0.15 m, give or take AMCL's error, and nothing collided. (The navigator and the
         # controller judge by AMCL's estimate, a few cm off the truth: whether the simulator's
         # own check, 0.25 m on the truth, ended the run too is a matter of those cm.)
         status = s.run(["veer", "topic", "echo", "/sim/status", "--once", "--timeout", "30"],
                        self.env, timeout=60)
         m = re.search(r"distance_to_goal: ([0-9.eE+-]+)", status.stdout)
         self.assertIsNotNone(m, status.stdout + status.stderr)
-        self.assertLess(float(m.group(1)), 0.35, status.stdout)
+        self.assertLess(float(m.group(1)), 0.5, status.stdout)
         outcome = re.search(r"outcome: (\d+)", status.stdout)
         self.assertIn(int(outcome.group(1)), (0, 1), status.stdout)  # RUNNING or SUCCEEDED
 

@@ -2,7 +2,9 @@
 nav2_simple_commander and nothing but its defaults, as a Nav2 user's script does:
 setInitialPose, waitUntilNav2Active() (amcl, the initial pose, bt_navigator), getPath,
 getPathThroughPoses, clearAllCostmaps, followWaypoints, goThroughPoses, goToPose with
-cancelTask, goToPose to the world's goal, then lifecycleShutdown. Prints one JSON line of what it saw; exit status 0 when the last goal
+cancelTask, goToPose to the world's goal, spin and backup (BasicNavigator's defaults), a
+`wait` goal from an rclpy ActionClient (Jazzy's BasicNavigator has no wait()), then
+lifecycleShutdown. Prints one JSON line of what it saw; exit status 0 when the last goal
 SUCCEEDED.
 
   nav2_compat_commander.py START_X START_Y GOAL_X GOAL_Y
@@ -12,9 +14,13 @@ import sys
 import time
 
 import rclpy
+from action_msgs.msg import GoalStatus
+from builtin_interfaces.msg import Duration
 from commander_support import map_pose
 from lifecycle_msgs.srv import GetState
+from nav2_msgs.action import Wait
 from nav2_simple_commander.robot_navigator import BasicNavigator, TaskResult
+from rclpy.action import ActionClient
 from std_srvs.srv import Trigger
 
 
@@ -25,6 +31,25 @@ def call(navigator, srv_type, name):
     future = client.call_async(srv_type.Request())
     rclpy.spin_until_future_complete(navigator, future, timeout_sec=30.0)
     return future.result()
+
+
+def wait_goal(navigator, seconds):
+    """Sends behavior_server's wait a goal of `seconds`; returns its final status (a
+    GoalStatus STATUS_* value, None when no answer came) and the feedback count."""
+    client = ActionClient(navigator, Wait, "wait")
+    if not client.wait_for_server(timeout_sec=30.0):
+        return None, 0
+    feedback = []
+    goal = Wait.Goal()
+    goal.time = Duration(sec=seconds)
+    sent = client.send_goal_async(goal, feedback_callback=feedback.append)
+    rclpy.spin_until_future_complete(navigator, sent, timeout_sec=30.0)
+    handle = sent.result()
+    if handle is None or not handle.accepted:
+        return None, len(feedback)
+    result = handle.get_result_async()
+    rclpy.spin_until_future_complete(navigator, result, timeout_sec=seconds + 30.0)
+    return (result.result().status if result.result() else None), len(feedback)
 
 
 def drive(navigator, until=None):
@@ -78,6 +103,13 @@ def main():
 
     navigator.goToPose(map_pose(navigator, gx, gy))
     out["result"], out["feedback"] = drive(navigator)
+
+    out["spin_accepted"] = navigator.spin()
+    out["spin"], out["spin_feedback"] = drive(navigator)
+    out["backup_accepted"] = navigator.backup()
+    out["backup"], out["backup_feedback"] = drive(navigator)
+    status, out["wait_feedback"] = wait_goal(navigator, 1)
+    out["wait"] = status == GoalStatus.STATUS_SUCCEEDED
 
     navigator.lifecycleShutdown()
     state = call(navigator, GetState, "bt_navigator/get_state")
