@@ -62,10 +62,7 @@ struct Rig {
 
   // A 10 m x 10 m local costmap in odom around the origin, a wall at x -2.0 .. -1.5.
   void offer_costmap() {
-    veer::core::GridGeometry g;
-    g.size_x = g.size_y = 100;
-    g.resolution = 0.1;
-    g.origin = {-5.0, -5.0};
+    const veer::core::GridGeometry g = veer_navigator_test::ten_metre_grid();
     std::vector<uint8_t> costs(100 * 100, veer::core::kFreeSpace);
     for (int y = 0; y < 100; ++y) {
       for (int x = 30; x < 35; ++x) costs[g.index(x, y)] = veer::core::kLethalObstacle;

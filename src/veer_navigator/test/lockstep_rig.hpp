@@ -1,11 +1,12 @@
-// What the component tests of this package share: a context on sim time (from 1 s) with a
-// container, and loading a component that is linked into the test.
+// What the component tests of this package share: a context on sim time (from 1 s), loading a
+// component that is linked into the test, and the costmaps' grid.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "veer_core/grid_geometry.hpp"
 #include "veer_runtime/component_loader.hpp"
 #include "veer_runtime/container.hpp"
 
@@ -31,6 +32,15 @@ inline void load_linked(veer::Container& container, const std::string& plugin,
   spec.name = name;
   spec.parameters = veer::parse_command_line_overrides(args);
   container.load(spec);
+}
+
+/// The tests' costmaps: 10 m x 10 m of 0.1 m cells around the origin.
+inline veer::core::GridGeometry ten_metre_grid() {
+  veer::core::GridGeometry g;
+  g.size_x = g.size_y = 100;
+  g.resolution = 0.1;
+  g.origin = {-5.0, -5.0};
+  return g;
 }
 
 }  // namespace veer_navigator_test

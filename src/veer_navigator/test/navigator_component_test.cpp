@@ -74,10 +74,7 @@ struct Rig {
 
   // A 10 m x 10 m map around the origin, an obstacle at x 2..3, unknown at x -3..-2.
   void offer_costmaps() {
-    veer::core::GridGeometry g;
-    g.size_x = g.size_y = 100;
-    g.resolution = 0.1;
-    g.origin = {-5.0, -5.0};
+    const veer::core::GridGeometry g = veer_navigator_test::ten_metre_grid();
     std::vector<uint8_t> costs(100 * 100, veer::core::kFreeSpace);
     for (int y = 0; y < 100; ++y) {
       for (int x = 70; x < 80; ++x) costs[g.index(x, y)] = veer::core::kLethalObstacle;
