@@ -1,8 +1,10 @@
-// The BehaviorServer component on sim time, in one process (DDS off), against a probe that
+// The BehaviorServer component on sim time, in one process (DDS off but for the lifecycle
+// service), against a probe that
 // plays the robot (it follows cmd_vel, its pose on tf) and offers a local costmap: spin,
 // backup and wait reach SUCCEEDED with Jazzy's feedback, a backup into a wall is stopped
 // short of it with COLLISION_AHEAD, bad input and a missing costmap get their codes, a cancel
-// stops the robot, a new goal preempts, an inactive server rejects goals.
+// stops the robot, a new goal preempts, deactivating stops the robot, an inactive server
+// rejects goals.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,8 +40,8 @@ builtin_interfaces::msg::Duration secs(int s) {
 }
 
 struct Rig {
-  explicit Rig(std::vector<std::string> extra = {}) {
-    context = veer_navigator_test::sim_time_context();
+  explicit Rig(std::vector<std::string> extra = {}, bool dds = false) {
+    context = veer_navigator_test::sim_time_context(dds);
     container = std::make_unique<veer::Container>(context);
     std::vector<std::string> args{"use_sim_time:=true", std::string("local_costmap:=") + kCostmap,
                                   "max_back_up_speed:=0.3"};
@@ -265,6 +267,26 @@ TEST(BehaviorServer, ACancelStopsTheRobotAndANewGoalPreempts) {
   rig.advance(1.0);
   ASSERT_TRUE(third.result.has_value());
   EXPECT_EQ(third.result->status, veer::GoalStatus::Succeeded);
+}
+
+TEST(BehaviorServer, DeactivatedItStopsTheRobotAndRejectsGoals) {
+  veer::testing::DomainLease domain;
+  Rig rig({}, true);  // the lifecycle services need DDS
+  rig.offer_costmap();
+  Seen<Spin> seen;
+  send(*rig.spin, seen, spin_goal(6.0, 30));
+  rig.advance(0.5);
+  ASSERT_NE(rig.w, 0.0);
+  ASSERT_TRUE(veer_navigator_test::change_state("/behavior_server", 4, [&] { rig.advance(0.01); }));
+  ASSERT_TRUE(seen.result.has_value());
+  EXPECT_EQ(seen.result->status, veer::GoalStatus::Aborted);
+  EXPECT_EQ(seen.result->result.error_msg(), "the behavior server was deactivated");
+  EXPECT_EQ(rig.w, 0.0);
+  Seen<Wait> refused;
+  send(*rig.wait, refused, wait_goal(1));
+  rig.advance(0.1);
+  ASSERT_TRUE(refused.answer.has_value());
+  EXPECT_FALSE(refused.answer->accepted);
 }
 
 TEST(BehaviorServer, AnInactiveServerRejectsGoals) {

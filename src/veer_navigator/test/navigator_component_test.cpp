@@ -26,7 +26,6 @@
 #include "lockstep_rig.hpp"
 #include "veer_runtime/action_client.hpp"
 #include "veer_runtime/component_loader.hpp"
-#include "lifecycle_msgs/srv/change_state.hpp"
 #include "lifecycle_msgs/srv/get_state.hpp"
 #include "veer_runtime/container.hpp"
 #include "veer_runtime/tf.hpp"
@@ -547,21 +546,8 @@ TEST(NavigatorLifecycle, DeactivatedItStopsTheRobotAndRejectsGoals) {
   rig.advance(0.2);
   ASSERT_EQ(rig.last().state(), C::CONTROLLING);
 
-  auto other = veer::Context::create();
-  veer::Node cli(other, veer::testing::node_options("cli"));
-  auto change = cli.create_client<lifecycle_msgs::srv::ChangeState>("/navigator/change_state");
-  ASSERT_TRUE(change->wait_for_service(std::chrono::seconds(20)));
-  lifecycle_msgs::srv::ChangeState_Request deactivate;
-  deactivate.transition().id(4);
-  auto answer = change->async_send_request(deactivate);
-  // The rig's executor runs the service while sim time advances.
-  for (int i = 0; i < 2000 && answer.wait_for(std::chrono::milliseconds(0)) !=
-                                  std::future_status::ready;
-       ++i) {
-    rig.advance(0.01);
-  }
-  ASSERT_EQ(answer.wait_for(std::chrono::seconds(5)), std::future_status::ready);
-  EXPECT_TRUE(answer.get().success());
+  // Deactivate (transition 4); the rig's executor runs the service while sim time advances.
+  ASSERT_TRUE(veer_navigator_test::change_state("/navigator", 4, [&] { rig.advance(0.01); }));
   rig.advance(0.1);
   // The status left CONTROLLING at once: the controller stops the robot on it.
   EXPECT_EQ(rig.last().state(), C::STOPPED);
