@@ -11,6 +11,7 @@ from test_scenario import PAPER, REPO, ScenarioBase, world  # noqa: E402
 
 AMCL = os.path.join(REPO, "launch-scripts", "scenario_amcl.launch.yaml")
 SLAM = os.path.join(REPO, "launch-scripts", "scenario_slam.launch.yaml")
+AMCL_SLAM_MAP = os.path.join(REPO, "launch-scripts", "scenario_amcl_slam_map.launch.yaml")
 LOCALIZATION_KEYS = ["localization_rmse_m", "localization_max_m", "localization_rmse_yaw_rad",
                      "localization_max_yaw_rad", "kidnap_recovery_s"]
 
@@ -146,7 +147,7 @@ class LocalizationTest(ScenarioBase):
         self.assertNotEqual(proc.returncode, 0)
         self.assertIn("--kidnap", proc.stderr)
 
-    def test_slam_builds_the_map_the_stack_drives_on(self):
+    def test_slam_builds_the_map_the_stack_drives_on_and_amcl_drives_on_it_after(self):
         proc, r, out = self.run_world(world("busy_room"), "--stack", SLAM, timeout=300)
         self.assertEqual(r["outcome"], "succeeded", proc.stderr[-2000:])
         self.assertEqual(r["estimated_pose"], "tf map -> base_link")
@@ -154,6 +155,22 @@ class LocalizationTest(ScenarioBase):
         self.assertLess(r["localization_rmse_m"], 0.1)
         self.assertLess(r["localization_rmse_yaw_rad"], 0.05)
         self.assertGreater(r["localization_max_m"], 0.0, "SLAM's pose, not the ground truth")
+        # The run saved SLAM's last map and a parameter file pointing the map server at it; a
+        # later run localizes AMCL on that map (the simulator gives none) and drives on it.
+        saved = r["saved_map"]
+        self.assertTrue(os.path.exists(saved["yaml"]))
+        self.assertTrue(os.path.exists(saved["params"]))
+        params = [os.path.join(REPO, "params", "robot_paper.yaml"), saved["params"]]
+        proc, a, _ = self.run_world(world("busy_room"), "--stack", AMCL_SLAM_MAP, "--params", *params,
+                                    out=out + "_amcl", timeout=300)
+        self.assertEqual(a["outcome"], "succeeded", proc.stderr[-2000:])
+        self.assertIsNone(a["saved_map"])
+        self.assertLess(a["localization_rmse_m"], 0.1)
+        self.assertIn(saved["yaml"], proc.stderr)
+        # Without a saved map that stack stops with the map server's error.
+        proc, _, _ = self.run_world(world("busy_room"), "--stack", AMCL_SLAM_MAP, out=out + "_none")
+        self.assertEqual(proc.returncode, 1)
+        self.assertIn("map_server: no map file given", proc.stderr)
 
 
 if __name__ == "__main__":
