@@ -19,12 +19,11 @@
 # Nav2's do. The simulator runs in real time on `world` (the paper's case 1 by default) without
 # fake localization: AMCL localizes once the script sets the initial pose.
 #   veer launch launch-scripts/nav2_compat.launch.yaml [world:=WORLD.yaml]
-# The parameters of the robot come from params/robot_paper.yaml by node name; the nodes whose
-# Nav2 names differ from Veer's (and the behaviour server, which Veer has only here) take theirs
-# below (the paper robot's, and Table 1's
-# case 1 weights for the controller): yaml-cpp's aliases reach only within one file, and a
-# parameter file's sections go by node name, so they are inline; the settings every managed
-# node shares are anchored once (&sim_time, &managed) and aliased.
+# The parameters of the robot come from params/robot_paper.yaml by node name: that file holds
+# planner_server, controller_server and bt_navigator as aliases of its planner, dwa_controller
+# and navigator sections. Below are only what this stack adds: Table 1's case 1 weights for
+# the controller, the behaviour server's limits (Veer has it only here), and the settings every
+# managed node shares, anchored once (&sim_time, &managed) and aliased.
 launch:
   - arg: {name: world, default: "$(dirname)/../../shared/data/scenarios/paper_case1.yaml",
           description: "The world file."}
@@ -69,41 +68,18 @@ launch:
           plugin: veer_planner::Planner
           name: planner_server
           param:
+            - from: $(var robot_params)
             - *sim_time
             - *managed
             - &use_navigator {name: use_navigator, value: true}
-            - {name: planner, value: hybrid}
-            - {name: time_budget_s, value: 2.0}
-            - {name: cost_weight, value: 2.0}
-            - {name: allow_unknown, value: true}
-            - {name: allow_goal_tolerance, value: true}
-            - {name: goal_tolerance, value: 0.5}
-            - {name: footprint_padding, value: 0.03}
-            - {name: replan_frequency, value: 1.0}
-            - {name: replan_lookahead, value: 3.0}
         - pkg: veer_dwa
           plugin: veer_dwa::DwaController
           name: controller_server
           param:
+            - from: $(var robot_params)
             - *sim_time
             - *managed
             - *use_navigator
-            - {name: controller_frequency, value: 20.0}
-            - {name: max_v, value: 0.6}
-            - {name: min_v, value: 0.0}
-            - {name: max_w, value: 1.0}
-            - {name: acc_v, value: 0.3}
-            - {name: dec_v, value: 0.3}
-            - {name: acc_w, value: 1.0}
-            - {name: v_samples, value: 21}
-            - {name: w_samples, value: 41}
-            - {name: sim_time, value: 2.0}
-            - {name: sim_dt, value: 0.05}
-            - {name: dist_cap, value: 3.0}
-            - {name: lookahead, value: 1.5}
-            - {name: reaction_time, value: 0.3}
-            - {name: xy_goal_tolerance, value: 0.2}
-            - {name: input_timeout_s, value: 0.5}
             - {name: alpha, value: 0.85}
             - {name: beta, value: 0.15}
             - {name: gamma, value: 0.1}
@@ -111,21 +87,9 @@ launch:
           plugin: veer_navigator::Navigator
           name: bt_navigator
           param:
+            - from: $(var robot_params)
             - *sim_time
             - *managed
-            - {name: global_frame, value: map}
-            - {name: robot_base_frame, value: base_link}
-            - {name: xy_goal_tolerance, value: 0.25}
-            - {name: yaw_goal_tolerance, value: 0.25}
-            - {name: progress_radius, value: 0.5}
-            - {name: progress_time, value: 10.0}
-            - {name: controller_patience, value: 3.0}
-            - {name: input_fault_timeout, value: 30.0}
-            - {name: recoveries, value: [clear_local_costmap, rotate, back_up, replan]}
-            - {name: rotate_angle, value: 1.57}
-            - {name: rotate_speed, value: 0.5}
-            - {name: back_up_distance, value: 0.3}
-            - {name: back_up_speed, value: 0.1}
         - pkg: veer_navigator
           plugin: veer_navigator::BehaviorServer
           name: behavior_server

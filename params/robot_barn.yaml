@@ -63,7 +63,7 @@ local_costmap:
     static_layer:
       enabled: false
 
-dwa_controller:
+dwa_controller: &dwa_controller
   ros__parameters:
     # Not the robot's but the algorithm's, and out of place in a robot's file: on BARN's
     # clutter the space-time planner (the default) stops in front of gaps that the paper's
@@ -114,7 +114,7 @@ global_costmap:
       enabled: true
       track_unknown_space: false
 
-planner:
+planner: &planner
   ros__parameters:
     planner: hybrid
     time_budget_s: 2.0
@@ -127,7 +127,7 @@ planner:
     replan_frequency: 1.0
     replan_lookahead: 3.0
 
-navigator:
+navigator: &navigator
   ros__parameters:
     global_frame: map
     robot_base_frame: base_link
@@ -178,3 +178,8 @@ slam:
     map_publish_period: 1.0
     # Wide enough that the goal, 10 m ahead past what the 270-degree laser sees, is on the map.
     map_publish_margin: 12.0
+
+# The same nodes under Nav2's names (launch-scripts/nav2_compat.launch.yaml).
+planner_server: *planner
+controller_server: *dwa_controller
+bt_navigator: *navigator

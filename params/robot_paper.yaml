@@ -64,7 +64,7 @@ local_costmap:
     static_layer:
       enabled: false
 
-dwa_controller:
+dwa_controller: &dwa_controller
   ros__parameters:
     controller_frequency: 20.0
     max_v: 0.6
@@ -108,7 +108,7 @@ global_costmap:
       enabled: true
       track_unknown_space: false
 
-planner:
+planner: &planner
   ros__parameters:
     planner: hybrid
     time_budget_s: 2.0
@@ -121,7 +121,7 @@ planner:
     replan_frequency: 1.0
     replan_lookahead: 3.0
 
-navigator:
+navigator: &navigator
   ros__parameters:
     global_frame: map
     robot_base_frame: base_link
@@ -172,3 +172,8 @@ slam:
     laser_max_range: 34.9
     map_size: 60.0
     map_publish_period: 1.0
+
+# The same nodes under Nav2's names (launch-scripts/nav2_compat.launch.yaml).
+planner_server: *planner
+controller_server: *dwa_controller
+bt_navigator: *navigator
