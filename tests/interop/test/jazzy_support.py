@@ -1,5 +1,6 @@
 """The real ROS 2 Jazzy of ../shared/tools/ros2-jazzy for the interop tests: unpacked once into
 build/ros2-jazzy (its README's way), and the environment its `ros2` and rclpy need."""
+import fcntl
 import os
 import subprocess
 import time
@@ -23,7 +24,12 @@ def env_sh():
         unpack = os.path.join(TOOLS, "unpack.sh")
         if not os.path.exists(unpack):
             raise unittest.SkipTest("no ROS 2 Jazzy beside the repository (%s)" % unpack)
-        r = subprocess.run([unpack, DEST], capture_output=True, text=True, timeout=600)
+        # The Jazzy tests run side by side: one unpacks while the others wait, then find it
+        # unpacked (unpack.sh's stamp) and leave it as it is.
+        os.makedirs(os.path.dirname(DEST), exist_ok=True)
+        with open(DEST + ".lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            r = subprocess.run([unpack, DEST], capture_output=True, text=True, timeout=600)
         if r.returncode != 0:
             raise unittest.SkipTest("unpacking ROS 2 Jazzy failed: " + r.stderr[-2000:])
         _env_sh = r.stdout.strip().splitlines()[-1]
